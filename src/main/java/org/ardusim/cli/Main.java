@@ -1,0 +1,64 @@
+package org.ardusim.cli;
+
+import java.awt.GraphicsEnvironment;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/** Entry point: one subcommand per role. With no role, the GUI when a display exists, else the usage. */
+@Command(name = "ardusim",
+        mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        description = "Multi-UAV simulator: fly virtual ArduCopter fleets, simulate their WiFi radio, "
+                + "and run the same protocol code on real multicopters.",
+        subcommands = {
+            GuiCommand.class,
+            RunCommand.class,
+            BatchCommand.class,
+            VehiclesCommand.class,
+            UavCommand.class,
+            CompanionCommand.class,
+            CommandLine.HelpCommand.class
+        })
+public final class Main implements java.util.concurrent.Callable<Integer> {
+    /** Exit code for usage errors and roles that are not built yet. */
+    public static final int EXIT_USAGE = 2;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    public static void main(String[] args) {
+        System.exit(execute(args));
+    }
+
+    /** Runs the command line and returns the exit code (tests call this instead of {@link #main}). */
+    public static int execute(String... args) {
+        CommandLine cli = new CommandLine(new Main());
+        cli.setExecutionExceptionHandler((ex, cmd, parsed) -> {
+            cmd.getErr().println("ardusim: " + oneLine(ex));
+            return 1;
+        });
+        return cli.execute(args);
+    }
+
+    static String oneLine(Throwable ex) {
+        String m = ex.getMessage();
+        return m == null || m.isBlank() ? ex.getClass().getSimpleName() : m.lines().findFirst().orElse(m);
+    }
+
+    @Override
+    public Integer call() {
+        if (displayAvailable()) {
+            return new GuiCommand().call();
+        }
+        spec.commandLine().usage(spec.commandLine().getErr());
+        spec.commandLine().getErr().println();
+        spec.commandLine().getErr().println("No display found: name a role, for example 'ardusim run --help'.");
+        return EXIT_USAGE;
+    }
+
+    static boolean displayAvailable() {
+        return !GraphicsEnvironment.isHeadless()
+                && (System.getenv("DISPLAY") != null || System.getenv("WAYLAND_DISPLAY") != null
+                    || !System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT).contains("linux"));
+    }
+}

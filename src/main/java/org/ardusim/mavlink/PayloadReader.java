@@ -1,0 +1,107 @@
+package org.ardusim.mavlink;
+
+/**
+ * Reads payload fields little-endian, in wire order, from a buffer whose bytes past the received length
+ * are zero (MAVLink 2 truncation, and extensions a MAVLink 1 sender never sends, read as zero).
+ */
+public final class PayloadReader {
+    private byte[] buf;
+    private int pos;
+
+    public PayloadReader reset(byte[] source, int off) {
+        this.buf = source;
+        this.pos = off;
+        return this;
+    }
+
+    public int u8() {
+        return buf[pos++] & 0xFF;
+    }
+
+    public int i8() {
+        return buf[pos++];
+    }
+
+    public int u16() {
+        int v = (buf[pos] & 0xFF) | (buf[pos + 1] & 0xFF) << 8;
+        pos += 2;
+        return v;
+    }
+
+    public int i16() {
+        return (short) u16();
+    }
+
+    public int i32() {
+        int v = (buf[pos] & 0xFF) | (buf[pos + 1] & 0xFF) << 8 | (buf[pos + 2] & 0xFF) << 16 | (buf[pos + 3] & 0xFF) << 24;
+        pos += 4;
+        return v;
+    }
+
+    public long u32() {
+        return i32() & 0xFFFFFFFFL;
+    }
+
+    public long i64() {
+        long lo = u32();
+        long hi = u32();
+        return lo | hi << 32;
+    }
+
+    public long u64() {
+        return i64();
+    }
+
+    public float f32() {
+        return Float.intBitsToFloat(i32());
+    }
+
+    public double f64() {
+        return Double.longBitsToDouble(i64());
+    }
+
+    /** A char[len] field up to its first NUL. */
+    public String chars(int len) {
+        int n = 0;
+        while (n < len && buf[pos + n] != 0) {
+            n++;
+        }
+        char[] c = new char[n];
+        for (int i = 0; i < n; i++) {
+            c[i] = (char) (buf[pos + i] & 0xFF);
+        }
+        pos += len;
+        return new String(c);
+    }
+
+    public byte[] bytes(int len) {
+        byte[] a = new byte[len];
+        System.arraycopy(buf, pos, a, 0, len);
+        pos += len;
+        return a;
+    }
+
+    public int[] u16s(int len) {
+        int[] a = new int[len];
+        for (int i = 0; i < len; i++) {
+            a[i] = u16();
+        }
+        return a;
+    }
+
+    public int[] i32s(int len) {
+        int[] a = new int[len];
+        for (int i = 0; i < len; i++) {
+            a[i] = i32();
+        }
+        return a;
+    }
+
+    public float[] f32s(int len) {
+        float[] a = new float[len];
+        for (int i = 0; i < len; i++) {
+            a[i] = f32();
+        }
+        return a;
+    }
+}

@@ -1,0 +1,83 @@
+package org.ardusim.arch;
+
+import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+
+import com.tngtech.archunit.core.domain.JavaClasses;
+import com.tngtech.archunit.core.importer.ClassFileImporter;
+import com.tngtech.archunit.core.importer.ImportOption;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+/** Dependencies point one way (DESIGN.md): gui/cli on top, mavlink at the bottom, nothing imports gui. */
+class LayeringTest {
+    private static JavaClasses classes;
+
+    @BeforeAll
+    static void importProductionClasses() {
+        classes = new ClassFileImporter()
+                .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
+                .importPackages("org.ardusim");
+    }
+
+    private static void forbid(String pkg, String... forbidden) {
+        noClasses().that().resideInAPackage(pkg + "..")
+                .should().dependOnClassesThat().resideInAnyPackage(forbidden)
+                .allowEmptyShould(true)
+                .check(classes);
+    }
+
+    @Test
+    void mavlinkKnowsNothingElseOfArduSim() {
+        forbid("org.ardusim.mavlink", "org.ardusim.link..", "org.ardusim.copter..", "org.ardusim.vehicle..",
+                "org.ardusim.sitl..", "org.ardusim.radio..", "org.ardusim.mission..", "org.ardusim.protocol..",
+                "org.ardusim.experiment..", "org.ardusim.gui..", "org.ardusim.cli..");
+    }
+
+    @Test
+    void radioIsIndependentOfVehiclesAndControllers() {
+        forbid("org.ardusim.radio", "org.ardusim.mavlink..", "org.ardusim.link..", "org.ardusim.copter..",
+                "org.ardusim.vehicle..", "org.ardusim.sitl..", "org.ardusim.mission..", "org.ardusim.protocol..",
+                "org.ardusim.experiment..", "org.ardusim.gui..", "org.ardusim.cli..");
+    }
+
+    @Test
+    void vehicleUsesOnlyTheCodec() {
+        forbid("org.ardusim.vehicle", "org.ardusim.link..", "org.ardusim.copter..", "org.ardusim.sitl..",
+                "org.ardusim.radio..", "org.ardusim.mission..", "org.ardusim.protocol..", "org.ardusim.experiment..",
+                "org.ardusim.gui..", "org.ardusim.cli..");
+    }
+
+    @Test
+    void linkCarriesBytesOnly() {
+        forbid("org.ardusim.link", "org.ardusim.copter..", "org.ardusim.vehicle..", "org.ardusim.sitl..",
+                "org.ardusim.radio..", "org.ardusim.protocol..", "org.ardusim.experiment..", "org.ardusim.gui..",
+                "org.ardusim.cli..");
+    }
+
+    @Test
+    void missionKnowsNoVehicleControllerOrProtocol() {
+        forbid("org.ardusim.mission", "org.ardusim.link..", "org.ardusim.copter..", "org.ardusim.vehicle..",
+                "org.ardusim.sitl..", "org.ardusim.radio..", "org.ardusim.protocol..", "org.ardusim.experiment..",
+                "org.ardusim.gui..", "org.ardusim.cli..");
+    }
+
+    @Test
+    void copterNeverSeesTheEmbeddedFleetOrAbove() {
+        forbid("org.ardusim.copter", "org.ardusim.vehicle..", "org.ardusim.protocol..", "org.ardusim.experiment..",
+                "org.ardusim.gui..", "org.ardusim.cli..");
+    }
+
+    @Test
+    void protocolCodeSeesNoSitlSocketsOrSwing() {
+        forbid("org.ardusim.protocol", "org.ardusim.vehicle..", "org.ardusim.sitl..", "org.ardusim.link..",
+                "org.ardusim.experiment..", "org.ardusim.gui..", "org.ardusim.cli..", "javax.swing..", "java.net..");
+    }
+
+    @Test
+    void nothingImportsTheGui() {
+        noClasses().that().resideOutsideOfPackages("org.ardusim.gui..", "org.ardusim.cli..")
+                .should().dependOnClassesThat().resideInAPackage("org.ardusim.gui..")
+                .allowEmptyShould(true)
+                .check(classes);
+    }
+}

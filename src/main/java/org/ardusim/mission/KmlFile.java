@@ -104,6 +104,7 @@ public final class KmlFile {
         private int coordLine;
         private boolean lineHasCoordinates;
         private int lineStringLine;
+        private int lastLine = 1;
 
         Handler(String fileName, String baseName) {
             this.fileName = fileName;
@@ -165,6 +166,7 @@ public final class KmlFile {
 
         @Override
         public void endElement(String uri, String localName, String qName) throws SAXException {
+            lastLine = line();
             String name = path.pop();
             switch (name) {
                 case "name" -> {
@@ -200,7 +202,7 @@ public final class KmlFile {
         @Override
         public void endDocument() throws SAXException {
             if (missions.isEmpty()) {
-                fail(line(), "no LineString found: expected one LineString (a path) per UAV");
+                fail(lastLine, "no LineString found: expected one LineString (a path) per UAV");
             }
         }
 

@@ -52,8 +52,10 @@ public final class KmlFile {
             if (e.getException() instanceof MissionFormatException mfe) {
                 throw mfe;
             }
-            throw new MissionFormatException(fileName, Math.max(1, e.getLineNumber()),
-                    "expected a well-formed KML (XML) document: " + e.getMessage());
+            String why = e.getMessage() != null && e.getMessage().contains("DOCTYPE")
+                    ? "expected a KML document without DOCTYPE: DTDs and entities are refused for safety"
+                    : "expected a well-formed KML (XML) document: " + e.getMessage();
+            throw new MissionFormatException(fileName, Math.max(1, e.getLineNumber()), why);
         } catch (SAXException e) {
             if (e.getException() instanceof MissionFormatException mfe) {
                 throw mfe;

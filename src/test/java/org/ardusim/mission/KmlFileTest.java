@@ -85,7 +85,8 @@ class KmlFileTest {
         Path file = TestFiles.resource("external-entity.kml");
         assertThatThrownBy(() -> KmlFile.read(file)).isInstanceOfSatisfying(MissionFormatException.class, e -> {
             assertThat(e.line()).isEqualTo(2);
-            assertThat(e.detail()).contains("DOCTYPE").doesNotContain("root:");
+            assertThat(e.detail()).isEqualTo(
+                    "expected a KML document without DOCTYPE: DTDs and entities are refused for safety");
         });
     }
 

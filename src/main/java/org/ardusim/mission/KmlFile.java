@@ -3,6 +3,7 @@ package org.ardusim.mission;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayDeque;
@@ -14,6 +15,7 @@ import javax.xml.parsers.ParserConfigurationException;
 import javax.xml.parsers.SAXParser;
 import javax.xml.parsers.SAXParserFactory;
 import org.ardusim.mavlink.MavFrame;
+import org.ardusim.mission.geo.GeoPoint;
 import org.xml.sax.Attributes;
 import org.xml.sax.Locator;
 import org.xml.sax.SAXException;
@@ -27,6 +29,8 @@ import org.xml.sax.helpers.DefaultHandler;
  * (home), every further one a WAYPOINT at {@code alt} metres above home (0 when absent — the minimum altitude of
  * {@link MissionOptions} then applies). The mission is named after its Placemark ({@code name-1},
  * {@code name-2}, ... when a Placemark holds several LineStrings), or {@code <file>-<n>} without a name.
+ *
+ * <p>{@link #format(List)} writes missions back as KML (for results and Google Earth).
  *
  * <p>Parsed with the JDK's SAX parser, DOCTYPE declarations refused and external entities disabled, so a file
  * cannot make the parser read other files or the network. Stateless; thread-safe.
@@ -66,6 +70,39 @@ public final class KmlFile {
             throw new IllegalStateException("reading from memory failed", e);
         }
         return handler.missions();
+    }
+
+    /**
+     * A KML document with one Placemark per mission (named after it) holding a LineString: the take-off point,
+     * then every item with a position, altitudes relative to ground ({@code relativeToGround}). Reading it back
+     * gives the same names and positions (items other than waypoints become waypoints).
+     */
+    public static String format(List<Mission> missions) {
+        StringBuilder s = new StringBuilder();
+        s.append("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+        s.append("<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n  <Document>\n");
+        for (Mission m : missions) {
+            s.append("    <Placemark>\n      <name>").append(escape(m.name())).append("</name>\n");
+            s.append("      <LineString>\n        <altitudeMode>relativeToGround</altitudeMode>\n");
+            s.append("        <coordinates>\n");
+            for (GeoPoint p : m.path()) {
+                s.append("          ").append(WaypointsFile.plain(p.lonDeg())).append(',')
+                        .append(WaypointsFile.plain(p.latDeg())).append(',').append(WaypointsFile.plain(p.altM()))
+                        .append('\n');
+            }
+            s.append("        </coordinates>\n      </LineString>\n    </Placemark>\n");
+        }
+        s.append("  </Document>\n</kml>\n");
+        return s.toString();
+    }
+
+    /** Writes {@link #format(List)} to a file (UTF-8). */
+    public static void write(Path file, List<Mission> missions) throws IOException {
+        Files.writeString(file, format(missions), StandardCharsets.UTF_8);
+    }
+
+    private static String escape(String text) {
+        return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
     }
 
     private static SAXParser newParser() {

@@ -101,6 +101,20 @@ class KmlFileTest {
                 });
     }
 
+    @Test
+    void writtenMissionsReadBackWithTheirNamesAndPositions(@org.junit.jupiter.api.io.TempDir Path dir)
+            throws Exception {
+        List<Mission> ten = MissionFiles.load(TestFiles.MISSIONS.resolve("ten"));
+        Path file = dir.resolve("missions.kml");
+        KmlFile.write(file, ten.stream().map(m -> m.withName(m.name() + " <&>")).toList());
+        List<Mission> back = KmlFile.read(file);
+        assertThat(back).hasSize(10);
+        for (int i = 0; i < ten.size(); i++) {
+            assertThat(back.get(i).name()).isEqualTo(ten.get(i).name() + " <&>");
+            assertThat(back.get(i).path()).isEqualTo(ten.get(i).path());
+        }
+    }
+
     private static void assertRefused(String resource, int line, String detail) {
         Path file = TestFiles.resource(resource);
         assertThatThrownBy(() -> KmlFile.read(file)).isInstanceOfSatisfying(MissionFormatException.class, e -> {

@@ -25,8 +25,15 @@ public final class MissionPlanner {
     private MissionPlanner() {
     }
 
-    /** The vehicle's items, home first: what to upload with the MAVLink mission protocol. */
+    /**
+     * The vehicle's items, home first: what to upload with the MAVLink mission protocol.
+     *
+     * @throws IllegalArgumentException when the mission has no waypoint (the file readers never return one)
+     */
     public static List<MissionItem> vehicleItems(Mission mission, MissionOptions options) {
+        if (mission.waypoints().isEmpty()) {
+            throw new IllegalArgumentException("mission " + mission.name() + " has no WAYPOINT or SPLINE_WAYPOINT");
+        }
         MissionItem home = mission.home();
         double homeAltM = home.altM();
         List<MissionItem> out = new ArrayList<>();

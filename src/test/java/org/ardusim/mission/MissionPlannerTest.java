@@ -125,6 +125,24 @@ class MissionPlannerTest {
     }
 
     @Test
+    void aHandMadeMissionWithoutWaypointsIsRefusedByName() {
+        Mission none = new Mission("nothing", MissionItem.home(39.482, -0.346, 0), List.of(MissionItem.takeoff(10)));
+        org.assertj.core.api.Assertions.assertThatThrownBy(
+                () -> MissionPlanner.vehicleItems(none, MissionOptions.defaults()))
+                .hasMessage("mission nothing has no WAYPOINT or SPLINE_WAYPOINT");
+    }
+
+    @Test
+    void loiterTimeKeepsItsSecondsAndGetsTheAltitudeRules() throws Exception {
+        Mission survey = WaypointsFile.read(TestFiles.MISSIONS.resolve("single-survey.waypoints"));
+        List<MissionItem> items = MissionPlanner.vehicleItems(survey, MissionOptions.defaults().withAltitudeOverrideM(8));
+        assertThat(items).filteredOn(i -> i.command() == MavCmd.NAV_LOITER_TIME).singleElement().satisfies(l -> {
+            assertThat(l.param1()).isEqualTo(5.0);
+            assertThat(l.altM()).isEqualTo(8.0);
+        });
+    }
+
+    @Test
     void planningIsPureTheSameInputGivesTheSameList() throws Exception {
         MissionOptions o = MissionOptions.defaults().withSpeedMps(5).withEnd(MissionEnd.RTL);
         assertThat(MissionPlanner.vehicleItems(square(), o)).isEqualTo(MissionPlanner.vehicleItems(square(), o));

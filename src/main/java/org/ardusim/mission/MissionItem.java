@@ -79,6 +79,16 @@ public record MissionItem(int command, int frame, double param1, double param2, 
         };
     }
 
+    /** Latitude as MISSION_ITEM_INT's {@code x}: degrees × 10⁷, rounded. */
+    public int latE7() {
+        return (int) Math.round(latDeg * 1e7);
+    }
+
+    /** Longitude as MISSION_ITEM_INT's {@code y}: degrees × 10⁷, rounded. */
+    public int lonE7() {
+        return (int) Math.round(lonDeg * 1e7);
+    }
+
     /** The item's position (meaningful when {@link #hasPosition()}). */
     public GeoPoint position() {
         return new GeoPoint(latDeg, lonDeg, altM);

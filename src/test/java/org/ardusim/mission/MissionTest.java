@@ -24,6 +24,13 @@ class MissionTest {
     }
 
     @Test
+    void integerCoordinatesAreDegreesTimesTenToTheSeventhRounded() {
+        MissionItem w = MissionItem.waypoint(39.48290069, -0.34716232, 20);
+        assertThat(w.latE7()).isEqualTo(394829007);
+        assertThat(w.lonE7()).isEqualTo(-3471623);
+    }
+
+    @Test
     void aMissionIsImmutable() throws Exception {
         List<MissionItem> items = new ArrayList<>(List.of(MissionItem.waypoint(39.483, -0.346, 20)));
         Mission m = new Mission("m", MissionItem.home(39.482, -0.346, 0), items);

@@ -8,7 +8,10 @@ import com.tngtech.archunit.core.importer.ImportOption;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
-/** Dependencies point one way (DESIGN.md): gui/cli on top, mavlink at the bottom, nothing imports gui. */
+/**
+ * Dependencies point one way (DESIGN.md): gui/cli on top, mavlink at the bottom, nothing imports gui.
+ * The mission package has its own, stricter rule in {@code MissionDependenciesTest}.
+ */
 class LayeringTest {
     private static JavaClasses classes;
 
@@ -52,13 +55,6 @@ class LayeringTest {
         forbid("org.ardusim.link", "org.ardusim.copter..", "org.ardusim.vehicle..", "org.ardusim.sitl..",
                 "org.ardusim.radio..", "org.ardusim.protocol..", "org.ardusim.experiment..", "org.ardusim.gui..",
                 "org.ardusim.cli..");
-    }
-
-    @Test
-    void missionKnowsNoVehicleControllerOrProtocol() {
-        forbid("org.ardusim.mission", "org.ardusim.link..", "org.ardusim.copter..", "org.ardusim.vehicle..",
-                "org.ardusim.sitl..", "org.ardusim.radio..", "org.ardusim.protocol..", "org.ardusim.experiment..",
-                "org.ardusim.gui..", "org.ardusim.cli..");
     }
 
     @Test

@@ -55,11 +55,6 @@ public enum ExperimentState {
         return this == SHUTTING_DOWN;
     }
 
-    /** Whether the test has started (TEST_IN_PROGRESS or later): paths and results are worth writing. */
-    public boolean testStarted() {
-        return compareTo(TEST_IN_PROGRESS) >= 0;
-    }
-
     private static Map<ExperimentState, Set<ExperimentState>> table() {
         Map<ExperimentState, Set<ExperimentState>> t = new EnumMap<>(ExperimentState.class);
         t.put(CONFIGURING, EnumSet.of(STARTING_UAVS, SHUTTING_DOWN));

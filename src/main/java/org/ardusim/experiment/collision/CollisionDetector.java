@@ -25,6 +25,7 @@ public final class CollisionDetector {
     private final boolean oncePerContact;
     private Set<Long> inContact = new HashSet<>();
     private long collisionsReported;
+    private long lastComparisons;
 
     public CollisionDetector(double distanceM, double altitudeDifferenceM, boolean oncePerContact) {
         if (!(distanceM > 0) || !Double.isFinite(distanceM)) {
@@ -63,6 +64,7 @@ public final class CollisionDetector {
         }
         List<CollisionEvent> events = new ArrayList<>();
         Set<Long> nowInContact = new HashSet<>();
+        long comparisons = 0;
         for (int i = 0; i < m; i++) {
             UavPosition a = flying[i];
             long cx = cellIndex(a.xM());
@@ -77,6 +79,7 @@ public final class CollisionDetector {
                         if (b.uav() <= a.uav()) {
                             continue; // each pair once, from its lower id
                         }
+                        comparisons++;
                         double h = Math.hypot(a.xM() - b.xM(), a.yM() - b.yM());
                         double dz = Math.abs(a.zM() - b.zM());
                         if (h < distanceM && dz < altitudeDifferenceM) {
@@ -92,6 +95,7 @@ public final class CollisionDetector {
             }
         }
         inContact = nowInContact;
+        lastComparisons = comparisons;
         collisionsReported += events.size();
         events.sort((e1, e2) -> e1.uavA() != e2.uavA() ? Integer.compare(e1.uavA(), e2.uavA())
                 : Integer.compare(e1.uavB(), e2.uavB()));
@@ -107,6 +111,11 @@ public final class CollisionDetector {
     public List<int[]> pairsInContact() {
         long[] pairs = inContact.stream().mapToLong(Long::longValue).sorted().toArray();
         return Arrays.stream(pairs).mapToObj(p -> new int[] {(int) (p >>> 32), (int) p}).toList();
+    }
+
+    /** How many pairs the last check compared (for tests: the grid must keep this far below n²/2). */
+    long lastComparisons() {
+        return lastComparisons;
     }
 
     /** Forgets every contact: the next check reports every pair in contact as new. */

@@ -115,20 +115,25 @@ class CollisionDetectorTest {
     }
 
     @Test
-    void thousandSpreadOutUavsAreCheckedFast() {
+    void thousandSpreadOutUavsAreComparedWithTheirNeighboursOnly() {
         Random random = new Random(7);
         List<UavPosition> s = new ArrayList<>();
         for (int i = 0; i < 1000; i++) {
             s.add(new UavPosition(i, 0, random.nextDouble() * 5000, random.nextDouble() * 5000, 20, false));
         }
         CollisionDetector d = new CollisionDetector(5, 20, true);
-        d.check(s); // warm up
-        long start = System.nanoTime();
-        for (int i = 0; i < 100; i++) {
-            d.check(s);
+        d.check(s);
+        // brute force compares 499 500 pairs a check; 1000 UAVs over 25 km² have a handful of grid neighbours
+        assertThat(d.lastComparisons()).isLessThan(1000);
+    }
+
+    @Test
+    void uavsStackedInOneSpotAreAllPairedOnce() {
+        List<UavPosition> s = new ArrayList<>();
+        for (int i = 0; i < 300; i++) {
+            s.add(new UavPosition(i, 0, i * 1e-3, 0, 10, false));
         }
-        double perCheckMs = (System.nanoTime() - start) / 1e6 / 100;
-        // brute force is 500 000 pairs a check; the grid compares a few thousand
-        assertThat(perCheckMs).isLessThan(20);
+        CollisionDetector d = new CollisionDetector(5, 20, true);
+        assertThat(d.check(s)).hasSize(300 * 299 / 2);
     }
 }

@@ -6,6 +6,7 @@ import com.google.gson.JsonObject;
 import com.google.gson.JsonParseException;
 import com.google.gson.JsonParser;
 import com.google.gson.JsonPrimitive;
+import java.math.BigDecimal;
 import java.util.Arrays;
 import java.util.Locale;
 import java.util.Objects;
@@ -146,7 +147,7 @@ public final class ConfigKey {
                 if (!e.isJsonPrimitive() || !e.getAsJsonPrimitive().isNumber()) {
                     throw problem(e.toString());
                 }
-                return number(e.getAsJsonPrimitive().getAsDouble(), e.toString());
+                return number(e.getAsJsonPrimitive().getAsString(), e.toString());
             }
             case BOOLEAN -> {
                 if (!e.isJsonPrimitive() || !e.getAsJsonPrimitive().isBoolean()) {
@@ -182,13 +183,13 @@ public final class ConfigKey {
         String t = text.trim();
         switch (type) {
             case INTEGER, LONG, DOUBLE -> {
-                return number(parseDouble(t, text), "'" + text + "'");
+                return number(t, "'" + text + "'");
             }
             case OPTIONAL_DOUBLE -> {
                 if (t.isEmpty() || t.equalsIgnoreCase("none") || t.equalsIgnoreCase("null")) {
                     return null;
                 }
-                return number(parseDouble(t, text), "'" + text + "'");
+                return number(t, "'" + text + "'");
             }
             case BOOLEAN -> {
                 return switch (t.toLowerCase(Locale.ROOT)) {
@@ -326,33 +327,28 @@ public final class ConfigKey {
         return new ConfigException(name + " must be " + typeText() + u + ", got " + got);
     }
 
-    private Object number(double v, String shown) throws ConfigException {
-        if (!Double.isFinite(v)) {
+    /** A number literal as this key's type: exact for integers (the whole long range), finite for doubles. */
+    private Object number(String literal, String shown) throws ConfigException {
+        BigDecimal v;
+        try {
+            v = new BigDecimal(literal);
+        } catch (NumberFormatException e) {
             throw problem(shown);
         }
-        if (type == Type.INTEGER) {
-            if (v != Math.rint(v) || v < Integer.MIN_VALUE || v > Integer.MAX_VALUE) {
-                throw problem(shown);
-            }
-            return (int) v;
-        }
-        if (type == Type.LONG) {
-            if (v != Math.rint(v) || Math.abs(v) > 9.0e15) {
-                throw problem(shown);
-            }
-            return (long) v;
-        }
-        return v;
-    }
-
-    private double parseDouble(String t, String original) throws ConfigException {
         try {
-            if (type == Type.LONG) {
-                return Long.parseLong(t);
-            }
-            return Double.parseDouble(t);
-        } catch (NumberFormatException ex) {
-            throw problem("'" + original + "'");
+            return switch (type) {
+                case INTEGER -> v.stripTrailingZeros().intValueExact();
+                case LONG -> v.stripTrailingZeros().longValueExact();
+                default -> {
+                    double d = v.doubleValue();
+                    if (!Double.isFinite(d)) {
+                        throw problem(shown);
+                    }
+                    yield d;
+                }
+            };
+        } catch (ArithmeticException e) {
+            throw problem(shown);
         }
     }
 

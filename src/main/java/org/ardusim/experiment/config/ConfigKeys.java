@@ -181,7 +181,17 @@ public final class ConfigKeys {
             }
         }
         int allowed = Math.max(2, unknown.length() / 4);
-        return bestDistance <= allowed ? Optional.of(best) : Optional.empty();
+        if (bestDistance <= allowed) {
+            return Optional.of(best);
+        }
+        // the right name in the wrong group (or no group): "seed" or "uavs.seed" → "simulation.seed"
+        String leaf = unknown.substring(unknown.lastIndexOf('.') + 1);
+        for (ConfigKey k : ALL) {
+            if (k.leaf().equalsIgnoreCase(leaf)) {
+                return Optional.of(k.name());
+            }
+        }
+        return Optional.empty();
     }
 
     /** Damerau-Levenshtein (optimal string alignment) distance: a swap of two letters counts as one edit. */

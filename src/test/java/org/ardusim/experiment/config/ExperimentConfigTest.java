@@ -126,6 +126,15 @@ class ExperimentConfigTest {
     }
 
     @Test
+    void aSeedKeepsEverySixtyFourBits() throws ConfigException {
+        ExperimentConfig c = ExperimentConfig.parse("c.json", "{\"simulation\": {\"seed\": 9223372036854775807}}");
+        assertThat(c.simulation().seed()).isEqualTo(Long.MAX_VALUE);
+        assertThat(c.with("simulation.seed", "-9223372036854775808").simulation().seed()).isEqualTo(Long.MIN_VALUE);
+        assertThatThrownBy(() -> c.with("simulation.seed", "9223372036854775808"))
+                .hasMessage("simulation.seed must be a whole number, got '9223372036854775808'");
+    }
+
+    @Test
     void aFractionalCountIsNotAnInteger() {
         assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "{\"uavs\": {\"count\": 2.5}}"))
                 .hasMessage("c.json: uavs.count must be an integer, got 2.5");
@@ -266,6 +275,9 @@ class ExperimentConfigTest {
         assertThat(ConfigKeys.suggestion("uavs.cuont")).hasValue("uavs.count");
         assertThat(ConfigKeys.suggestion("RADIO.MODEL")).hasValue("radio.model");
         assertThat(ConfigKeys.suggestion("completely.different")).isEmpty();
+        assertThat(ConfigKeys.suggestion("seed")).as("a key without its group").hasValue("simulation.seed");
+        assertThat(ConfigKeys.suggestion("uavs.speedup")).as("a key in the wrong group")
+                .hasValue("simulation.speedup");
     }
 
     @Test

@@ -10,9 +10,9 @@ import java.util.Set;
  * The lifecycle of one experiment, in order:
  *
  * <pre>
- * CONFIGURING → STARTING_UAVS → UAVS_CONFIGURED → SETUP_IN_PROGRESS → READY_FOR_TEST → TEST_IN_PROGRESS
- *                                       └──────── (no setup step) ────────┘                   ↓
- *                                                                                        TEST_FINISHED
+ * CONFIGURING → STARTING_UAVS → UAVS_CONFIGURED → SETUP_IN_PROGRESS → READY_FOR_TEST
+ *                                     └──── (no setup step) ─────────────┘      ↓
+ *                               TEST_FINISHED ← TEST_IN_PROGRESS ←──────────────┘
  * any state ──(end, stop, Ctrl-C, failure)──→ SHUTTING_DOWN (terminal)
  * </pre>
  *

@@ -49,7 +49,8 @@ class ExperimentConfigTest {
 
     @Test
     void missingKeysTakeTheirDefaultAndGivenOnesAreExplicit() throws Exception {
-        Path f = write("c.json", "{\"uavs\": {\"count\": 12}, \"radio\": {\"model\": \"fixed-range\", \"rangeM\": 300}}");
+        Path f = write("c.json",
+                "{\"uavs\": {\"count\": 12}, \"radio\": {\"model\": \"fixed-range\", \"rangeM\": 300}}");
         ExperimentConfig c = ExperimentConfig.load(f);
         assertThat(c.uavs().count()).isEqualTo(12);
         assertThat(c.uavs().backend()).isEqualTo(Backend.EMBEDDED);

@@ -1,0 +1,17 @@
+package org.ardusim.experiment.results;
+
+import java.util.List;
+
+/**
+ * One UAV's line of the summary.
+ *
+ * @param uav                 the UAV id
+ * @param flight              figures from its path
+ * @param batteryUsedPercent  battery used during the run, percent of capacity ({@code NaN} when unknown)
+ */
+public record UavResult(int uav, FlightStatistics flight, double batteryUsedPercent) {
+    /** The result of a UAV from its path samples and the battery it used ({@code NaN} when unknown). */
+    public static UavResult of(int uav, List<PathSample> path, double batteryUsedPercent) {
+        return new UavResult(uav, FlightStatistics.of(path), batteryUsedPercent);
+    }
+}

@@ -117,7 +117,7 @@ public final class ConfigKeys {
 
     public static final ConfigKey OUTPUT_FOLDER = string("output.folder", "results",
             "each run writes a new results folder inside this folder (created if missing)");
-    public static final ConfigKey OUTPUT_SAMPLE_RATE = number("output.pathSampleRateHz", 5, 1, true, 100, true,
+    public static final ConfigKey OUTPUT_SAMPLE_RATE = number("output.pathSampleRateHz", 5, 4, true, 100, true,
             "Hz", "how often each UAV's position is recorded into path_<id>.csv and the mobility traces");
 
     public static final ConfigKey GUI_QUALITY = enumKey("gui.renderingQuality", RenderingQuality.RQ3,

@@ -99,6 +99,10 @@ public final class ExperimentConfig {
         } catch (JsonParseException | IOException | IllegalStateException e) {
             throw new ConfigException(sourceName + ": malformed JSON: " + jsonError(e));
         }
+        if (root.isJsonNull()) {
+            throw new ConfigException(sourceName
+                    + ": empty file; a configuration is a JSON object, {} for every default");
+        }
         if (!root.isJsonObject()) {
             throw new ConfigException(sourceName + ": a configuration is a JSON object { ... }, got "
                     + abbreviate(root.toString()));
@@ -496,7 +500,21 @@ public final class ExperimentConfig {
         if (see > 0) {
             m = m.substring(0, see);
         }
-        return m.replace('\n', ' ').trim();
+        m = m.replace('\n', ' ').trim();
+        java.util.regex.Matcher at = java.util.regex.Pattern
+                .compile("^(.*?) at line (\\d+) column (\\d+)(?: path \\S*)?$").matcher(m);
+        if (!at.matches()) {
+            return m;
+        }
+        String what = at.group(1);
+        if (what.startsWith("Use JsonReader.setStrictness")) {
+            what = "not standard JSON (no comments, single quotes, unquoted names or text after the end)";
+        } else if (what.startsWith("Expected name")) {
+            what = "expected a quoted key (a comma too many?)";
+        } else if (what.startsWith("End of input")) {
+            what = "the file ends too early (a missing } or ]?)";
+        }
+        return "line " + at.group(2) + " column " + at.group(3) + ": " + what;
     }
 
     private static String abbreviate(String s) {

@@ -152,6 +152,17 @@ class ExperimentConfigTest {
     }
 
     @Test
+    void commentsAndAnEmptyFileGetAPlainExplanation() {
+        assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "{ // my settings\n}"))
+                .hasMessage("c.json: malformed JSON: line 1 column 4: not standard JSON (no comments, single quotes,"
+                        + " unquoted names or text after the end)");
+        assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "{\n  \"uavs\": {\"count\": 3,}\n}\n"))
+                .hasMessage("c.json: malformed JSON: line 2 column 24: expected a quoted key (a comma too many?)");
+        assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "  "))
+                .hasMessage("c.json: empty file; a configuration is a JSON object, {} for every default");
+    }
+
+    @Test
     void aTopLevelArrayIsNotAConfiguration() {
         assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "[1, 2]"))
                 .hasMessage("c.json: a configuration is a JSON object { ... }, got [1,2]");

@@ -86,6 +86,13 @@ class ResultsFolderTest {
     }
 
     @Test
+    void anOutputFolderThatIsAFileIsOneClearLine() throws IOException {
+        Path file = Files.writeString(out.resolve("results"), "not a folder");
+        assertThatThrownBy(() -> ResultsFolder.create(file, "mission", START)).isInstanceOf(IOException.class)
+                .hasMessage("output folder " + file + " exists but is not a folder");
+    }
+
+    @Test
     void filesArePlainNames() throws IOException {
         ResultsFolder f = ResultsFolder.create(out, "mission", START);
         assertThatThrownBy(() -> f.file("../escape.txt")).isInstanceOf(IllegalArgumentException.class);

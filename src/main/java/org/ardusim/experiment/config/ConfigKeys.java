@@ -141,7 +141,8 @@ public final class ConfigKeys {
     /** One line per group for the docs, in file order. */
     static final Map<String, String> GROUP_DOCS = Map.of(
             "uavs", "How many UAVs and which flight controllers they run.",
-            "home", "The experiment origin (local x/y/z are metres east/north/up of it) and the default home.",
+            "home", "The experiment origin (local x/y/z are metres east/north/up of it) and the default home. "
+                    + "The default is Valencia, Spain (39.482 N, 0.346 W), where the sample missions of missions/ lie.",
             "missions", "The missions to fly and how they are flown (org.ardusim.mission.MissionOptions).",
             "protocol", "The protocol under test and its own options.",
             "radio", "The simulated UAV-to-UAV WiFi broadcast.",
@@ -173,8 +174,12 @@ public final class ConfigKeys {
     public static Optional<String> suggestion(String unknown) {
         String best = null;
         int bestDistance = Integer.MAX_VALUE;
+        String u = unknown.toLowerCase(java.util.Locale.ROOT);
         for (ConfigKey k : ALL) {
-            int d = distance(unknown.toLowerCase(java.util.Locale.ROOT), k.name().toLowerCase(java.util.Locale.ROOT));
+            // compare with the unit suffix too and without it: "wind.sped" is a typo of "wind.speed(Mps)"
+            String bare = k.name().replaceFirst("(?<=[a-z])(Mps|Cm|Deg|Hz|M|S)$", "");
+            int d = Math.min(distance(u, k.name().toLowerCase(java.util.Locale.ROOT)),
+                    distance(u, bare.toLowerCase(java.util.Locale.ROOT)));
             if (d < bestDistance) {
                 bestDistance = d;
                 best = k.name();

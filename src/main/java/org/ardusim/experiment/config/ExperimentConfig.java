@@ -191,6 +191,26 @@ public final class ExperimentConfig {
     }
 
     /**
+     * A copy with several keys set from text, in map order ({@link #with(String, String)} for each), for the
+     * command-line flags and one run of a batch sweep. Every problem is reported at once, one line each.
+     */
+    public ExperimentConfig withAll(Map<String, String> settings) throws ConfigException {
+        ExperimentConfig c = this;
+        List<String> problems = new ArrayList<>();
+        for (Map.Entry<String, String> e : settings.entrySet()) {
+            try {
+                c = c.with(e.getKey(), e.getValue());
+            } catch (ConfigException ex) {
+                problems.addAll(ex.problems());
+            }
+        }
+        if (!problems.isEmpty()) {
+            throw new ConfigException(problems);
+        }
+        return c;
+    }
+
+    /**
      * A copy with one key set to a typed value (for the GUI): {@link Integer}, {@link Long}, {@link Double}
      * ({@code null} for an optional number), {@link Boolean}, {@link String}, the enum constant or a
      * {@link JsonObject}, as {@link ConfigKey} lists.

@@ -225,6 +225,25 @@ class ExperimentConfigTest {
     }
 
     @Test
+    void severalSettingsAreAppliedInOrderAndAllTheirProblemsReported() throws ConfigException {
+        java.util.Map<String, String> ok = new java.util.LinkedHashMap<>();
+        ok.put("uavs.count", "10");
+        ok.put("radio.model", "WIFI_80211A");
+        ok.put("uavs.count", "20");
+        ExperimentConfig c = ExperimentConfig.defaults().withAll(ok);
+        assertThat(c.uavs().count()).isEqualTo(20);
+        assertThat(c.radio().model()).isEqualTo(RadioModel.WIFI_80211A);
+        java.util.Map<String, String> bad = new java.util.LinkedHashMap<>();
+        bad.put("uavs.count", "many");
+        bad.put("radio.model", "FIXED_RANGE");
+        bad.put("wind.sped", "3");
+        assertThatThrownBy(() -> ExperimentConfig.defaults().withAll(bad))
+                .isInstanceOfSatisfying(ConfigException.class, e -> assertThat(e.problems()).containsExactly(
+                        "uavs.count must be an integer, got 'many'",
+                        "unknown key 'wind.sped' — did you mean 'wind.speedMps'?"));
+    }
+
+    @Test
     void settingLeavesTheOriginalUnchanged() throws ConfigException {
         ExperimentConfig c = ExperimentConfig.defaults();
         ExperimentConfig d = c.with("radio.model", "FIXED_RANGE");
@@ -287,6 +306,8 @@ class ExperimentConfigTest {
         assertThat(ConfigKeys.suggestion("uavs.cuont")).hasValue("uavs.count");
         assertThat(ConfigKeys.suggestion("RADIO.MODEL")).hasValue("radio.model");
         assertThat(ConfigKeys.suggestion("completely.different")).isEmpty();
+        assertThat(ConfigKeys.suggestion("radio.range")).as("the unit left out").hasValue("radio.rangeM");
+        assertThat(ConfigKeys.suggestion("collision.priod")).hasValue("collision.periodS");
         assertThat(ConfigKeys.suggestion("seed")).as("a key without its group").hasValue("simulation.seed");
         assertThat(ConfigKeys.suggestion("uavs.speedup")).as("a key in the wrong group")
                 .hasValue("simulation.speedup");

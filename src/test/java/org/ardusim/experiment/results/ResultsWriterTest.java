@@ -172,7 +172,7 @@ class ResultsWriterTest {
                 "$node_(0) set Z_ 0.000", "$node_(1) set X_ 60.000", "$node_(1) set Y_ 10.000",
                 "$node_(1) set Z_ 0.000");
         assertThat(lines.get(8)).isEqualTo("$ns_ at 0.000 \"$node_(0) setdest 1.250 0.000 5.000\"");
-        assertThat(lines).hasSize(8 + 80).as("the hovering UAV 1 never moves");
+        assertThat(lines).as("the hovering UAV 1 never moves").hasSize(8 + 80);
         assertThat(lines.get(lines.size() - 1)).isEqualTo("$ns_ at 19.750 \"$node_(0) setdest 100.000 0.000 5.000\"");
     }
 

@@ -89,6 +89,14 @@ public final class PayloadReader {
         return a;
     }
 
+    public int[] i16s(int len) {
+        int[] a = new int[len];
+        for (int i = 0; i < len; i++) {
+            a[i] = i16();
+        }
+        return a;
+    }
+
     public int[] i32s(int len) {
         int[] a = new int[len];
         for (int i = 0; i < len; i++) {

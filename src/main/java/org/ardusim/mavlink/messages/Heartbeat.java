@@ -6,7 +6,8 @@ import org.ardusim.mavlink.PayloadReader;
 import org.ardusim.mavlink.PayloadWriter;
 
 /** HEARTBEAT (0): the vehicle or GCS is alive; type, autopilot, mode and state. */
-public record Heartbeat(int type, int autopilot, int baseMode, long customMode, int systemStatus, int mavlinkVersion)
+public record Heartbeat(int type, int autopilot, int baseMode, long customMode, int systemStatus,
+                        int mavlinkVersion)
         implements MavlinkMessage {
     public static final int ID = 0;
     public static final MessageDef DEF = MessageDef.builder(ID, "HEARTBEAT")
@@ -26,6 +27,11 @@ public record Heartbeat(int type, int autopilot, int baseMode, long customMode, 
 
     public static Heartbeat decode(PayloadReader r) {
         long customMode = r.u32();
-        return new Heartbeat(r.u8(), r.u8(), r.u8(), customMode, r.u8(), r.u8());
+        int type = r.u8();
+        int autopilot = r.u8();
+        int baseMode = r.u8();
+        int systemStatus = r.u8();
+        int mavlinkVersion = r.u8();
+        return new Heartbeat(type, autopilot, baseMode, customMode, systemStatus, mavlinkVersion);
     }
 }

@@ -45,6 +45,15 @@ public final class MavlinkParser {
 
     /** Feeds {@code len} bytes; every complete good frame among them is handed to the handler before this returns. */
     public void feed(byte[] data, int off, int len) {
+        if (head == tail && len > 0) {
+            // nothing pending: scan the caller's bytes where they are and keep only an incomplete tail
+            int end = off + len;
+            int p = scan(data, off, end);
+            head = 0;
+            tail = 0;
+            off = p;
+            len = end - p;
+        }
         while (len > 0) {
             if (tail == buf.length) {
                 compact();
@@ -54,7 +63,7 @@ public final class MavlinkParser {
             tail += n;
             off += n;
             len -= n;
-            scan();
+            scanBuffer();
         }
     }
 
@@ -64,6 +73,12 @@ public final class MavlinkParser {
 
     /** Feeds the bytes between a buffer's position and limit, and consumes them. */
     public void feed(java.nio.ByteBuffer src) {
+        if (src.hasArray()) {
+            int n = src.remaining();
+            feed(src.array(), src.arrayOffset() + src.position(), n);
+            src.position(src.position() + n);
+            return;
+        }
         while (src.hasRemaining()) {
             if (tail == buf.length) {
                 compact();
@@ -71,7 +86,7 @@ public final class MavlinkParser {
             int n = Math.min(src.remaining(), buf.length - tail);
             src.get(buf, tail, n);
             tail += n;
-            scan();
+            scanBuffer();
         }
     }
 
@@ -82,17 +97,26 @@ public final class MavlinkParser {
         tail = n;
     }
 
-    private void scan() {
-        final byte[] b = buf;
-        int p = head;
-        while (p < tail) {
+    private void scanBuffer() {
+        head = scan(buf, head, tail);
+        if (head == tail) {
+            head = 0;
+            tail = 0;
+        } else if (head > buf.length / 2) {
+            compact();
+        }
+    }
+
+    /** Delivers every good frame in {@code b[p..end)} and returns where the unconsumed bytes begin. */
+    private int scan(final byte[] b, int p, final int end) {
+        while (p < end) {
             int stx = b[p] & 0xFF;
             if (stx != STX_V2 && stx != STX_V1) {
                 p++;
                 discardedBytes++;
                 continue;
             }
-            int avail = tail - p;
+            int avail = end - p;
             int frameLen;
             if (stx == STX_V2) {
                 if (avail < 10) {
@@ -166,7 +190,6 @@ public final class MavlinkParser {
                 frame.compatFlags = 0;
             }
             p += frameLen;
-            head = p;
             goodFrames++;
             try {
                 handler.onFrame(frame);
@@ -175,13 +198,7 @@ public final class MavlinkParser {
                 LOG.warn("frame handler failed on {}", frame, e);
             }
         }
-        head = p;
-        if (head == tail) {
-            head = 0;
-            tail = 0;
-        } else if (head > buf.length / 2) {
-            compact();
-        }
+        return p;
     }
 
     private void fill(MessageDef def, int version, int len, byte[] b, int payloadOff, byte seq, byte sys, byte comp, int msgId) {

@@ -1,10 +1,19 @@
 package org.ardusim.mavlink;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+
 /**
  * Reads payload fields little-endian, in wire order, from a buffer whose bytes past the received length
  * are zero (MAVLink 2 truncation, and extensions a MAVLink 1 sender never sends, read as zero).
  */
 public final class PayloadReader {
+    private static final VarHandle SHORT = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle INT = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle LONG = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+
     private byte[] buf;
     private int pos;
 
@@ -23,17 +32,17 @@ public final class PayloadReader {
     }
 
     public int u16() {
-        int v = (buf[pos] & 0xFF) | (buf[pos + 1] & 0xFF) << 8;
+        return i16() & 0xFFFF;
+    }
+
+    public int i16() {
+        short v = (short) SHORT.get(buf, pos);
         pos += 2;
         return v;
     }
 
-    public int i16() {
-        return (short) u16();
-    }
-
     public int i32() {
-        int v = (buf[pos] & 0xFF) | (buf[pos + 1] & 0xFF) << 8 | (buf[pos + 2] & 0xFF) << 16 | (buf[pos + 3] & 0xFF) << 24;
+        int v = (int) INT.get(buf, pos);
         pos += 4;
         return v;
     }
@@ -43,9 +52,9 @@ public final class PayloadReader {
     }
 
     public long i64() {
-        long lo = u32();
-        long hi = u32();
-        return lo | hi << 32;
+        long v = (long) LONG.get(buf, pos);
+        pos += 8;
+        return v;
     }
 
     public long u64() {
@@ -66,12 +75,9 @@ public final class PayloadReader {
         while (n < len && buf[pos + n] != 0) {
             n++;
         }
-        char[] c = new char[n];
-        for (int i = 0; i < n; i++) {
-            c[i] = (char) (buf[pos + i] & 0xFF);
-        }
+        String s = new String(buf, pos, n, StandardCharsets.ISO_8859_1);
         pos += len;
-        return new String(c);
+        return s;
     }
 
     public byte[] bytes(int len) {

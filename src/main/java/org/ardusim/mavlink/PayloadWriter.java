@@ -1,10 +1,18 @@
 package org.ardusim.mavlink;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
+
 /**
  * Writes payload fields little-endian, one after another, into a caller's byte array. One instance is
  * reused for every message a thread encodes: nothing is allocated per message.
  */
 public final class PayloadWriter {
+    private static final VarHandle SHORT = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle INT = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle LONG = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+
     private byte[] buf;
     private int start;
     private int pos;
@@ -32,8 +40,7 @@ public final class PayloadWriter {
     }
 
     public PayloadWriter u16(int v) {
-        buf[pos] = (byte) v;
-        buf[pos + 1] = (byte) (v >>> 8);
+        SHORT.set(buf, pos, (short) v);
         pos += 2;
         return this;
     }
@@ -43,10 +50,7 @@ public final class PayloadWriter {
     }
 
     public PayloadWriter i32(int v) {
-        buf[pos] = (byte) v;
-        buf[pos + 1] = (byte) (v >>> 8);
-        buf[pos + 2] = (byte) (v >>> 16);
-        buf[pos + 3] = (byte) (v >>> 24);
+        INT.set(buf, pos, v);
         pos += 4;
         return this;
     }
@@ -56,8 +60,9 @@ public final class PayloadWriter {
     }
 
     public PayloadWriter i64(long v) {
-        i32((int) v);
-        return i32((int) (v >>> 32));
+        LONG.set(buf, pos, v);
+        pos += 8;
+        return this;
     }
 
     public PayloadWriter u64(long v) {

@@ -30,4 +30,20 @@ class CrcTest {
         byte[] check = "xx123456789yy".getBytes(StandardCharsets.US_ASCII);
         assertThat(Crc.accumulate(check, 2, 9, Crc.INITIAL)).isEqualTo(0x6F91);
     }
+
+    @Test
+    void theSlicedArrayChecksumEqualsTheBytewiseOneForEveryLengthAndOffset() {
+        java.util.Random rnd = new java.util.Random(3);
+        byte[] data = new byte[300];
+        rnd.nextBytes(data);
+        for (int len = 0; len <= 280; len++) {
+            int off = rnd.nextInt(data.length - len + 1);
+            int start = rnd.nextInt(0x10000);
+            int bytewise = start;
+            for (int i = off; i < off + len; i++) {
+                bytewise = Crc.accumulate(data[i], bytewise);
+            }
+            assertThat(Crc.accumulate(data, off, len, start)).as("len %d", len).isEqualTo(bytewise);
+        }
+    }
 }

@@ -1,5 +1,6 @@
 package org.ardusim.bench;
 
+import java.lang.management.ManagementFactory;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.Collections;
@@ -36,28 +37,45 @@ public final class MavlinkBench {
         if (cli.getIncludes().isEmpty()) {
             builder.include(MavlinkCodecBenchmark.class.getName() + "\\.");
         }
-        Options opts = builder
-                .forks(1)
-                .warmupIterations(3)
-                .warmupTime(TimeValue.milliseconds(500))
-                .measurementIterations(7)
-                .measurementTime(TimeValue.milliseconds(500))
-                .addProfiler(GCProfiler.class)
-                .jvmArgsAppend("-Xms256m", "-Xmx256m")
-                .parent(cli)
-                .build();
+        // defaults for what the command line leaves unset (an OptionsBuilder's own values beat its parent's)
+        if (!cli.getForkCount().hasValue()) {
+            builder.forks(1);
+        }
+        if (!cli.getWarmupIterations().hasValue()) {
+            builder.warmupIterations(3);
+        }
+        if (!cli.getWarmupTime().hasValue()) {
+            builder.warmupTime(TimeValue.milliseconds(400));
+        }
+        if (!cli.getMeasurementIterations().hasValue()) {
+            builder.measurementIterations(7);
+        }
+        if (!cli.getMeasurementTime().hasValue()) {
+            builder.measurementTime(TimeValue.milliseconds(400));
+        }
+        if (!cli.getJvmArgsAppend().hasValue()) {
+            builder.jvmArgsAppend("-Xms256m", "-Xmx256m");
+        }
+        Options opts = builder.addProfiler(GCProfiler.class).parent(cli).build();
+        double loadBefore = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         Collection<RunResult> results = new Runner(opts).run();
+        double loadAfter = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         System.out.println();
         System.out.print(report(results));
+        System.out.printf(Locale.ROOT, "machine: %d CPUs, %s; 1-minute load average %.2f before, %.2f after "
+                        + "(other processes' load inflates every figure, dronefleet's allocation-heavy path most)%n",
+                Runtime.getRuntime().availableProcessors(), System.getProperty("java.vm.name") + " "
+                        + System.getProperty("java.version"), loadBefore, loadAfter);
     }
 
     static String report(Collection<RunResult> results) {
         StringBuilder b = new StringBuilder();
         b.append("MAVLink codec: ns per message, median of the measurement iterations (mean in brackets), "
                 + "ours vs dronefleet 1.1.11\n");
-        b.append(String.format(Locale.ROOT, "%-20s %-7s %16s %20s %8s %20s %8s %11s%n", "message", "op",
-                "ours ns", "dronefleet ns", "ratio", "df packet ns", "ratio", "ours B/msg"));
+        b.append(String.format(Locale.ROOT, "%-20s %-7s %16s %20s %8s %20s %8s %11s %9s%n", "message", "op",
+                "ours ns", "dronefleet ns", "ratio", "df packet ns", "ratio", "ours B/msg", "df B/msg"));
         List<String> failures = new ArrayList<>();
+        int unchecked = 0;
         for (String msg : new String[] {"GLOBAL_POSITION_INT", "COMMAND_LONG"}) {
             for (String op : new String[] {"Encode", "Decode"}) {
                 RunResult ours = find(results, "ours" + op, msg);
@@ -69,10 +87,12 @@ public final class MavlinkBench {
                 double o = median(ours);
                 double c = median(conn);
                 double p = median(packet);
-                b.append(String.format(Locale.ROOT, "%-20s %-7s %16s %20s %7.0fx %20s %7.0fx %11s%n", msg,
+                b.append(String.format(Locale.ROOT, "%-20s %-7s %16s %20s %7.0fx %20s %7.0fx %11s %9s%n", msg,
                         op.toLowerCase(Locale.ROOT), score(ours), score(conn), c / o, score(packet), p / o,
-                        alloc(ours)));
-                if (!(c / o >= TARGET_RATIO) || !(p / o >= TARGET_RATIO)) {
+                        alloc(ours), alloc(conn)));
+                if (conn == null || packet == null) {
+                    unchecked++;
+                } else if (!(c / o >= TARGET_RATIO) || !(p / o >= TARGET_RATIO)) {
                     failures.add(msg + " " + op.toLowerCase(Locale.ROOT));
                 }
             }
@@ -84,10 +104,14 @@ public final class MavlinkBench {
         }
         b.append("(ratio = dronefleet / ours; 'df packet' = dronefleet's packet + reflection serializer classes "
                 + "without MavlinkConnection;\n 'frame' = our parser delivering the frame without decoding it; "
-                + "B/msg = JMH gc.alloc.rate.norm)\n");
-        b.append(failures.isEmpty()
-                ? String.format(Locale.ROOT, "target: ours >= %.0fx faster for encode and decode: MET%n", TARGET_RATIO)
-                : String.format(Locale.ROOT, "target: ours >= %.0fx faster: NOT MET for %s%n", TARGET_RATIO, failures));
+                + "B/msg = bytes allocated per message, JMH gc.alloc.rate.norm; df = dronefleet's MavlinkConnection)\n");
+        if (!failures.isEmpty()) {
+            b.append(String.format(Locale.ROOT, "target: ours >= %.0fx faster: NOT MET for %s%n", TARGET_RATIO, failures));
+        } else if (unchecked > 0) {
+            b.append("target: not checked (dronefleet not measured for every row in this run)\n");
+        } else {
+            b.append(String.format(Locale.ROOT, "target: ours >= %.0fx faster for encode and decode: MET%n", TARGET_RATIO));
+        }
         return b.toString();
     }
 
@@ -126,9 +150,12 @@ public final class MavlinkBench {
     }
 
     private static String alloc(RunResult r) {
+        if (r == null) {
+            return "-";
+        }
         for (var e : r.getSecondaryResults().entrySet()) {
             if (e.getKey().endsWith("gc.alloc.rate.norm")) {
-                return String.format(Locale.ROOT, "%.1f", e.getValue().getScore());
+                return String.format(Locale.ROOT, "%.0f", e.getValue().getScore());
             }
         }
         return "-";

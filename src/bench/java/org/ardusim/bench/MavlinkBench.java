@@ -9,7 +9,6 @@ import java.util.Locale;
 import org.openjdk.jmh.profile.GCProfiler;
 import org.openjdk.jmh.results.BenchmarkResult;
 import org.openjdk.jmh.results.IterationResult;
-import org.openjdk.jmh.results.Result;
 import org.openjdk.jmh.results.RunResult;
 import org.openjdk.jmh.runner.Runner;
 import org.openjdk.jmh.runner.RunnerException;
@@ -145,10 +144,10 @@ public final class MavlinkBench {
         if (r == null) {
             return "-";
         }
-        Result<?> p = r.getPrimaryResult();
-        return String.format(Locale.ROOT, "%.1f (%.1f)", median(r), p.getScore());
+        return String.format(Locale.ROOT, "%.1f (%.1f)", median(r), r.getPrimaryResult().getScore());
     }
 
+    @SuppressWarnings("rawtypes") // JMH's secondary results are a Map<String, Result> of the raw type
     private static String alloc(RunResult r) {
         if (r == null) {
             return "-";

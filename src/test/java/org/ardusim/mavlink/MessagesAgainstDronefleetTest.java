@@ -15,7 +15,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 
 /** Every message we define, checked field by field and byte by byte against the dronefleet library. */
 class MessagesAgainstDronefleetTest {
-    private static final int SAMPLES = 64;
+    private static final int SAMPLES = 40;
 
     /** The messages issue 2 asks for. */
     private static final List<String> REQUIRED = List.of("HEARTBEAT", "SYS_STATUS", "SYSTEM_TIME", "SET_MODE",

@@ -130,6 +130,7 @@ class MessagesAgainstDronefleetTest {
             assertThat(got.sysId()).isEqualTo(3);
             assertThat(got.compId()).isEqualTo(4);
             assertThat(got.msgId()).isEqualTo(def.id());
+            assertThat(got.message()).isInstanceOf(expected.getClass());
             assertThat(got.message()).usingRecursiveComparison().isEqualTo(expected);
         }
     }

@@ -19,8 +19,9 @@ import org.openjdk.jmh.runner.options.OptionsBuilder;
 import org.openjdk.jmh.runner.options.TimeValue;
 
 /**
- * Runs {@link MavlinkCodecBenchmark} (JMH, with the GC profiler for bytes allocated per message) and prints, per
- * message and operation, ns/message of ours and of dronefleet, their ratio, and our bytes per message. Extra
+ * Runs {@link MavlinkCodecBenchmark} (JMH, with the GC profiler for bytes allocated per message) and
+ * {@link MavlinkCpuTimeBench} (thread CPU time, interleaved rounds: robust on a shared machine) and prints, per
+ * message and operation, ns/message of ours and of dronefleet, their ratio, and bytes allocated per message. Extra
  * arguments are JMH's own (for example {@code -wi 5 -i 10}) and override the defaults below.
  */
 public final class MavlinkBench {
@@ -47,7 +48,7 @@ public final class MavlinkBench {
             builder.warmupTime(TimeValue.milliseconds(400));
         }
         if (!cli.getMeasurementIterations().hasValue()) {
-            builder.measurementIterations(7);
+            builder.measurementIterations(6);
         }
         if (!cli.getMeasurementTime().hasValue()) {
             builder.measurementTime(TimeValue.milliseconds(400));
@@ -57,10 +58,13 @@ public final class MavlinkBench {
         }
         Options opts = builder.addProfiler(GCProfiler.class).parent(cli).build();
         double loadBefore = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        String cpuReport = cli.getIncludes().isEmpty() ? new MavlinkCpuTimeBench().run() : "";
         Collection<RunResult> results = new Runner(opts).run();
         double loadAfter = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         System.out.println();
         System.out.print(report(results));
+        System.out.println();
+        System.out.print(cpuReport);
         System.out.printf(Locale.ROOT, "machine: %d CPUs, %s; 1-minute load average %.2f before, %.2f after "
                         + "(other processes' load inflates every figure, dronefleet's allocation-heavy path most)%n",
                 Runtime.getRuntime().availableProcessors(), System.getProperty("java.vm.name") + " "

@@ -64,27 +64,8 @@ public class MavlinkCodecBenchmark {
 
     @Setup
     public void setUp(Blackhole bh) {
-        switch (message) {
-            case "GLOBAL_POSITION_INT" -> {
-                GlobalPositionInt g = new GlobalPositionInt(1_234_567L, 394_820_000, -3_460_000, 35_000, 20_000,
-                        -150, -230, 12, 27_000);
-                ours = g;
-                theirs = io.dronefleet.mavlink.common.GlobalPositionInt.builder()
-                        .timeBootMs(g.timeBootMs()).lat(g.lat()).lon(g.lon()).alt(g.alt())
-                        .relativeAlt(g.relativeAlt()).vx(g.vx()).vy(g.vy()).vz(g.vz()).hdg(g.hdg()).build();
-            }
-            case "COMMAND_LONG" -> {
-                CommandLong c = new CommandLong(1, 1, org.ardusim.mavlink.MavCmd.NAV_WAYPOINT, 0, 0f, 2f, 0f,
-                        Float.NaN, 39.482f, -0.346f, 30f);
-                ours = c;
-                theirs = io.dronefleet.mavlink.common.CommandLong.builder()
-                        .targetSystem(c.targetSystem()).targetComponent(c.targetComponent())
-                        .command(EnumValue.<MavCmd>create(c.command())).confirmation(c.confirmation())
-                        .param1(c.param1()).param2(c.param2()).param3(c.param3()).param4(c.param4())
-                        .param5(c.param5()).param6(c.param6()).param7(c.param7()).build();
-            }
-            default -> throw new IllegalArgumentException(message);
-        }
+        ours = sample(message);
+        theirs = dronefleetOf(ours);
         theirClass = theirs.getClass();
         theirInfo = theirClass.getAnnotation(MavlinkMessageInfo.class);
         // both libraries decode this same frame (ours, truncated as MAVLink 2 requires; dronefleet reads it too)
@@ -102,6 +83,32 @@ public class MavlinkCodecBenchmark {
                 .defaultDialect(new CommonDialect()).build();
         receivingConnection = MavlinkConnection.builder(new RepeatingInputStream(frame), OutputStream.nullOutputStream())
                 .defaultDialect(new CommonDialect()).build();
+    }
+
+    /** The message every measurement encodes and decodes: realistic values, nothing truncated but trailing zeros. */
+    static MavlinkMessage sample(String name) {
+        return switch (name) {
+            case "GLOBAL_POSITION_INT" -> new GlobalPositionInt(1_234_567L, 394_820_000, -3_460_000, 35_000, 20_000,
+                    -150, -230, 12, 27_000);
+            case "COMMAND_LONG" -> new CommandLong(1, 1, org.ardusim.mavlink.MavCmd.NAV_WAYPOINT, 0, 0f, 2f, 0f,
+                    Float.NaN, 39.482f, -0.346f, 30f);
+            default -> throw new IllegalArgumentException(name);
+        };
+    }
+
+    /** The same message as a dronefleet object. */
+    static Object dronefleetOf(MavlinkMessage m) {
+        if (m instanceof GlobalPositionInt g) {
+            return io.dronefleet.mavlink.common.GlobalPositionInt.builder()
+                    .timeBootMs(g.timeBootMs()).lat(g.lat()).lon(g.lon()).alt(g.alt())
+                    .relativeAlt(g.relativeAlt()).vx(g.vx()).vy(g.vy()).vz(g.vz()).hdg(g.hdg()).build();
+        }
+        CommandLong c = (CommandLong) m;
+        return io.dronefleet.mavlink.common.CommandLong.builder()
+                .targetSystem(c.targetSystem()).targetComponent(c.targetComponent())
+                .command(EnumValue.<MavCmd>create(c.command())).confirmation(c.confirmation())
+                .param1(c.param1()).param2(c.param2()).param3(c.param3()).param4(c.param4())
+                .param5(c.param5()).param6(c.param6()).param7(c.param7()).build();
     }
 
     /** Ours: message → MAVLink 2 frame in a reused buffer. */

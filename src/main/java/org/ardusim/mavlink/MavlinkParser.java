@@ -4,12 +4,18 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * Finds MAVLink 1 and 2 frames in a byte stream. Bytes are appended to one internal buffer and scanned
- * for a start marker; a candidate that fails (unknown id, impossible MAVLink 1 length, bad CRC) costs one
- * byte and the scan resumes right after its marker, so a good frame is never lost to garbage before it.
- * Signed MAVLink 2 frames are accepted (the 13-byte signature is skipped, not verified); frames with
- * incompatibility flags this parser does not know are dropped. Nothing is allocated per frame.
- * Not thread-safe: one parser per link, fed by that link's reader.
+ * Finds MAVLink 1 and 2 frames in a byte stream. A candidate starts at a start marker; one that fails (unknown
+ * id, impossible MAVLink 1 length, bad CRC) costs one byte and the scan resumes right after its marker, so a good
+ * frame is never lost to garbage before it. Signed MAVLink 2 frames are accepted (the 13-byte signature is skipped,
+ * not verified); frames with incompatibility flags this parser does not know are dropped. Nothing is allocated
+ * per frame: when nothing is pending the caller's bytes are scanned where they are, otherwise they are appended
+ * to one internal buffer; only the payload is copied, into the one reused {@link MavlinkFrame}.
+ *
+ * <p>Two consequences of the format a caller may meet: a garbage start marker announcing a long payload holds
+ * back the frames after it until enough bytes have arrived to refute it (at most 279 bytes); and a signed frame
+ * cut inside its signature takes the next bytes as the rest of it (the signature is not checked).
+ *
+ * <p>Not thread-safe: one parser per link, fed by that link's reader; the handler must not feed the same parser.
  */
 public final class MavlinkParser {
     public static final int STX_V1 = 0xFE;

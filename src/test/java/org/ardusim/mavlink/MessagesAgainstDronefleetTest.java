@@ -193,6 +193,20 @@ class MessagesAgainstDronefleetTest {
         }
     }
 
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("messages")
+    void twoDecodingsOfOneFrameAreEqualValuesAndOtherValuesAreNot(MessageDef def) {
+        Random rnd = rnd(def);
+        MavlinkMessage a = Dronefleet.random(def, rnd);
+        MavlinkMessage b = Dronefleet.random(def, rnd);
+        byte[] frame = MavlinkEncoder.toBytes(a, 0, 1, 1);
+        MavlinkMessage first = Received.parseOne(frame).message();
+        MavlinkMessage second = Received.parseOne(frame).message();
+        assertThat(first).isNotSameAs(second).isEqualTo(second).hasSameHashCodeAs(second).isEqualTo(a);
+        assertThat(first.toString()).isEqualTo(a.toString()).doesNotContain("[B@", "[I@", "[F@");
+        assertThat(first).isNotEqualTo(b);
+    }
+
     /** The same message with every extension field zero (through our own payload: base bytes kept, rest zeroed). */
     static MavlinkMessage withZeroExtensions(MavlinkMessage m) {
         byte[] payload = new byte[256];

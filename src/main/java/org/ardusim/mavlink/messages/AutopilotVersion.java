@@ -1,5 +1,6 @@
 package org.ardusim.mavlink.messages;
 
+import java.util.Arrays;
 import org.ardusim.mavlink.FieldType;
 import org.ardusim.mavlink.MavlinkMessage;
 import org.ardusim.mavlink.MessageDef;
@@ -49,5 +50,51 @@ public record AutopilotVersion(long capabilities, long flightSwVersion, long mid
         return new AutopilotVersion(capabilities, flightSwVersion, middlewareSwVersion, osSwVersion,
                 boardVersion, flightCustomVersion, middlewareCustomVersion, osCustomVersion, vendorId,
                 productId, uid, uid2);
+    }
+
+    /** Compares the arrays by content (a record's own equals compares array references). */
+    @Override
+    public boolean equals(Object other) {
+        if (this == other) {
+            return true;
+        }
+        if (!(other instanceof AutopilotVersion o)) {
+            return false;
+        }
+        return capabilities == o.capabilities && flightSwVersion == o.flightSwVersion
+                && middlewareSwVersion == o.middlewareSwVersion && osSwVersion == o.osSwVersion
+                && boardVersion == o.boardVersion && Arrays.equals(flightCustomVersion, o.flightCustomVersion)
+                && Arrays.equals(middlewareCustomVersion, o.middlewareCustomVersion)
+                && Arrays.equals(osCustomVersion, o.osCustomVersion) && vendorId == o.vendorId
+                && productId == o.productId && uid == o.uid && Arrays.equals(uid2, o.uid2);
+    }
+
+    @Override
+    public int hashCode() {
+        int h = 0;
+        h = 31 * h + Long.hashCode(capabilities);
+        h = 31 * h + Long.hashCode(flightSwVersion);
+        h = 31 * h + Long.hashCode(middlewareSwVersion);
+        h = 31 * h + Long.hashCode(osSwVersion);
+        h = 31 * h + Long.hashCode(boardVersion);
+        h = 31 * h + Arrays.hashCode(flightCustomVersion);
+        h = 31 * h + Arrays.hashCode(middlewareCustomVersion);
+        h = 31 * h + Arrays.hashCode(osCustomVersion);
+        h = 31 * h + vendorId;
+        h = 31 * h + productId;
+        h = 31 * h + Long.hashCode(uid);
+        h = 31 * h + Arrays.hashCode(uid2);
+        return h;
+    }
+
+    @Override
+    public String toString() {
+        return "AutopilotVersion[capabilities=" + capabilities + ", flightSwVersion=" + flightSwVersion
+                + ", middlewareSwVersion=" + middlewareSwVersion + ", osSwVersion=" + osSwVersion
+                + ", boardVersion=" + boardVersion + ", flightCustomVersion="
+                + Arrays.toString(flightCustomVersion) + ", middlewareCustomVersion="
+                + Arrays.toString(middlewareCustomVersion) + ", osCustomVersion="
+                + Arrays.toString(osCustomVersion) + ", vendorId=" + vendorId + ", productId=" + productId
+                + ", uid=" + uid + ", uid2=" + Arrays.toString(uid2) + "]";
     }
 }

@@ -1,5 +1,6 @@
 package org.ardusim.mavlink.messages;
 
+import java.util.Arrays;
 import org.ardusim.mavlink.FieldType;
 import org.ardusim.mavlink.MavlinkMessage;
 import org.ardusim.mavlink.MessageDef;
@@ -49,5 +50,52 @@ public record BatteryStatus(int id, int batteryFunction, int type, int temperatu
         return new BatteryStatus(id, batteryFunction, type, temperature, voltages, currentBattery,
                 currentConsumed, energyConsumed, batteryRemaining, timeRemaining, chargeState, voltagesExt,
                 mode, faultBitmask);
+    }
+
+    /** Compares the arrays by content (a record's own equals compares array references). */
+    @Override
+    public boolean equals(Object other) {
+        if (this == other) {
+            return true;
+        }
+        if (!(other instanceof BatteryStatus o)) {
+            return false;
+        }
+        return id == o.id && batteryFunction == o.batteryFunction && type == o.type && temperature == o.temperature
+                && Arrays.equals(voltages, o.voltages) && currentBattery == o.currentBattery
+                && currentConsumed == o.currentConsumed && energyConsumed == o.energyConsumed
+                && batteryRemaining == o.batteryRemaining && timeRemaining == o.timeRemaining
+                && chargeState == o.chargeState && Arrays.equals(voltagesExt, o.voltagesExt) && mode == o.mode
+                && faultBitmask == o.faultBitmask;
+    }
+
+    @Override
+    public int hashCode() {
+        int h = 0;
+        h = 31 * h + id;
+        h = 31 * h + batteryFunction;
+        h = 31 * h + type;
+        h = 31 * h + temperature;
+        h = 31 * h + Arrays.hashCode(voltages);
+        h = 31 * h + currentBattery;
+        h = 31 * h + currentConsumed;
+        h = 31 * h + energyConsumed;
+        h = 31 * h + batteryRemaining;
+        h = 31 * h + timeRemaining;
+        h = 31 * h + chargeState;
+        h = 31 * h + Arrays.hashCode(voltagesExt);
+        h = 31 * h + mode;
+        h = 31 * h + Long.hashCode(faultBitmask);
+        return h;
+    }
+
+    @Override
+    public String toString() {
+        return "BatteryStatus[id=" + id + ", batteryFunction=" + batteryFunction + ", type=" + type
+                + ", temperature=" + temperature + ", voltages=" + Arrays.toString(voltages) + ", currentBattery="
+                + currentBattery + ", currentConsumed=" + currentConsumed + ", energyConsumed=" + energyConsumed
+                + ", batteryRemaining=" + batteryRemaining + ", timeRemaining=" + timeRemaining + ", chargeState="
+                + chargeState + ", voltagesExt=" + Arrays.toString(voltagesExt) + ", mode=" + mode
+                + ", faultBitmask=" + faultBitmask + "]";
     }
 }

@@ -1,5 +1,6 @@
 package org.ardusim.mavlink.messages;
 
+import java.util.Arrays;
 import org.ardusim.mavlink.FieldType;
 import org.ardusim.mavlink.MavlinkMessage;
 import org.ardusim.mavlink.MessageDef;
@@ -31,5 +32,45 @@ public record HomePosition(int latitude, int longitude, int altitude, float x, f
     public static HomePosition decode(PayloadReader r) {
         return new HomePosition(r.i32(), r.i32(), r.i32(), r.f32(), r.f32(), r.f32(), r.f32s(4), r.f32(),
                 r.f32(), r.f32(), r.u64());
+    }
+
+    /** Compares the arrays by content (a record's own equals compares array references). */
+    @Override
+    public boolean equals(Object other) {
+        if (this == other) {
+            return true;
+        }
+        if (!(other instanceof HomePosition o)) {
+            return false;
+        }
+        return latitude == o.latitude && longitude == o.longitude && altitude == o.altitude
+                && Float.compare(x, o.x) == 0 && Float.compare(y, o.y) == 0 && Float.compare(z, o.z) == 0
+                && Arrays.equals(q, o.q) && Float.compare(approachX, o.approachX) == 0
+                && Float.compare(approachY, o.approachY) == 0 && Float.compare(approachZ, o.approachZ) == 0
+                && timeUsec == o.timeUsec;
+    }
+
+    @Override
+    public int hashCode() {
+        int h = 0;
+        h = 31 * h + latitude;
+        h = 31 * h + longitude;
+        h = 31 * h + altitude;
+        h = 31 * h + Float.hashCode(x);
+        h = 31 * h + Float.hashCode(y);
+        h = 31 * h + Float.hashCode(z);
+        h = 31 * h + Arrays.hashCode(q);
+        h = 31 * h + Float.hashCode(approachX);
+        h = 31 * h + Float.hashCode(approachY);
+        h = 31 * h + Float.hashCode(approachZ);
+        h = 31 * h + Long.hashCode(timeUsec);
+        return h;
+    }
+
+    @Override
+    public String toString() {
+        return "HomePosition[latitude=" + latitude + ", longitude=" + longitude + ", altitude=" + altitude + ", x="
+                + x + ", y=" + y + ", z=" + z + ", q=" + Arrays.toString(q) + ", approachX=" + approachX
+                + ", approachY=" + approachY + ", approachZ=" + approachZ + ", timeUsec=" + timeUsec + "]";
     }
 }

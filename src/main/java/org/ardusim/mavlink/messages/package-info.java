@@ -9,7 +9,8 @@
  * {@code byte[]}, 16- and 32-bit integer arrays are {@code int[]}, float[n] is {@code float[]}. Each record has
  * {@code ID} and {@code DEF} (its {@link org.ardusim.mavlink.MessageDef}), a hand-written
  * {@code encode(PayloadWriter)} writing every field in wire order, and {@code static decode(PayloadReader)}.
- * A new message is one new file here plus one line in {@code StandardMessages}.
+ * Records with array components override equals, hashCode and toString to compare and show the arrays by
+ * content. A new message is one new file here plus one line in {@code StandardMessages}.
  *
  * <p>Imports: {@code org.ardusim.mavlink} (definitions, reader, writer) only.
  */

@@ -5,6 +5,8 @@ import io.dronefleet.mavlink.annotations.MavlinkFieldInfo;
 import io.dronefleet.mavlink.annotations.MavlinkMessageInfo;
 import io.dronefleet.mavlink.ardupilotmega.ArdupilotmegaDialect;
 import io.dronefleet.mavlink.protocol.MavlinkPacket;
+import io.dronefleet.mavlink.protocol.MavlinkPacketReader;
+import io.dronefleet.mavlink.serialization.payload.reflection.ReflectionPayloadDeserializer;
 import io.dronefleet.mavlink.serialization.payload.reflection.ReflectionPayloadSerializer;
 import io.dronefleet.mavlink.util.EnumValue;
 import java.io.ByteArrayInputStream;
@@ -28,6 +30,8 @@ import java.util.Random;
 final class Dronefleet {
     private static final String[] PACKAGES = {"common", "minimal", "ardupilotmega"};
     private static final ReflectionPayloadSerializer SERIALIZER = new ReflectionPayloadSerializer();
+    private static final ReflectionPayloadDeserializer DESERIALIZER = new ReflectionPayloadDeserializer();
+    private static final ArdupilotmegaDialect DIALECT = new ArdupilotmegaDialect();
     private static final BigInteger TWO_64 = BigInteger.ONE.shiftLeft(64);
 
     private Dronefleet() {
@@ -344,7 +348,7 @@ final class Dronefleet {
     /** The messages dronefleet reads from a byte stream, in order (frames it cannot read are skipped). */
     static List<io.dronefleet.mavlink.MavlinkMessage<?>> read(byte[] stream) {
         MavlinkConnection c = MavlinkConnection.builder(new ByteArrayInputStream(stream), new ByteArrayOutputStream())
-                .defaultDialect(new ArdupilotmegaDialect())
+                .defaultDialect(DIALECT)
                 .build();
         List<io.dronefleet.mavlink.MavlinkMessage<?>> out = new ArrayList<>();
         try {
@@ -360,12 +364,32 @@ final class Dronefleet {
         return out;
     }
 
-    /** The one message dronefleet reads from a frame; fails when it reads none or several. */
-    static io.dronefleet.mavlink.MavlinkMessage<?> readOne(byte[] frame) {
-        List<io.dronefleet.mavlink.MavlinkMessage<?>> all = read(frame);
-        if (all.size() != 1) {
-            throw new AssertionError("dronefleet read " + all.size() + " messages from one frame");
+    /** What dronefleet reads from one frame: its header fields and its decoded payload object. */
+    record Read(int version, int seq, int sysId, int compId, Object payload) {
+    }
+
+    /**
+     * The one frame dronefleet reads from {@code frame}, through its own packet reader, checksum check and
+     * reflection deserializer (what MavlinkConnection does, without building a connection per frame); fails
+     * when the frame is not exactly one good frame.
+     */
+    static Read readOne(byte[] frame) {
+        try {
+            MavlinkPacket p = new MavlinkPacketReader(new ByteArrayInputStream(frame)).next();
+            if (p == null || p.getRawBytes().length != frame.length) {
+                throw new AssertionError("dronefleet did not read the frame as one whole frame");
+            }
+            Class<?> c = DIALECT.resolve(p.getMessageId());
+            if (c == null) {
+                throw new AssertionError("dronefleet does not know message " + p.getMessageId());
+            }
+            if (!p.validateCrc(c.getAnnotation(MavlinkMessageInfo.class).crc())) {
+                throw new AssertionError("dronefleet rejects the checksum");
+            }
+            return new Read(p.isMavlink2() ? 2 : 1, p.getSequence(), p.getSystemId(), p.getComponentId(),
+                    DESERIALIZER.deserialize(p.getPayload(), c));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
         }
-        return all.get(0);
     }
 }

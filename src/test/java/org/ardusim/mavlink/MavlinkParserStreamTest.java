@@ -102,7 +102,7 @@ class MavlinkParserStreamTest {
         List<Received> got = new ArrayList<>();
         MavlinkParser parser = new MavlinkParser(f -> got.add(Received.of(f)));
         parser.feed(stream);
-        assertThat(got).usingRecursiveComparison().withStrictTypeChecking().isEqualTo(expected);
+        assertThat(got).isEqualTo(expected); // records: value equality, arrays by content
         assertThat(parser.goodFrames()).isEqualTo(expected.size());
         assertThat(parser.crcErrors()).isGreaterThanOrEqualTo(corrupted);
         assertThat(parser.handlerErrors()).isZero();
@@ -118,7 +118,7 @@ class MavlinkParserStreamTest {
             parser.feed(stream, off, n);
             off += n;
         }
-        assertThat(got).usingRecursiveComparison().withStrictTypeChecking().isEqualTo(expected);
+        assertThat(got).isEqualTo(expected); // records: value equality, arrays by content
     }
 
     @Test
@@ -134,7 +134,7 @@ class MavlinkParserStreamTest {
             assertThat(chunk.hasRemaining()).isFalse();
             whole.position(whole.position() + n);
         }
-        assertThat(got).usingRecursiveComparison().withStrictTypeChecking().isEqualTo(expected);
+        assertThat(got).isEqualTo(expected); // records: value equality, arrays by content
     }
 
     @Test

@@ -107,12 +107,12 @@ class MessagesAgainstDronefleetTest {
         for (int i = 0; i < SAMPLES; i++) {
             MavlinkMessage ours = Dronefleet.random(def, rnd);
             byte[] frame = MavlinkEncoder.toBytes(ours, i, 1 + i, 200 - i);
-            io.dronefleet.mavlink.MavlinkMessage<?> read = Dronefleet.readOne(frame);
-            assertThat(read.getSequence()).isEqualTo(i);
-            assertThat(read.getOriginSystemId()).isEqualTo(1 + i);
-            assertThat(read.getOriginComponentId()).isEqualTo(200 - i);
-            assertThat(Dronefleet.toOurs(read.getPayload(), ours.getClass()))
-                    .usingRecursiveComparison().isEqualTo(ours);
+            Dronefleet.Read read = Dronefleet.readOne(frame);
+            assertThat(read.version()).isEqualTo(2);
+            assertThat(read.seq()).isEqualTo(i);
+            assertThat(read.sysId()).isEqualTo(1 + i);
+            assertThat(read.compId()).isEqualTo(200 - i);
+            assertThat(Dronefleet.toOurs(read.payload(), ours.getClass())).isEqualTo(ours);
         }
     }
 
@@ -131,7 +131,7 @@ class MessagesAgainstDronefleetTest {
             assertThat(got.compId()).isEqualTo(4);
             assertThat(got.msgId()).isEqualTo(def.id());
             assertThat(got.message()).isInstanceOf(expected.getClass());
-            assertThat(got.message()).usingRecursiveComparison().isEqualTo(expected);
+            assertThat(got.message()).isEqualTo(expected);
         }
     }
 
@@ -187,9 +187,8 @@ class MessagesAgainstDronefleetTest {
             assertThat(got.version()).isEqualTo(1);
             // what a v1 frame can carry: the base fields; extensions read as zero
             MavlinkMessage expected = withZeroExtensions(baseOnly);
-            assertThat(got.message()).usingRecursiveComparison().isEqualTo(expected);
-            assertThat(Dronefleet.toOurs(Dronefleet.readOne(ours).getPayload(), m.getClass()))
-                    .usingRecursiveComparison().isEqualTo(expected);
+            assertThat(got.message()).isEqualTo(expected);
+            assertThat(Dronefleet.toOurs(Dronefleet.readOne(ours).payload(), m.getClass())).isEqualTo(expected);
         }
     }
 

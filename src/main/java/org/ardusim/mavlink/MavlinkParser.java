@@ -4,12 +4,18 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * Finds MAVLink 1 and 2 frames in a byte stream. Bytes are appended to one internal buffer and scanned
- * for a start marker; a candidate that fails (unknown id, impossible MAVLink 1 length, bad CRC) costs one
- * byte and the scan resumes right after its marker, so a good frame is never lost to garbage before it.
- * Signed MAVLink 2 frames are accepted (the 13-byte signature is skipped, not verified); frames with
- * incompatibility flags this parser does not know are dropped. Nothing is allocated per frame.
- * Not thread-safe: one parser per link, fed by that link's reader.
+ * Finds MAVLink 1 and 2 frames in a byte stream. A candidate starts at a start marker; one that fails (unknown
+ * id, impossible MAVLink 1 length, bad CRC) costs one byte and the scan resumes right after its marker, so a good
+ * frame is never lost to garbage before it. Signed MAVLink 2 frames are accepted (the 13-byte signature is skipped,
+ * not verified); frames with incompatibility flags this parser does not know are dropped. Nothing is allocated
+ * per frame: when nothing is pending the caller's bytes are scanned where they are, otherwise they are appended
+ * to one internal buffer; only the payload is copied, into the one reused {@link MavlinkFrame}.
+ *
+ * <p>Two consequences of the format a caller may meet: a garbage start marker announcing a long payload holds
+ * back the frames after it until enough bytes have arrived to refute it (at most 279 bytes); and a signed frame
+ * cut inside its signature takes the next bytes as the rest of it (the signature is not checked).
+ *
+ * <p>Not thread-safe: one parser per link, fed by that link's reader; the handler must not feed the same parser.
  */
 public final class MavlinkParser {
     public static final int STX_V1 = 0xFE;
@@ -45,6 +51,15 @@ public final class MavlinkParser {
 
     /** Feeds {@code len} bytes; every complete good frame among them is handed to the handler before this returns. */
     public void feed(byte[] data, int off, int len) {
+        if (head == tail && len > 0) {
+            // nothing pending: scan the caller's bytes where they are and keep only an incomplete tail
+            int end = off + len;
+            int p = scan(data, off, end);
+            head = 0;
+            tail = 0;
+            off = p;
+            len = end - p;
+        }
         while (len > 0) {
             if (tail == buf.length) {
                 compact();
@@ -54,7 +69,7 @@ public final class MavlinkParser {
             tail += n;
             off += n;
             len -= n;
-            scan();
+            scanBuffer();
         }
     }
 
@@ -64,6 +79,12 @@ public final class MavlinkParser {
 
     /** Feeds the bytes between a buffer's position and limit, and consumes them. */
     public void feed(java.nio.ByteBuffer src) {
+        if (src.hasArray()) {
+            int n = src.remaining();
+            feed(src.array(), src.arrayOffset() + src.position(), n);
+            src.position(src.position() + n);
+            return;
+        }
         while (src.hasRemaining()) {
             if (tail == buf.length) {
                 compact();
@@ -71,7 +92,7 @@ public final class MavlinkParser {
             int n = Math.min(src.remaining(), buf.length - tail);
             src.get(buf, tail, n);
             tail += n;
-            scan();
+            scanBuffer();
         }
     }
 
@@ -82,17 +103,26 @@ public final class MavlinkParser {
         tail = n;
     }
 
-    private void scan() {
-        final byte[] b = buf;
-        int p = head;
-        while (p < tail) {
+    private void scanBuffer() {
+        head = scan(buf, head, tail);
+        if (head == tail) {
+            head = 0;
+            tail = 0;
+        } else if (head > buf.length / 2) {
+            compact();
+        }
+    }
+
+    /** Delivers every good frame in {@code b[p..end)} and returns where the unconsumed bytes begin. */
+    private int scan(final byte[] b, int p, final int end) {
+        while (p < end) {
             int stx = b[p] & 0xFF;
             if (stx != STX_V2 && stx != STX_V1) {
                 p++;
                 discardedBytes++;
                 continue;
             }
-            int avail = tail - p;
+            int avail = end - p;
             int frameLen;
             if (stx == STX_V2) {
                 if (avail < 10) {
@@ -166,7 +196,6 @@ public final class MavlinkParser {
                 frame.compatFlags = 0;
             }
             p += frameLen;
-            head = p;
             goodFrames++;
             try {
                 handler.onFrame(frame);
@@ -175,13 +204,7 @@ public final class MavlinkParser {
                 LOG.warn("frame handler failed on {}", frame, e);
             }
         }
-        head = p;
-        if (head == tail) {
-            head = 0;
-            tail = 0;
-        } else if (head > buf.length / 2) {
-            compact();
-        }
+        return p;
     }
 
     private void fill(MessageDef def, int version, int len, byte[] b, int payloadOff, byte seq, byte sys, byte comp, int msgId) {

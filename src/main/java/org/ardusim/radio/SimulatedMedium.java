@@ -162,6 +162,30 @@ public final class SimulatedMedium implements AutoCloseable {
     }
   }
 
+  /** Sends registered and not yet on air (for tests and monitoring). */
+  int waitingSenders() {
+    lock.lock();
+    try {
+      return intents.size();
+    } finally {
+      lock.unlock();
+    }
+  }
+
+  /** Threads sleeping in a receive call (for tests and monitoring). */
+  int waitingReceivers() {
+    lock.lock();
+    try {
+      int n = 0;
+      for (Node node : nodes) {
+        n += node.rxWaiters;
+      }
+      return n;
+    } finally {
+      lock.unlock();
+    }
+  }
+
   /** Closes every radio; blocked callers get {@link RadioClosedException}. */
   @Override
   public void close() {

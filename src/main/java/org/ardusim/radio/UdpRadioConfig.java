@@ -1,7 +1,6 @@
 package org.ardusim.radio;
 
 import java.net.InetAddress;
-import java.util.Objects;
 
 /**
  * How a real UAV's radio reaches the others over UDP broadcast.
@@ -23,8 +22,10 @@ public record UdpRadioConfig(int uavId, InetAddress broadcastAddress, int port, 
     if (uavId < 0) {
       throw new IllegalArgumentException("UAV id must be >= 0, got " + uavId);
     }
-    Objects.requireNonNull(broadcastAddress, "UDP radio: the broadcast address must be configured "
-        + "(there is no default); use the broadcast address of the UAVs' WiFi subnet, e.g. 192.168.1.255");
+    if (broadcastAddress == null) {
+      throw new IllegalArgumentException("UDP radio: the broadcast address must be configured "
+          + "(there is no default); use the broadcast address of the UAVs' WiFi subnet, e.g. 192.168.1.255");
+    }
     if (port < 1 || port > 65535) {
       throw new IllegalArgumentException("UDP radio: port must be in 1..65535, got " + port);
     }

@@ -204,7 +204,21 @@ public final class SimulatedMedium implements AutoCloseable {
 
   // ---------------------------------------------------------------- sending
 
-  private void send(Node s, byte[] payload) throws InterruptedException {
+  /**
+   * Like {@code radio(uavId).send(payload)}, but the send is requested at the experiment instant
+   * {@code atNanos} instead of whenever the calling thread gets to run: the call registers the
+   * request at once and blocks until the frame has started. An instant already past counts as now.
+   * For load generators and lockstep hosts, whose traffic must not depend on thread wake-up
+   * latency.
+   */
+  public void sendAt(int uavId, byte[] payload, long atNanos) throws InterruptedException {
+    if (uavId < 0 || uavId >= nodes.length) {
+      throw new IllegalArgumentException("no UAV " + uavId + " in a medium of " + nodes.length);
+    }
+    send(nodes[uavId], payload, atNanos);
+  }
+
+  private void send(Node s, byte[] payload, long atNanos) throws InterruptedException {
     Radio.checkPayload(s.id, payload);
     byte[] copy = payload.clone();
     lock.lockInterruptibly();
@@ -217,9 +231,9 @@ public final class SimulatedMedium implements AutoCloseable {
       }
       ensureOpen(s);
       Intent in = new Intent(s, copy);
-      in.requestNanos = now;
-      in.waitedOwnFrame = s.ownEndNanos > now;
-      in.readyNanos = Math.max(now, s.ownEndNanos);
+      in.requestNanos = Math.max(now, atNanos);
+      in.waitedOwnFrame = s.ownEndNanos > in.requestNanos;
+      in.readyNanos = Math.max(in.requestNanos, s.ownEndNanos);
       in.idleFromNanos = in.readyNanos;
       if (dcf) {
         in.slotsLeft = s.backoffRandom.nextInt(CW_MIN + 1);
@@ -671,7 +685,7 @@ public final class SimulatedMedium implements AutoCloseable {
 
     @Override
     public void send(byte[] payload) throws InterruptedException {
-      SimulatedMedium.this.send(node, payload);
+      SimulatedMedium.this.send(node, payload, Long.MIN_VALUE);
     }
 
     @Override

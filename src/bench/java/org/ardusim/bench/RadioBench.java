@@ -1,0 +1,188 @@
+package org.ardusim.bench;
+
+import java.lang.management.ManagementFactory;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.SplittableRandom;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.concurrent.locks.LockSupport;
+import org.ardusim.radio.Radio;
+import org.ardusim.radio.RadioClosedException;
+import org.ardusim.radio.RadioConfig;
+import org.ardusim.radio.RadioStats;
+import org.ardusim.radio.SimulatedMedium;
+import org.ardusim.radio.SystemRadioClock;
+
+/**
+ * The paper's section 4.2.3 load on the simulated medium: N UAVs all in range, each sending 705 B
+ * five times a second (one sender thread and one receiver thread per UAV, real clock), carrier
+ * sensing and collision detection on. Prints CS %, CD %, delivered frames/s and process CPU beside
+ * the paper's Table 3.
+ *
+ * <p>Usage: {@code RadioBench [--seconds S] [--n 25,50,...] [--warmup S] [--dcf]}
+ */
+public final class RadioBench {
+
+  private static final long PERIOD_NANOS = 200_000_000L;
+  private static final int PAYLOAD = 705;
+  /** The paper's Table 3 (i7-7700, 5 packets/s of 705 B). */
+  private static final int[] PAPER_N = {25, 50, 75, 100, 125, 150, 175, 200, 225, 256};
+  private static final double[] PAPER_CS = {0.84, 3.40, 4.02, 4.25, 21.30, 60.01, 79.29, 92.07, 94.92, 94.82};
+  private static final double[] PAPER_CD = {0.08, 0.06, 0.10, 0.13, 0.56, 3.20, 8.69, 15.09, 17.52, 20.29};
+
+  private RadioBench() {}
+
+  public static void main(String[] args) throws Exception {
+    double seconds = 60;
+    double warmup = 3;
+    boolean dcf = false;
+    boolean wake = false;
+    int[] ns = {25, 50, 100, 200, 256, 500, 1000};
+    for (int i = 0; i < args.length; i++) {
+      switch (args[i]) {
+        case "--seconds" -> seconds = Double.parseDouble(args[++i]);
+        case "--warmup" -> warmup = Double.parseDouble(args[++i]);
+        case "--dcf" -> dcf = true;
+        case "--wake" -> wake = true;
+        case "--n" -> {
+          String[] parts = args[++i].split(",");
+          ns = new int[parts.length];
+          for (int k = 0; k < parts.length; k++) {
+            ns[k] = Integer.parseInt(parts[k].trim());
+          }
+        }
+        default -> {
+          System.err.println("usage: bench-radio [--seconds S] [--warmup S] [--n 25,50,100] [--dcf] [--wake]");
+          System.exit(2);
+        }
+      }
+    }
+    int cores = Runtime.getRuntime().availableProcessors();
+    System.out.printf(Locale.ROOT, "Radio medium: N UAVs all in range (UNRESTRICTED), 5 packets/s of %d B each (airtime %d us),%n",
+        PAYLOAD, org.ardusim.radio.Airtime.nanos(PAYLOAD) / 1000);
+    System.out.printf(Locale.ROOT, "CS and CD on, DCF %s, one sender + one receiver thread per UAV, real clock; %.0f s measured after %.0f s warm-up; %d cores.%n",
+        dcf ? "on" : "off", seconds, warmup, cores);
+    System.out.println(wake
+        ? "Load: each sender thread sleeps until its instant, then calls Radio.send (requests carry thread wake-up latency)."
+        : "Load: each send is requested at its scheduled instant with SimulatedMedium.sendAt (exact offered load).");
+    System.out.printf(Locale.ROOT, "%6s | %8s %8s | %8s %8s | %10s %10s %11s | %8s %9s | %s%n", "N", "CS %", "CD %",
+        "paperCS", "paperCD", "offered/s", "sent/s", "delivered/s", "CPU %", "late sends", "other counters");
+    for (int n : ns) {
+      Result r = run(n, seconds, warmup, dcf, wake);
+      int p = paperIndex(n);
+      String pcs = p < 0 ? "-" : String.format(Locale.ROOT, "%.2f", PAPER_CS[p]);
+      String pcd = p < 0 ? "-" : String.format(Locale.ROOT, "%.2f", PAPER_CD[p]);
+      RadioStats s = r.stats;
+      System.out.printf(Locale.ROOT, "%6d | %8.2f %8.2f | %8s %8s | %10.0f %10.0f %11.0f | %8.0f %8.1f%% | lostTx=%d dropped=%d%n",
+          n, s.carrierSensePercent(), s.collisionPercent(), pcs, pcd, n * 5.0, s.sent() / r.seconds,
+          s.delivered() / r.seconds, r.cpuPercent, r.latePercent, s.lostTransmitting(), s.droppedBufferFull());
+    }
+    System.out.printf(Locale.ROOT, "CPU %% is process CPU time over wall time (100 = one core, %d = all cores).%n", cores * 100);
+    System.out.println("late sends: sends whose thread reached the medium more than 10 ms after their scheduled instant"
+        + " (with sendAt the request still counts at its instant unless the medium had already passed it).");
+  }
+
+  private static int paperIndex(int n) {
+    for (int i = 0; i < PAPER_N.length; i++) {
+      if (PAPER_N[i] == n) {
+        return i;
+      }
+    }
+    return -1;
+  }
+
+  private record Result(RadioStats stats, double seconds, double cpuPercent, double latePercent) {}
+
+  private static Result run(int n, double seconds, double warmup, boolean dcf, boolean wake)
+      throws InterruptedException {
+    SystemRadioClock clock = new SystemRadioClock();
+    RadioConfig config = RadioConfig.defaults().withChannel("UNRESTRICTED", 0).withDcf(dcf).withSeed(n);
+    SimulatedMedium medium = new SimulatedMedium(config, n, null, clock, null);
+    List<Thread> threads = new ArrayList<>();
+    AtomicLong late = new AtomicLong();
+    AtomicLong requests = new AtomicLong();
+    long start = clock.nanoTime() + 100_000_000L;
+    long measureFrom = start + (long) (warmup * 1e9);
+    long stopAt = measureFrom + (long) (seconds * 1e9);
+    SplittableRandom phases = new SplittableRandom(n);
+    for (int i = 0; i < n; i++) {
+      Radio radio = medium.radio(i);
+      int id = i;
+      long phase = phases.nextLong(PERIOD_NANOS);
+      threads.add(new Thread(() -> {
+        try {
+          while (true) {
+            radio.receive();
+          }
+        } catch (RadioClosedException | InterruptedException done) {
+          // closed
+        }
+      }, "rx-" + i));
+      threads.add(new Thread(() -> {
+        byte[] payload = new byte[PAYLOAD];
+        try {
+          for (long next = start + phase; next < stopAt; next += PERIOD_NANOS) {
+            if (wake) {
+              long wait;
+              while ((wait = next - clock.nanoTime()) > 0) {
+                LockSupport.parkNanos(wait);
+              }
+            }
+            if (next >= measureFrom) {
+              requests.incrementAndGet();
+              if (clock.nanoTime() - next > 10_000_000L) {
+                late.incrementAndGet();
+              }
+            }
+            if (wake) {
+              radio.send(payload);
+            } else {
+              medium.sendAt(id, payload, next);
+            }
+          }
+        } catch (RadioClosedException | InterruptedException done) {
+          // closed
+        }
+      }, "tx-" + i));
+    }
+    threads.forEach(Thread::start);
+    sleepUntil(clock, measureFrom);
+    RadioStats before = medium.totalStats();
+    long cpuBefore = processCpuNanos();
+    long wallBefore = System.nanoTime();
+    sleepUntil(clock, stopAt);
+    RadioStats after = medium.totalStats();
+    long cpu = processCpuNanos() - cpuBefore;
+    long wall = System.nanoTime() - wallBefore;
+    medium.close();
+    for (Thread t : threads) {
+      t.join();
+    }
+    long req = Math.max(1, requests.get());
+    return new Result(minus(after, before), wall / 1e9, 100.0 * cpu / wall, 100.0 * late.get() / req);
+  }
+
+  private static void sleepUntil(SystemRadioClock clock, long t) {
+    long wait;
+    while ((wait = t - clock.nanoTime()) > 0) {
+      LockSupport.parkNanos(wait);
+    }
+  }
+
+  private static long processCpuNanos() {
+    var os = ManagementFactory.getOperatingSystemMXBean();
+    if (os instanceof com.sun.management.OperatingSystemMXBean sun) {
+      return sun.getProcessCpuTime();
+    }
+    return 0;
+  }
+
+  private static RadioStats minus(RadioStats a, RadioStats b) {
+    return new RadioStats(a.sent() - b.sent(), a.waitedOwnFrame() - b.waitedOwnFrame(),
+        a.waitedCarrier() - b.waitedCarrier(), a.potentiallyReceived() - b.potentiallyReceived(),
+        a.lostChannel() - b.lostChannel(), a.lostTransmitting() - b.lostTransmitting(),
+        a.collided() - b.collided(), a.droppedBufferFull() - b.droppedBufferFull(),
+        a.delivered() - b.delivered(), a.leftInBuffer() - b.leftInBuffer(), a.inFlight() - b.inFlight(), 0);
+  }
+}

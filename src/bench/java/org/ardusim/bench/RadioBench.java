@@ -26,6 +26,7 @@ public final class RadioBench {
 
   private static final long PERIOD_NANOS = 200_000_000L;
   private static final int PAYLOAD = 705;
+  private static final long JITTER_NANOS = 10_000_000L;
   /** The paper's Table 3 (i7-7700, 5 packets/s of 705 B). */
   private static final int[] PAPER_N = {25, 50, 75, 100, 125, 150, 175, 200, 225, 256};
   private static final double[] PAPER_CS = {0.84, 3.40, 4.02, 4.25, 21.30, 60.01, 79.29, 92.07, 94.92, 94.82};
@@ -63,6 +64,7 @@ public final class RadioBench {
         PAYLOAD, org.ardusim.radio.Airtime.nanos(PAYLOAD) / 1000);
     System.out.printf(Locale.ROOT, "CS and CD on, DCF %s, one sender + one receiver thread per UAV, real clock; %.0f s measured after %.0f s warm-up; %d cores.%n",
         dcf ? "on" : "off", seconds, warmup, cores);
+    System.out.println("Each UAV sends every 200 ms on its own random phase, each send jittered uniformly by +-10 ms.");
     System.out.println(wake
         ? "Load: each sender thread sleeps until its instant, then calls Radio.send (requests carry thread wake-up latency)."
         : "Load: each send is requested at its scheduled instant with SimulatedMedium.sendAt (exact offered load).");
@@ -122,7 +124,13 @@ public final class RadioBench {
       threads.add(new Thread(() -> {
         byte[] payload = new byte[PAYLOAD];
         try {
-          for (long next = start + phase; next < stopAt; next += PERIOD_NANOS) {
+          SplittableRandom jitter = new SplittableRandom(31L * n + id);
+          for (long k = 0; ; k++) {
+            // a sleep-based talker: every 200 ms on its own schedule, give or take 10 ms
+            long next = start + phase + k * PERIOD_NANOS + jitter.nextLong(-JITTER_NANOS, JITTER_NANOS + 1);
+            if (next >= stopAt) {
+              break;
+            }
             if (wake) {
               long wait;
               while ((wait = next - clock.nanoTime()) > 0) {

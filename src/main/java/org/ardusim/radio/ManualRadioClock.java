@@ -44,7 +44,12 @@ public final class ManualRadioClock implements RadioClock {
     if (deltaNanos < 0) {
       throw new IllegalArgumentException("negative advance " + deltaNanos);
     }
-    advanceTo(nowNanos + deltaNanos);
+    synchronized (this) {
+      nowNanos += deltaNanos;
+    }
+    for (Runnable listener : listeners) {
+      listener.run();
+    }
   }
 
   @Override

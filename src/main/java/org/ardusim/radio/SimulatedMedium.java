@@ -35,9 +35,11 @@ import java.util.concurrent.locks.ReentrantLock;
  *
  * <h2>Concurrency</h2>
  * One lock guards the whole medium; each UAV has two conditions (sender, receiver). Blocked
- * senders sleep until their intent's instant or until it is committed; blocked receivers sleep
- * until the earliest end of a frame that can still be delivered to them, or until a frame that
- * ends earlier arrives. Nothing polls. The medium starts no thread.
+ * senders sleep until their intent's instant (a timed wait to exactly that instant) or until
+ * another thread commits it. Blocked receivers sleep until the medium's one delivery thread, which
+ * sleeps until the earliest end of a frame that a sleeping receiver can still get, wakes exactly
+ * the receivers whose frame has arrived: one wake-up per delivered frame, none for collided ones.
+ * Nothing polls. {@link #close()} stops the delivery thread.
  *
  * <h2>Cost</h2>
  * A frame costs O(receivers in range) to offer (found through a {@link SpatialGrid} for
@@ -79,6 +81,11 @@ public final class SimulatedMedium implements AutoCloseable {
 
   private final ReentrantLock lock = new ReentrantLock();
   private final PriorityQueue<Intent> intents = new PriorityQueue<>(INTENT_ORDER);
+  /** When sleeping receivers have a frame due: served by the delivery thread. */
+  private final PriorityQueue<Wake> wakes = new PriorityQueue<>(Comparator.comparingLong((Wake w) -> w.atNanos));
+  private final Condition deliveryReady = lock.newCondition();
+  private long deliveryDeadlineNanos = Long.MAX_VALUE;
+  private final Thread delivery;
   /** Frames in start order, kept while they can still matter for carrier sensing. */
   private final ArrayDeque<Frame> recent = new ArrayDeque<>();
   private final double[] senderPos = new double[3];
@@ -128,6 +135,9 @@ public final class SimulatedMedium implements AutoCloseable {
         ? new SpatialGrid(uavCount, maxRangeM + maxSpeedMps * GRID_REFRESH_NANOS / 1e9)
         : null;
     clock.onAdvance(this::wakeEveryone);
+    this.delivery = new Thread(this::deliveryLoop, "radio-medium-delivery");
+    delivery.setDaemon(true);
+    delivery.start();
   }
 
   /** The radio of UAV {@code uavId}. */
@@ -186,7 +196,7 @@ public final class SimulatedMedium implements AutoCloseable {
     }
   }
 
-  /** Closes every radio; blocked callers get {@link RadioClosedException}. */
+  /** Closes every radio and stops the delivery thread; blocked callers get {@link RadioClosedException}. */
   @Override
   public void close() {
     lock.lock();
@@ -197,8 +207,22 @@ public final class SimulatedMedium implements AutoCloseable {
         n.txReady.signalAll();
         n.rxReady.signalAll();
       }
+      deliveryReady.signalAll();
     } finally {
       lock.unlock();
+    }
+    if (Thread.currentThread() != delivery) {
+      boolean interrupted = false;
+      while (delivery.isAlive()) {
+        try {
+          delivery.join();
+        } catch (InterruptedException e) {
+          interrupted = true;
+        }
+      }
+      if (interrupted) {
+        Thread.currentThread().interrupt();
+      }
     }
   }
 
@@ -428,8 +452,8 @@ public final class SimulatedMedium implements AutoCloseable {
     a.overlapped = overlapped;
     r.pending.add(a);
     r.pendingBytes += len;
-    if (r.rxWaiters > 0 && !overlapped && f.endNanos < r.rxWaitDeadlineNanos) {
-      r.rxReady.signalAll();
+    if (r.rxWaiters > 0 && !overlapped) {
+      scheduleWake(r, f.endNanos);
     }
   }
 
@@ -494,23 +518,84 @@ public final class SimulatedMedium implements AutoCloseable {
         if (now >= deadline) {
           return null;
         }
-        long next = deadline;
-        for (Arrival p : r.pending) {
-          if (!p.overlapped && !p.lostTransmitting && p.frame.endNanos < next) {
-            next = p.frame.endNanos;
-          }
+        long next = nextDeliverableEnd(r);
+        if (next < deadline) {
+          scheduleWake(r, next);
         }
         r.rxWaiters++;
-        r.rxWaitDeadlineNanos = r.rxWaiters == 1 ? next : Math.min(r.rxWaitDeadlineNanos, next);
         try {
-          clock.awaitUntil(r.rxReady, next);
+          clock.awaitUntil(r.rxReady, deadline); // woken by the delivery thread when a frame is due
         } finally {
-          if (--r.rxWaiters == 0) {
-            r.rxWaitDeadlineNanos = Long.MAX_VALUE;
-          }
+          r.rxWaiters--;
         }
         now = advance(clock.nanoTime());
       }
+    } finally {
+      lock.unlock();
+    }
+  }
+
+  private static long nextDeliverableEnd(Node r) {
+    long next = Long.MAX_VALUE;
+    for (Arrival p : r.pending) {
+      if (!p.overlapped && !p.lostTransmitting && p.frame.endNanos < next) {
+        next = p.frame.endNanos;
+      }
+    }
+    return next;
+  }
+
+  /** Asks the delivery thread to look at sleeping receiver {@code r} at {@code atNanos}. */
+  private void scheduleWake(Node r, long atNanos) {
+    if (atNanos >= r.wakeAtNanos) {
+      return; // it will be looked at earlier anyway
+    }
+    r.wakeAtNanos = atNanos;
+    wakes.add(new Wake(atNanos, r));
+    if (atNanos < deliveryDeadlineNanos) {
+      deliveryReady.signal();
+    }
+  }
+
+  /**
+   * The delivery thread: sleeps until the earliest instant a sleeping receiver has a frame due,
+   * decides the frames that ended and wakes only the receivers that got one. Frames that collided
+   * wake nobody, and every receiver wakes once per delivered frame, not once at the start and once
+   * at the end. Stopped by {@link #close()}.
+   */
+  private void deliveryLoop() {
+    lock.lock();
+    try {
+      while (!closed) {
+        long now = advance(clock.nanoTime());
+        Wake w;
+        while ((w = wakes.peek()) != null && w.atNanos <= now) {
+          wakes.poll();
+          Node r = w.node;
+          if (r.wakeAtNanos != w.atNanos) {
+            continue; // superseded by an earlier wake that has already been served
+          }
+          r.wakeAtNanos = Long.MAX_VALUE;
+          if (r.rxWaiters == 0) {
+            continue;
+          }
+          settle(r, now);
+          if (!r.rx.isEmpty()) {
+            r.rxReady.signalAll();
+          } else {
+            long next = nextDeliverableEnd(r);
+            if (next != Long.MAX_VALUE) {
+              scheduleWake(r, next);
+            }
+          }
+        }
+        Wake head = wakes.peek();
+        deliveryDeadlineNanos = head == null ? Long.MAX_VALUE : head.atNanos;
+        clock.awaitUntil(deliveryReady, deliveryDeadlineNanos);
+        deliveryDeadlineNanos = Long.MIN_VALUE; // awake: nobody needs to signal
+      }
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
     } finally {
       lock.unlock();
     }
@@ -544,6 +629,7 @@ public final class SimulatedMedium implements AutoCloseable {
         n.txReady.signalAll();
         n.rxReady.signalAll();
       }
+      deliveryReady.signalAll();
     } finally {
       lock.unlock();
     }
@@ -613,6 +699,16 @@ public final class SimulatedMedium implements AutoCloseable {
     }
   }
 
+  private static final class Wake {
+    final long atNanos;
+    final Node node;
+
+    Wake(long atNanos, Node node) {
+      this.atNanos = atNanos;
+      this.node = node;
+    }
+  }
+
   /** A send waiting for its instant. */
   private static final class Intent {
     final Node node;
@@ -647,7 +743,7 @@ public final class SimulatedMedium implements AutoCloseable {
     long rxBytes;
     long airEndNanos = Long.MIN_VALUE;
     int rxWaiters;
-    long rxWaitDeadlineNanos = Long.MAX_VALUE;
+    long wakeAtNanos = Long.MAX_VALUE;
     boolean closed;
     long sent;
     long waitedOwnFrame;

@@ -14,8 +14,9 @@
  * through {@link org.ardusim.radio.PositionSource} and time through
  * {@link org.ardusim.radio.RadioClock}, both implemented by whoever hosts the radios.
  *
- * <p>Threads: the simulated medium starts none (it runs on the callers' threads under one
- * lock); each {@link org.ardusim.radio.UdpRadio} owns one receiver thread, stopped by
- * {@code close()}.
+ * <p>Threads: the simulated medium runs on its callers' threads under one lock and owns one
+ * delivery thread ({@code radio-medium-delivery}) that wakes receivers when their frames end;
+ * each {@link org.ardusim.radio.UdpRadio} owns one receiver thread ({@code udp-radio-<id>}). Both
+ * are stopped (and joined) by {@code close()}.
  */
 package org.ardusim.radio;

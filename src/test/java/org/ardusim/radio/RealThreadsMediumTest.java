@@ -32,7 +32,10 @@ class RealThreadsMediumTest {
   void fiftyUavsReportCarrierSenseAndCollisionRatesEqualToAnOfflineRecomputation() throws Exception {
     SystemRadioClock clock = new SystemRadioClock();
     Recorder log = new Recorder();
-    RadioConfig config = RadioConfig.defaults().withChannel("UNRESTRICTED", 0).withSeed(2026);
+    // buffers large enough that even a receiver thread starved for minutes drops nothing, so that
+    // every outcome is decided by timing alone and can be recomputed from the intervals
+    RadioConfig config = RadioConfig.defaults().withChannel("UNRESTRICTED", 0).withSeed(2026)
+        .withBufferBytes(64 << 20);
     SimulatedMedium medium = new SimulatedMedium(config, UAVS, null, clock, log);
     List<Thread> receivers = new ArrayList<>();
     List<Thread> senders = new ArrayList<>();

@@ -342,6 +342,37 @@ class SimulatedMediumTest {
   }
 
   @Test
+  void closingTheMediumStopsItsDeliveryThread() {
+    long before = deliveryThreads();
+    SimulatedMedium m = new SimulatedMedium(unrestricted(), 2, null, clock, null);
+    assertThat(deliveryThreads()).isEqualTo(before + 1);
+    m.close();
+    m.close(); // idempotent
+    assertThat(deliveryThreads()).isEqualTo(before);
+  }
+
+  private static long deliveryThreads() {
+    return Thread.getAllStackTraces().keySet().stream()
+        .filter(t -> t.isAlive() && t.getName().equals("radio-medium-delivery")).count();
+  }
+
+  @Test
+  void aReceiverAsleepThroughACollisionStillGetsTheNextGoodFrame() throws Exception {
+    SimulatedMedium m = medium(unrestricted().withCarrierSensing(false), atOrigin(3));
+    Async<byte[]> rx = Async.start("rx", () -> m.radio(2).receive());
+    Async.awaitCondition("the receiver sleeps", () -> m.waitingReceivers() == 1);
+    m.radio(0).send(new byte[] {1});
+    clock.advanceTo(50 * US);
+    m.radio(1).send(new byte[] {2}); // collides with the first at UAV 2
+    clock.advanceTo(1_000 * US);
+    assertThat(rx.isDone()).isFalse();
+    m.radio(0).send(new byte[] {3});
+    clock.advanceTo(2_000 * US);
+    assertThat(rx.join()).containsExactly(3);
+    assertThat(m.radio(2).stats().collided()).isEqualTo(2);
+  }
+
+  @Test
   void anInterruptedSenderWithdrawsItsFrame() throws Exception {
     SimulatedMedium m = medium(unrestricted(), atOrigin(2));
     m.radio(0).send(new byte[705]);

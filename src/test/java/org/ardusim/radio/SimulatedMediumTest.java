@@ -478,6 +478,41 @@ class SimulatedMediumTest {
   }
 
   @Test
+  void fixedRangeReachesAReceiverAtExactlyTheRangeAndNotJustBeyond() throws Exception {
+    SimulatedMedium m = medium(RadioConfig.defaults().withChannel("FIXED_RANGE", 800), onXAxis(0, 800, -800.001));
+    m.radio(0).send(new byte[10]);
+    clock.advanceBy(AIR_705);
+    assertThat(m.radio(1).poll()).isPresent();
+    assertThat(m.radio(2).poll()).isEmpty();
+    assertThat(m.radio(2).stats().potentiallyReceived()).isZero();
+  }
+
+  @Test
+  void distancesAreThreeDimensional() throws Exception {
+    // 600 m east and 600 m up: 848.5 m away, beyond an 800 m range
+    SimulatedMedium m = medium(RadioConfig.defaults(), new double[][] {{0, 0, 0}, {600, 0, 600}});
+    m.radio(0).send(new byte[10]);
+    clock.advanceBy(AIR_705);
+    assertThat(m.radio(1).stats().potentiallyReceived()).isZero();
+  }
+
+  @Test
+  void theFactoryBuildsAMediumWithOneRadioPerUav() throws Exception {
+    try (SimulatedMedium m = RadioFactory.simulated(unrestricted(), 4, null, clock)) {
+      assertThat(m.uavCount()).isEqualTo(4);
+      assertThat(m.radio(3).uavId()).isEqualTo(3);
+      assertThat(m.channelModel().name()).isEqualTo("UNRESTRICTED");
+      assertThatThrownBy(() -> m.radio(4)).isInstanceOf(IllegalArgumentException.class).hasMessageContaining("UAV 4");
+    }
+  }
+
+  @Test
+  void aSpedUpSystemClockNeedsAPositiveFactor() {
+    assertThatThrownBy(() -> new SystemRadioClock(0)).isInstanceOf(IllegalArgumentException.class);
+    assertThat(new SystemRadioClock(10).speedUp()).isEqualTo(10.0);
+  }
+
+  @Test
   void dcfWithoutCarrierSensingIsRefused() {
     assertThatThrownBy(() -> RadioConfig.defaults().withCarrierSensing(false).withDcf(true))
         .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("carrier sensing");

@@ -97,6 +97,21 @@ class UdpRadioTest {
   }
 
   @Test
+  void aFullReceptionQueueDropsAndCounts() throws Exception {
+    try (UdpRadio small = new UdpRadio(new UdpRadioConfig(3, broadcast, port, null, Radio.MAX_PAYLOAD_BYTES))) {
+      for (int i = 0; i < 3; i++) {
+        a.send(new byte[1000]);
+      }
+      Async.awaitCondition("the three frames reach UAV 3", () -> small.stats().potentiallyReceived() == 3);
+      RadioStats s = small.stats();
+      assertThat(s.leftInBuffer()).isEqualTo(1);
+      assertThat(s.droppedBufferFull()).isEqualTo(2);
+      assertThat(small.poll()).isPresent();
+      assertThat(small.poll()).isEmpty();
+    }
+  }
+
+  @Test
   void receiveWithTimeoutReturnsEmptyWhenNothingArrives() throws Exception {
     assertThat(b.receive(Duration.ofMillis(50))).isEmpty();
   }

@@ -7,6 +7,7 @@ import java.util.Locale;
 import java.util.SplittableRandom;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.locks.LockSupport;
+import org.ardusim.radio.PositionSource;
 import org.ardusim.radio.Radio;
 import org.ardusim.radio.RadioClosedException;
 import org.ardusim.radio.RadioConfig;
@@ -39,6 +40,7 @@ public final class RadioBench {
     double warmup = 3;
     boolean dcf = false;
     boolean wake = false;
+    double areaM = 0;
     int[] ns = {25, 50, 100, 200, 256, 500, 1000};
     for (int i = 0; i < args.length; i++) {
       switch (args[i]) {
@@ -46,6 +48,7 @@ public final class RadioBench {
         case "--warmup" -> warmup = Double.parseDouble(args[++i]);
         case "--dcf" -> dcf = true;
         case "--wake" -> wake = true;
+        case "--area" -> areaM = Double.parseDouble(args[++i]);
         case "--n" -> {
           String[] parts = args[++i].split(",");
           ns = new int[parts.length];
@@ -54,14 +57,19 @@ public final class RadioBench {
           }
         }
         default -> {
-          System.err.println("usage: bench-radio [--seconds S] [--warmup S] [--n 25,50,100] [--dcf] [--wake]");
+          System.err.println("usage: bench-radio [--seconds S] [--warmup S] [--n 25,50,100] [--dcf] [--wake] [--area M]");
           System.exit(2);
         }
       }
     }
     int cores = Runtime.getRuntime().availableProcessors();
-    System.out.printf(Locale.ROOT, "Radio medium: N UAVs all in range (UNRESTRICTED), 5 packets/s of %d B each (airtime %d us),%n",
-        PAYLOAD, org.ardusim.radio.Airtime.nanos(PAYLOAD) / 1000);
+    if (areaM > 0) {
+      System.out.printf(Locale.ROOT, "Radio medium: N UAVs spread uniformly over %.0f m x %.0f m, FIXED_RANGE 800 m, 5 packets/s of %d B each (airtime %d us),%n",
+          areaM, areaM, PAYLOAD, org.ardusim.radio.Airtime.nanos(PAYLOAD) / 1000);
+    } else {
+      System.out.printf(Locale.ROOT, "Radio medium: N UAVs all in range (UNRESTRICTED), 5 packets/s of %d B each (airtime %d us),%n",
+          PAYLOAD, org.ardusim.radio.Airtime.nanos(PAYLOAD) / 1000);
+    }
     System.out.printf(Locale.ROOT, "CS and CD on, DCF %s, one sender + one receiver thread per UAV, real clock; %.0f s measured after %.0f s warm-up; %d cores.%n",
         dcf ? "on" : "off", seconds, warmup, cores);
     System.out.println("Each UAV sends every 200 ms on its own random phase, each send jittered uniformly by +-10 ms.");
@@ -71,14 +79,15 @@ public final class RadioBench {
     System.out.printf(Locale.ROOT, "%6s | %8s %8s | %8s %8s | %10s %10s %11s | %8s %9s | %s%n", "N", "CS %", "CD %",
         "paperCS", "paperCD", "offered/s", "sent/s", "delivered/s", "CPU %", "late sends", "other counters");
     for (int n : ns) {
-      Result r = run(n, seconds, warmup, dcf, wake);
+      Result r = run(n, seconds, warmup, dcf, wake, areaM);
       int p = paperIndex(n);
       String pcs = p < 0 ? "-" : String.format(Locale.ROOT, "%.2f", PAPER_CS[p]);
       String pcd = p < 0 ? "-" : String.format(Locale.ROOT, "%.2f", PAPER_CD[p]);
       RadioStats s = r.stats;
-      System.out.printf(Locale.ROOT, "%6d | %8.2f %8.2f | %8s %8s | %10.0f %10.0f %11.0f | %8.0f %8.1f%% | lostTx=%d dropped=%d%n",
+      System.out.printf(Locale.ROOT, "%6d | %8.2f %8.2f | %8s %8s | %10.0f %10.0f %11.0f | %8.0f %8.1f%% | lostTx=%d dropped=%d receivers/frame=%.1f%n",
           n, s.carrierSensePercent(), s.collisionPercent(), pcs, pcd, n * 5.0, s.sent() / r.seconds,
-          s.delivered() / r.seconds, r.cpuPercent, r.latePercent, s.lostTransmitting(), s.droppedBufferFull());
+          s.delivered() / r.seconds, r.cpuPercent, r.latePercent, s.lostTransmitting(), s.droppedBufferFull(),
+          s.sent() == 0 ? 0.0 : (double) s.potentiallyReceived() / s.sent());
     }
     System.out.printf(Locale.ROOT, "CPU %% is process CPU time over wall time (100 = one core, %d = all cores).%n", cores * 100);
     System.out.println("late sends: sends whose thread reached the medium more than 10 ms after their scheduled instant"
@@ -96,11 +105,21 @@ public final class RadioBench {
 
   private record Result(RadioStats stats, double seconds, double cpuPercent, double latePercent) {}
 
-  private static Result run(int n, double seconds, double warmup, boolean dcf, boolean wake)
+  private static Result run(int n, double seconds, double warmup, boolean dcf, boolean wake, double areaM)
       throws InterruptedException {
     SystemRadioClock clock = new SystemRadioClock();
     RadioConfig config = RadioConfig.defaults().withChannel("UNRESTRICTED", 0).withDcf(dcf).withSeed(n);
-    SimulatedMedium medium = new SimulatedMedium(config, n, null, clock, null);
+    PositionSource positions = null;
+    if (areaM > 0) {
+      config = config.withChannel("FIXED_RANGE", 800);
+      SplittableRandom place = new SplittableRandom(7L * n);
+      double[][] xyz = new double[n][];
+      for (int i = 0; i < n; i++) {
+        xyz[i] = new double[] {place.nextDouble(areaM), place.nextDouble(areaM), 50};
+      }
+      positions = PositionSource.fixed(xyz);
+    }
+    SimulatedMedium medium = new SimulatedMedium(config, n, positions, clock, null);
     List<Thread> threads = new ArrayList<>();
     AtomicLong late = new AtomicLong();
     AtomicLong requests = new AtomicLong();

@@ -50,6 +50,17 @@
       <version>4.7.7</version>
     </dependency>
 
+    <dependency>
+      <groupId>com.formdev</groupId>
+      <artifactId>flatlaf</artifactId>
+      <version>3.6</version>
+    </dependency>
+    <dependency>
+      <groupId>org.jfree</groupId>
+      <artifactId>jfreechart</artifactId>
+      <version>1.5.6</version>
+    </dependency>
+
     <!-- tests and benchmarks only -->
     <dependency>
       <groupId>org.junit.jupiter</groupId>

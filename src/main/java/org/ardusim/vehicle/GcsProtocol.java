@@ -1,0 +1,929 @@
+package org.ardusim.vehicle;
+
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.ardusim.mavlink.CopterMode;
+import org.ardusim.mavlink.MavCmd;
+import org.ardusim.mavlink.MavFrame;
+import org.ardusim.mavlink.MavLandedState;
+import org.ardusim.mavlink.MavMissionResult;
+import org.ardusim.mavlink.MavModeFlag;
+import org.ardusim.mavlink.MavProtocolCapability;
+import org.ardusim.mavlink.MavResult;
+import org.ardusim.mavlink.MavSeverity;
+import org.ardusim.mavlink.MavState;
+import org.ardusim.mavlink.MavlinkMessage;
+import org.ardusim.mavlink.messages.Attitude;
+import org.ardusim.mavlink.messages.AutopilotVersion;
+import org.ardusim.mavlink.messages.BatteryStatus;
+import org.ardusim.mavlink.messages.CommandAck;
+import org.ardusim.mavlink.messages.CommandInt;
+import org.ardusim.mavlink.messages.CommandLong;
+import org.ardusim.mavlink.messages.EkfStatusReport;
+import org.ardusim.mavlink.messages.ExtendedSysState;
+import org.ardusim.mavlink.messages.GlobalPositionInt;
+import org.ardusim.mavlink.messages.GpsRawInt;
+import org.ardusim.mavlink.messages.Heartbeat;
+import org.ardusim.mavlink.messages.HomePosition;
+import org.ardusim.mavlink.messages.LocalPositionNed;
+import org.ardusim.mavlink.messages.MessageInterval;
+import org.ardusim.mavlink.messages.MissionAck;
+import org.ardusim.mavlink.messages.MissionClearAll;
+import org.ardusim.mavlink.messages.MissionCount;
+import org.ardusim.mavlink.messages.MissionCurrent;
+import org.ardusim.mavlink.messages.MissionItemInt;
+import org.ardusim.mavlink.messages.MissionItemReached;
+import org.ardusim.mavlink.messages.MissionRequest;
+import org.ardusim.mavlink.messages.MissionRequestInt;
+import org.ardusim.mavlink.messages.MissionRequestList;
+import org.ardusim.mavlink.messages.MissionSetCurrent;
+import org.ardusim.mavlink.messages.ParamRequestList;
+import org.ardusim.mavlink.messages.ParamRequestRead;
+import org.ardusim.mavlink.messages.ParamSet;
+import org.ardusim.mavlink.messages.ParamValue;
+import org.ardusim.mavlink.messages.RcChannels;
+import org.ardusim.mavlink.messages.RcChannelsOverride;
+import org.ardusim.mavlink.messages.RequestDataStream;
+import org.ardusim.mavlink.messages.SetMode;
+import org.ardusim.mavlink.messages.SetPositionTargetGlobalInt;
+import org.ardusim.mavlink.messages.SetPositionTargetLocalNed;
+import org.ardusim.mavlink.messages.Statustext;
+import org.ardusim.mavlink.messages.SysStatus;
+import org.ardusim.mavlink.messages.SystemTime;
+import org.ardusim.mavlink.messages.Timesync;
+import org.ardusim.mavlink.messages.VfrHud;
+import org.ardusim.vehicle.dynamics.Multicopter;
+import org.ardusim.vehicle.mission.MissionItem;
+import org.ardusim.vehicle.mode.Mode;
+import org.ardusim.vehicle.mode.ModeAuto;
+import org.ardusim.vehicle.mode.ModeGuided;
+import org.ardusim.vehicle.net.Connection;
+import org.ardusim.vehicle.param.ParamDef;
+import org.ardusim.vehicle.param.ParamTable;
+
+/**
+ * The vehicle's MAVLink side, run on the physics thread: commands and their COMMAND_ACK, the parameter protocol,
+ * the mission protocol (both directions, int and legacy float items), stream rates and telemetry.
+ */
+final class GcsProtocol {
+    // telemetry kinds
+    static final int S_HEARTBEAT = 0, S_SYS_STATUS = 1, S_SYSTEM_TIME = 2, S_GPS_RAW_INT = 3, S_ATTITUDE = 4,
+            S_GPI = 5, S_LPN = 6, S_VFR_HUD = 7, S_MISSION_CURRENT = 8, S_BATTERY_STATUS = 9, S_HOME_POSITION = 10,
+            S_EKF = 11, S_EXT_SYS_STATE = 12, S_RC_CHANNELS = 13, S_AUTOPILOT_VERSION = 14, S_COUNT = 15;
+    static final int[] MSG_ID = {0, 1, 2, 24, 30, 33, 32, 74, 42, 147, 242, 193, 245, 65, 148};
+    private static final ParamTable PT = Vehicle.PARAMS;
+    private static final int SR_EXT_STAT = PT.require("SR0_EXT_STAT");
+    private static final int SR_EXTRA1 = PT.require("SR0_EXTRA1");
+    private static final int SR_EXTRA2 = PT.require("SR0_EXTRA2");
+    private static final int SR_EXTRA3 = PT.require("SR0_EXTRA3");
+    private static final int SR_POSITION = PT.require("SR0_POSITION");
+    private static final int SR_RC_CHAN = PT.require("SR0_RC_CHAN");
+    private static final int SR_RAW_SENS = PT.require("SR0_RAW_SENS");
+    /** The SR0 parameter that rates each telemetry kind, -1 for none. */
+    private static final int[] GROUP = {-1, SR_EXT_STAT, SR_EXTRA3, SR_EXT_STAT, SR_EXTRA1, SR_POSITION, SR_POSITION,
+        SR_EXTRA2, SR_EXT_STAT, SR_EXTRA3, -1, SR_EXTRA3, SR_EXTRA3, SR_RC_CHAN, -1};
+    private static final long NO_OVERRIDE = Long.MIN_VALUE;
+    private static final float FORCE = MavCmd.ARM_DISARM_FORCE;
+    private static final double UPLOAD_TIMEOUT_S = 1.5;
+    private static final int UPLOAD_RETRIES = 5;
+    private static final long SW_VERSION = 0x04070000L;
+    private static final byte[] GIT_HASH = "90700977".getBytes(StandardCharsets.US_ASCII);
+    private static final long SENSORS = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x400 | 0x800 | 0x1000 | 0x2000 | 0x4000
+            | 0x8000 | 0x10000 | 0x200000 | 0x2000000;
+
+    private final Vehicle v;
+    private final long[] overrideUs = new long[S_COUNT];
+    private final long[] intervalTicks = new long[S_COUNT];
+    private final long[] nextTick = new long[S_COUNT];
+    private final int[] rcBuf = new int[8];
+    private final int[] voltages = new int[10];
+    private final int[] voltagesExt = new int[4];
+    private boolean streamsDirty = true;
+
+    // mission upload state (one transfer at a time, bound to the link that started it)
+    private Connection upLink;
+    private int upCount;
+    private int upExpected;
+    private boolean upInt = true;
+    private final List<MissionItem> upItems = new ArrayList<>();
+    private double upLastS;
+    private int upRetries;
+
+    GcsProtocol(Vehicle v) {
+        this.v = v;
+        java.util.Arrays.fill(overrideUs, NO_OVERRIDE);
+    }
+
+    static boolean handles(int id) {
+        switch (id) {
+            case SetMode.ID: case ParamRequestRead.ID: case ParamRequestList.ID: case ParamSet.ID:
+            case org.ardusim.mavlink.messages.MissionItem.ID: case MissionRequest.ID: case MissionSetCurrent.ID:
+            case MissionRequestList.ID: case MissionCount.ID: case MissionClearAll.ID: case MissionAck.ID:
+            case MissionRequestInt.ID: case RequestDataStream.ID: case RcChannelsOverride.ID: case MissionItemInt.ID:
+            case CommandInt.ID: case CommandLong.ID: case SetPositionTargetLocalNed.ID:
+            case SetPositionTargetGlobalInt.ID: case Timesync.ID:
+                return true;
+            default:
+                return false;
+        }
+    }
+
+    private boolean forMe(int targetSystem) {
+        return targetSystem == 0 || targetSystem == v.sysId;
+    }
+
+    // ---------------------------------------------------------------- dispatch
+
+    void handle(Connection c, MavlinkMessage m) {
+        if (m instanceof CommandLong) {
+            CommandLong k = (CommandLong) m;
+            if (forMe(k.targetSystem())) {
+                ack(c, k.command(), command(c, k.command(), MavFrame.GLOBAL_RELATIVE_ALT, k.param1(), k.param2(), k.param3(),
+                        k.param4(), k.param5(), k.param6(), k.param7(), false, 0, 0));
+            }
+        } else if (m instanceof CommandInt) {
+            CommandInt k = (CommandInt) m;
+            if (forMe(k.targetSystem())) {
+                ack(c, k.command(), command(c, k.command(), k.frame(), k.param1(), k.param2(), k.param3(), k.param4(),
+                        k.x() / 1e7f, k.y() / 1e7f, k.z(), true, k.x(), k.y()));
+            }
+        } else if (m instanceof SetMode) {
+            SetMode s = (SetMode) m;
+            if (forMe(s.targetSystem())) {
+                int r = (s.baseMode() & MavModeFlag.CUSTOM_MODE_ENABLED) == 0 ? MavResult.UNSUPPORTED
+                        : setMode(CopterMode.of(s.customMode()), s.customMode());
+                ack(c, SetMode.ID, r);
+            }
+        } else if (m instanceof RcChannelsOverride) {
+            RcChannelsOverride o = (RcChannelsOverride) m;
+            if (forMe(o.targetSystem())) {
+                rcBuf[0] = o.chan1Raw();
+                rcBuf[1] = o.chan2Raw();
+                rcBuf[2] = o.chan3Raw();
+                rcBuf[3] = o.chan4Raw();
+                rcBuf[4] = o.chan5Raw();
+                rcBuf[5] = o.chan6Raw();
+                rcBuf[6] = o.chan7Raw();
+                rcBuf[7] = o.chan8Raw();
+                v.rcOverride(rcBuf);
+            }
+        } else if (m instanceof SetPositionTargetGlobalInt) {
+            SetPositionTargetGlobalInt p = (SetPositionTargetGlobalInt) m;
+            if (forMe(p.targetSystem())) {
+                positionTargetGlobal(p);
+            }
+        } else if (m instanceof SetPositionTargetLocalNed) {
+            SetPositionTargetLocalNed p = (SetPositionTargetLocalNed) m;
+            if (forMe(p.targetSystem())) {
+                positionTargetLocal(p);
+            }
+        } else if (m instanceof ParamRequestList) {
+            if (forMe(((ParamRequestList) m).targetSystem())) {
+                c.paramCursor = 0;
+            }
+        } else if (m instanceof ParamRequestRead) {
+            ParamRequestRead r = (ParamRequestRead) m;
+            if (forMe(r.targetSystem())) {
+                int i = r.paramIndex() >= 0 ? r.paramIndex() : PT.indexOf(r.paramId());
+                if (i >= 0 && i < PT.size()) {
+                    c.send(paramValue(i, r.paramIndex() >= 0 ? null : r.paramId()));
+                }
+            }
+        } else if (m instanceof ParamSet) {
+            ParamSet s = (ParamSet) m;
+            if (forMe(s.targetSystem())) {
+                paramSet(s.paramId(), s.paramValue());
+            }
+        } else if (m instanceof RequestDataStream) {
+            RequestDataStream r = (RequestDataStream) m;
+            if (forMe(r.targetSystem())) {
+                requestDataStream(r.reqStreamId(), r.startStop() == 0 ? 0 : r.reqMessageRate());
+            }
+        } else if (m instanceof Timesync) {
+            Timesync t = (Timesync) m;
+            if (t.tc1() == 0) {
+                c.send(new Timesync(v.timeBootMs() * 1_000_000L, t.ts1(), 0, 0));
+            }
+        } else {
+            missionMessage(c, m);
+        }
+    }
+
+    private void ack(Connection c, int command, int result) {
+        if (result >= 0) {
+            c.send(new CommandAck(command, result, 0, 0, 0, 0));
+        }
+    }
+
+    // ---------------------------------------------------------------- commands
+
+    private int command(Connection c, int cmd, int frame, float p1, float p2, float p3, float p4, float p5, float p6,
+                        float p7, boolean isInt, int xE7, int yE7) {
+        switch (cmd) {
+            case MavCmd.COMPONENT_ARM_DISARM: {
+                boolean force = p2 == FORCE;
+                if (p1 == 1) {
+                    String r = v.arm(force);
+                    if (r != null) {
+                        v.statustext(MavSeverity.CRITICAL, r);
+                        return MavResult.FAILED;
+                    }
+                    return MavResult.ACCEPTED;
+                }
+                if (p1 == 0) {
+                    if (!v.armed()) {
+                        return MavResult.ACCEPTED;
+                    }
+                    if (!v.landed() && !force) {
+                        v.statustext(MavSeverity.CRITICAL, "Disarm: vehicle is flying (use force)");
+                        return MavResult.FAILED;
+                    }
+                    v.disarm("GCS");
+                    return MavResult.ACCEPTED;
+                }
+                return MavResult.DENIED;
+            }
+            case MavCmd.DO_SET_MODE:
+                if (((int) p1 & MavModeFlag.CUSTOM_MODE_ENABLED) == 0) {
+                    return MavResult.UNSUPPORTED;
+                }
+                return setMode(CopterMode.of((long) p2), (long) p2);
+            case MavCmd.NAV_TAKEOFF: {
+                Mode m = v.modes().current();
+                if (!(m instanceof ModeGuided)) {
+                    v.statustext(MavSeverity.WARNING, "Takeoff: only in GUIDED");
+                    return MavResult.FAILED;
+                }
+                String r = ((ModeGuided) m).takeoff(p7);
+                if (r != null) {
+                    v.statustext(MavSeverity.WARNING, "Takeoff failed: " + r);
+                    return MavResult.FAILED;
+                }
+                return MavResult.ACCEPTED;
+            }
+            case MavCmd.NAV_LAND:
+                return setMode(CopterMode.LAND, CopterMode.LAND.number());
+            case MavCmd.NAV_RETURN_TO_LAUNCH:
+                return setMode(CopterMode.RTL, CopterMode.RTL.number());
+            case MavCmd.MISSION_START: {
+                if (v.missionRunner().hasNavItems() && p1 > 0) {
+                    v.missionRunner().setCurrent((int) p1);
+                }
+                return setMode(CopterMode.AUTO, CopterMode.AUTO.number());
+            }
+            case MavCmd.DO_REPOSITION: {
+                if (!(v.modes().current() instanceof ModeGuided)) {
+                    if (((int) p2 & 1) == 0) {
+                        return MavResult.DENIED;
+                    }
+                    if (setMode(CopterMode.GUIDED, CopterMode.GUIDED.number()) != MavResult.ACCEPTED) {
+                        return MavResult.FAILED;
+                    }
+                }
+                ModeGuided g = (ModeGuided) v.modes().current();
+                int lat = isInt ? xE7 : Math.round(p5 * 1e7f);
+                int lon = isInt ? yE7 : Math.round(p6 * 1e7f);
+                double x = lat == 0 && lon == 0 ? v.target().px : v.northOf(lat);
+                double y = lat == 0 && lon == 0 ? v.target().py : v.eastOf(lon);
+                double z = Float.isNaN(p7) ? v.target().pz : v.zOf(frame, p7);
+                if (p1 > 0) {
+                    v.changeSpeed(1, p1);
+                }
+                return g.setPosition(x, y, z) ? MavResult.ACCEPTED : MavResult.FAILED;
+            }
+            case MavCmd.DO_CHANGE_SPEED:
+                return v.changeSpeed(p1, p2) ? MavResult.ACCEPTED : MavResult.DENIED;
+            case MavCmd.CONDITION_YAW:
+                if (!v.modes().current().isAutopilot()) {
+                    return MavResult.DENIED;
+                }
+                v.conditionYaw(p1, p4 != 0, p3);
+                return MavResult.ACCEPTED;
+            case MavCmd.DO_SET_HOME: {
+                int lat = isInt ? xE7 : Math.round(p5 * 1e7f);
+                int lon = isInt ? yE7 : Math.round(p6 * 1e7f);
+                return v.setHome(p1 == 1, lat, lon, v.zOf(isInt ? frame : MavFrame.GLOBAL, p7))
+                        ? MavResult.ACCEPTED : MavResult.FAILED;
+            }
+            case MavCmd.SET_MESSAGE_INTERVAL: {
+                int k = kindOf((int) p1);
+                if (k < 0) {
+                    return MavResult.UNSUPPORTED;
+                }
+                overrideUs[k] = p2 == 0 ? NO_OVERRIDE : (long) p2;
+                streamsDirty = true;
+                return MavResult.ACCEPTED;
+            }
+            case MavCmd.GET_MESSAGE_INTERVAL: {
+                int k = kindOf((int) p1);
+                if (k < 0) {
+                    c.send(new MessageInterval((int) p1, 0));
+                    return MavResult.ACCEPTED;
+                }
+                recomputeStreams();
+                long us = intervalTicks[k] <= 0 ? -1 : Math.round(intervalTicks[k] * v.dt() * 1e6);
+                c.send(new MessageInterval((int) p1, (int) us));
+                return MavResult.ACCEPTED;
+            }
+            case MavCmd.REQUEST_MESSAGE: {
+                int k = kindOf((int) p1);
+                if (k < 0) {
+                    return MavResult.UNSUPPORTED;
+                }
+                c.send(build(k));
+                return MavResult.ACCEPTED;
+            }
+            case MavCmd.REQUEST_AUTOPILOT_CAPABILITIES:
+                c.send(build(S_AUTOPILOT_VERSION));
+                return MavResult.ACCEPTED;
+            case MavCmd.GET_HOME_POSITION:
+                if (!v.homeSet()) {
+                    return MavResult.FAILED;
+                }
+                c.send(build(S_HOME_POSITION));
+                return MavResult.ACCEPTED;
+            default:
+                return MavResult.UNSUPPORTED;
+        }
+    }
+
+    private int setMode(CopterMode mode, long number) {
+        if (mode == null || !v.modes().supports(mode)) {
+            String name = mode == null ? "mode " + number : mode.name();
+            v.statustext(MavSeverity.WARNING, "Mode change to " + name + " failed: not supported by the embedded vehicle");
+            return MavResult.FAILED;
+        }
+        return v.setMode(mode) == null ? MavResult.ACCEPTED : MavResult.FAILED;
+    }
+
+    private static final int POS_IGNORE = 0b111;
+    private static final int VEL_IGNORE = 0b111000;
+    private static final int YAW_IGNORE = 1 << 10;
+
+    private void positionTargetGlobal(SetPositionTargetGlobalInt p) {
+        Mode m = v.modes().current();
+        if (!(m instanceof ModeGuided)) {
+            return;
+        }
+        ModeGuided g = (ModeGuided) m;
+        int mask = p.typeMask();
+        if ((mask & POS_IGNORE) == 0) {
+            double x = v.northOf(p.latInt());
+            double y = v.eastOf(p.lonInt());
+            double z = v.zOf(p.coordinateFrame(), p.alt());
+            g.setPosition(x, y, z);
+        } else if ((mask & VEL_IGNORE) == 0) {
+            g.setVelocity(p.vx(), p.vy(), -p.vz());
+        }
+        if ((mask & YAW_IGNORE) == 0) {
+            v.conditionYaw(Math.toDegrees(p.yaw()), false, 0);
+        }
+    }
+
+    private void positionTargetLocal(SetPositionTargetLocalNed p) {
+        Mode m = v.modes().current();
+        if (!(m instanceof ModeGuided)) {
+            return;
+        }
+        ModeGuided g = (ModeGuided) m;
+        int mask = p.typeMask();
+        int f = p.coordinateFrame();
+        Multicopter b = v.body();
+        double h = Math.toRadians(b.yawDeg);
+        boolean body = f == MavFrame.BODY_NED || f == MavFrame.BODY_OFFSET_NED || f == MavFrame.BODY_FRD;
+        double rx = body ? p.x() * Math.cos(h) - p.y() * Math.sin(h) : p.x();
+        double ry = body ? p.x() * Math.sin(h) + p.y() * Math.cos(h) : p.y();
+        if ((mask & POS_IGNORE) == 0) {
+            boolean offset = f == MavFrame.LOCAL_OFFSET_NED || body;
+            double x = offset ? b.x + rx : rx;
+            double y = offset ? b.y + ry : ry;
+            double z = offset ? b.z - p.z() : -p.z();
+            g.setPosition(x, y, z);
+        } else if ((mask & VEL_IGNORE) == 0) {
+            double vx = body ? p.vx() * Math.cos(h) - p.vy() * Math.sin(h) : p.vx();
+            double vy = body ? p.vx() * Math.sin(h) + p.vy() * Math.cos(h) : p.vy();
+            g.setVelocity(vx, vy, -p.vz());
+        }
+        if ((mask & YAW_IGNORE) == 0) {
+            v.conditionYaw(Math.toDegrees(p.yaw()), false, 0);
+        }
+    }
+
+    // ---------------------------------------------------------------- parameters
+
+    ParamValue paramValue(int i, String asName) {
+        ParamDef d = PT.def(i);
+        return new ParamValue(asName != null ? asName : d.name(), v.params[i], d.type(), PT.size(), i);
+    }
+
+    private void paramSet(String name, float value) {
+        int i = PT.indexOf(name);
+        if (i < 0) {
+            v.statustext(MavSeverity.WARNING, "Param set: unknown parameter " + name);
+            return;
+        }
+        ParamDef d = PT.def(i);
+        float val = value;
+        if (d.type() != 9 && d.type() != 10) {
+            val = Math.round(val);
+        }
+        if (d.effective() && !d.accepts(val)) {
+            v.statustext(MavSeverity.WARNING, String.format(Locale.ROOT, "Param %s: %s out of range %s..%s, kept %s",
+                    d.name(), fmt(value), fmt(d.min()), fmt(d.max()), fmt(v.params[i])));
+        } else if (!Float.isNaN(val) && !Float.isInfinite(val)) {
+            v.params[i] = val;
+            if (d.name().startsWith("SR0_")) {
+                streamsDirty = true;
+            }
+        }
+        ParamValue pv = paramValue(i, name.equals(d.name()) ? null : name);
+        for (int k = 0; k < v.links.size(); k++) {
+            v.links.get(k).send(pv);
+        }
+    }
+
+    private static String fmt(float f) {
+        return f == Math.rint(f) && Math.abs(f) < 1e9 ? Long.toString((long) f) : Float.toString(f);
+    }
+
+    private void requestDataStream(int stream, int rateHz) {
+        int r = Math.max(0, Math.min(50, rateHz));
+        switch (stream) {
+            case 0:
+                for (int p : new int[] {SR_EXT_STAT, SR_EXTRA1, SR_EXTRA2, SR_EXTRA3, SR_POSITION, SR_RC_CHAN, SR_RAW_SENS}) {
+                    v.params[p] = r;
+                }
+                break;
+            case 1: v.params[SR_RAW_SENS] = r; break;
+            case 2: v.params[SR_EXT_STAT] = r; break;
+            case 3: v.params[SR_RC_CHAN] = r; break;
+            case 6: v.params[SR_POSITION] = r; break;
+            case 10: v.params[SR_EXTRA1] = r; break;
+            case 11: v.params[SR_EXTRA2] = r; break;
+            case 12: v.params[SR_EXTRA3] = r; break;
+            default: return;
+        }
+        streamsDirty = true;
+    }
+
+    // ---------------------------------------------------------------- streams and telemetry
+
+    private static int kindOf(int msgId) {
+        for (int k = 0; k < S_COUNT; k++) {
+            if (MSG_ID[k] == msgId) {
+                return k;
+            }
+        }
+        return -1;
+    }
+
+    private void recomputeStreams() {
+        if (!streamsDirty) {
+            return;
+        }
+        streamsDirty = false;
+        double dt = v.dt();
+        for (int k = 0; k < S_COUNT; k++) {
+            long ticks;
+            long o = overrideUs[k];
+            if (o != NO_OVERRIDE) {
+                ticks = o < 0 ? 0 : Math.max(1, Math.round(o / 1e6 / dt));
+            } else if (k == S_HEARTBEAT) {
+                ticks = Math.round(1.0 / dt);
+            } else if (GROUP[k] >= 0 && v.params[GROUP[k]] > 0) {
+                ticks = Math.max(1, Math.round(1.0 / v.params[GROUP[k]] / dt));
+            } else {
+                ticks = 0;
+            }
+            if (ticks != intervalTicks[k]) {
+                intervalTicks[k] = ticks;
+                // stagger vehicles so that a fleet's telemetry is spread over the steps
+                nextTick[k] = v.tick() + (ticks > 0 ? (v.index * 7L + k) % ticks : 0);
+            }
+        }
+    }
+
+    void afterStep(long tick) {
+        recomputeStreams();
+        List<Connection> links = v.links;
+        if (!links.isEmpty()) {
+            for (int k = 0; k < S_COUNT; k++) {
+                long iv = intervalTicks[k];
+                if (iv > 0 && tick >= nextTick[k]) {
+                    nextTick[k] = tick + iv;
+                    if (k == S_HOME_POSITION && !v.homeSet()) {
+                        continue;
+                    }
+                    MavlinkMessage m = build(k);
+                    for (int i = 0; i < links.size(); i++) {
+                        links.get(i).send(m);
+                    }
+                }
+            }
+            for (int i = 0; i < links.size(); i++) {
+                Connection c = links.get(i);
+                int sent = 0;
+                while (c.paramCursor >= 0 && sent < 40 && c.free() > 8 * 1024) {
+                    c.send(paramValue(c.paramCursor, null));
+                    sent++;
+                    if (++c.paramCursor >= PT.size()) {
+                        c.paramCursor = -1;
+                    }
+                }
+            }
+        }
+        missionUploadTimeout();
+    }
+
+    void heartbeatNow() {
+        broadcast(build(S_HEARTBEAT));
+    }
+
+    void homeChanged() {
+        if (v.homeSet()) {
+            broadcast(build(S_HOME_POSITION));
+        }
+    }
+
+    void landedStateChanged() {
+        broadcast(build(S_EXT_SYS_STATE));
+    }
+
+    void statustext(int severity, String text) {
+        String t = text.length() > 50 ? text.substring(0, 50) : text;
+        broadcast(new Statustext(severity, t, 0, 0));
+    }
+
+    void missionItemReached(int seq) {
+        broadcast(new MissionItemReached(seq));
+        statustext(MavSeverity.INFO, "Reached command #" + seq);
+    }
+
+    void missionCurrentChanged(int seq) {
+        broadcast(build(S_MISSION_CURRENT));
+    }
+
+    private void broadcast(MavlinkMessage m) {
+        for (int i = 0; i < v.links.size(); i++) {
+            v.links.get(i).send(m);
+        }
+    }
+
+    MavlinkMessage build(int k) {
+        Multicopter b = v.body();
+        switch (k) {
+            case S_HEARTBEAT: {
+                Mode m = v.modes().current();
+                int base = MavModeFlag.CUSTOM_MODE_ENABLED | MavModeFlag.STABILIZE_ENABLED | MavModeFlag.MANUAL_INPUT_ENABLED;
+                if (m.isAutopilot()) {
+                    base |= MavModeFlag.GUIDED_ENABLED;
+                }
+                if (m.id() == CopterMode.AUTO) {
+                    base |= MavModeFlag.AUTO_ENABLED;
+                }
+                if (v.armed()) {
+                    base |= MavModeFlag.SAFETY_ARMED;
+                }
+                int status = v.rcFailsafe() || v.battFailsafe() ? MavState.CRITICAL
+                        : v.armed() ? MavState.ACTIVE : MavState.STANDBY;
+                return new Heartbeat(2, 3, base, m.id().number(), status, 3);
+            }
+            case S_SYS_STATUS: {
+                long health = SENSORS;
+                if (!v.gpsLock()) {
+                    health &= ~0x20L;
+                }
+                if (v.rcFailsafe()) {
+                    health &= ~0x10000L;
+                }
+                return new SysStatus(SENSORS, SENSORS, health, 150, (int) Math.round(v.battery().voltageV() * 1000),
+                        (int) Math.round(v.battery().currentA() * 100), v.battery().remainingPercent(v.capacityMah()),
+                        0, 0, 0, 0, 0, 0, 0, 0, 0);
+            }
+            case S_SYSTEM_TIME:
+                return new SystemTime(0, v.timeBootMs());
+            case S_GPS_RAW_INT: {
+                boolean lock = v.gpsLock();
+                return new GpsRawInt(v.timeBootMs() * 1000, lock ? 3 : 1, latE7(b), lonE7(b),
+                        (int) Math.round((v.originAltM() + b.z) * 1000), lock ? 121 : 9999, lock ? 200 : 9999,
+                        (int) Math.round(b.groundSpeed() * 100), cogCdeg(b), lock ? 10 : 0,
+                        (int) Math.round((v.originAltM() + b.z) * 1000), lock ? 300 : 99999, lock ? 500 : 99999, 40, 0, 0);
+            }
+            case S_ATTITUDE: {
+                double yaw = Math.toRadians(b.yawDeg);
+                if (yaw > Math.PI) {
+                    yaw -= 2 * Math.PI;
+                }
+                return new Attitude(v.timeBootMs(), (float) b.rollRad(), (float) b.pitchRad(), (float) yaw, 0, 0,
+                        (float) Math.toRadians(b.yawRateDegS));
+            }
+            case S_GPI:
+                return new GlobalPositionInt(v.timeBootMs(), latE7(b), lonE7(b),
+                        (int) Math.round((v.originAltM() + b.z) * 1000), (int) Math.round((b.z - v.homeZ()) * 1000),
+                        (int) Math.round(b.vx * 100), (int) Math.round(b.vy * 100), (int) Math.round(-b.vz * 100),
+                        (int) Math.round(b.yawDeg * 100) % 36000);
+            case S_LPN:
+                return new LocalPositionNed(v.timeBootMs(), (float) b.x, (float) b.y, (float) -b.z, (float) b.vx,
+                        (float) b.vy, (float) -b.vz);
+            case S_VFR_HUD: {
+                double ax = b.vx - v.wind().wx;
+                double ay = b.vy - v.wind().wy;
+                int thr = v.armed() ? (int) Math.round(Math.min(100, b.thrustOverWeight() * 50)) : 0;
+                return new VfrHud((float) Math.hypot(ax, ay), (float) b.groundSpeed(), (int) Math.round(b.yawDeg) % 360,
+                        thr, (float) (v.originAltM() + b.z), (float) b.vz);
+            }
+            case S_MISSION_CURRENT: {
+                int total = Math.max(0, v.mission().size() - 1);
+                boolean inAuto = v.modes().current().id() == CopterMode.AUTO;
+                int state = total == 0 ? 1 : inAuto ? 3 : 2;
+                return new MissionCurrent(v.missionRunner().current(), total, state, inAuto ? 1 : 0);
+            }
+            case S_BATTERY_STATUS: {
+                java.util.Arrays.fill(voltages, 65535);
+                voltages[0] = (int) Math.round(v.battery().voltageV() * 1000);
+                return new BatteryStatus(0, 0, 1, 32767, voltages.clone(), (int) Math.round(v.battery().currentA() * 100),
+                        (int) Math.round(v.battery().consumedMah()), (int) Math.round(v.battery().energyWh() * 36),
+                        v.battery().remainingPercent(v.capacityMah()), 0, v.battFailsafe() ? 2 : 1, voltagesExt.clone(), 0, 0);
+            }
+            case S_HOME_POSITION: {
+                MissionItem h = v.homeItem();
+                return new HomePosition(h.latE7(), h.lonE7(), (int) Math.round(h.altM() * 1000), (float) v.homeX(),
+                        (float) v.homeY(), (float) -v.homeZ(), new float[] {1, 0, 0, 0}, 0, 0, 0, v.timeBootMs() * 1000);
+            }
+            case S_EKF: {
+                int flags = v.gpsLock() ? 0x33F : 0x1 | 0x4 | 0x20;
+                return new EkfStatusReport(flags, 0.02f, 0.01f, 0.01f, 0.02f, 0, 0);
+            }
+            case S_EXT_SYS_STATE: {
+                Mode m = v.modes().current();
+                int ls;
+                if (!v.armed() || v.landed()) {
+                    ls = MavLandedState.ON_GROUND;
+                } else if (m.isTakingOff()) {
+                    ls = MavLandedState.TAKEOFF;
+                } else if (m.id() == CopterMode.LAND || (b.vz < -0.2 && v.target().vz < -0.2 && b.z < 5)) {
+                    ls = MavLandedState.LANDING;
+                } else {
+                    ls = MavLandedState.IN_AIR;
+                }
+                return new ExtendedSysState(0, ls);
+            }
+            case S_RC_CHANNELS: {
+                v.rcChannels(rcBuf);
+                return new RcChannels(v.timeBootMs(), 8, rcBuf[0], rcBuf[1], rcBuf[2], rcBuf[3], rcBuf[4], rcBuf[5],
+                        rcBuf[6], rcBuf[7], 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 255);
+            }
+            case S_AUTOPILOT_VERSION:
+            default: {
+                long caps = MavProtocolCapability.MISSION_FLOAT | MavProtocolCapability.PARAM_FLOAT
+                        | MavProtocolCapability.MISSION_INT | MavProtocolCapability.COMMAND_INT
+                        | MavProtocolCapability.SET_POSITION_TARGET_LOCAL_NED
+                        | MavProtocolCapability.SET_POSITION_TARGET_GLOBAL_INT | MavProtocolCapability.MAVLINK2
+                        | MavProtocolCapability.PARAM_ENCODE_C_CAST;
+                return new AutopilotVersion(caps, SW_VERSION, 0, 0, 0, GIT_HASH.clone(), new byte[8], new byte[8],
+                        0, 0, v.sysId, new byte[18]);
+            }
+        }
+    }
+
+    private int latE7(Multicopter b) {
+        return (int) Math.round(v.latDeg(b.x) * 1e7);
+    }
+
+    private int lonE7(Multicopter b) {
+        return (int) Math.round(v.lonDeg(b.y) * 1e7);
+    }
+
+    private static int cogCdeg(Multicopter b) {
+        if (b.groundSpeed() < 0.2) {
+            return 65535;
+        }
+        return (int) Math.round((Math.toDegrees(Math.atan2(b.vy, b.vx)) + 360) % 360 * 100) % 36000;
+    }
+
+    // ---------------------------------------------------------------- missions
+
+    private void missionMessage(Connection c, MavlinkMessage m) {
+        if (m instanceof MissionCount) {
+            MissionCount mc = (MissionCount) m;
+            if (!forMe(mc.targetSystem())) {
+                return;
+            }
+            if (mc.missionType() != 0) {
+                c.send(new MissionAck(0, 0, MavMissionResult.UNSUPPORTED, mc.missionType()));
+                return;
+            }
+            if (mc.count() == 0) {
+                upLink = null;
+                v.installMission(List.of(v.homeItem()));
+                c.send(new MissionAck(0, 0, MavMissionResult.ACCEPTED, 0));
+                return;
+            }
+            upLink = c;
+            upCount = mc.count();
+            upExpected = 0;
+            upInt = true;
+            upItems.clear();
+            upRetries = 0;
+            requestItem();
+        } else if (m instanceof MissionItemInt) {
+            MissionItemInt it = (MissionItemInt) m;
+            if (!forMe(it.targetSystem())) {
+                return;
+            }
+            if (it.current() == 2 || it.current() == 3) {
+                guidedItem(c, it.current(), it.frame(), it.x(), it.y(), it.z());
+                return;
+            }
+            receiveItem(c, it.seq(), it.missionType(), new MissionItem(it.seq(), it.frame(), it.command(),
+                    it.autocontinue(), it.param1(), it.param2(), it.param3(), it.param4(), it.x(), it.y(), it.z()), true);
+        } else if (m instanceof org.ardusim.mavlink.messages.MissionItem) {
+            org.ardusim.mavlink.messages.MissionItem it = (org.ardusim.mavlink.messages.MissionItem) m;
+            if (!forMe(it.targetSystem())) {
+                return;
+            }
+            int lat = (int) Math.round(it.x() * 1e7);
+            int lon = (int) Math.round(it.y() * 1e7);
+            if (it.current() == 2 || it.current() == 3) {
+                guidedItem(c, it.current(), it.frame(), lat, lon, it.z());
+                return;
+            }
+            receiveItem(c, it.seq(), it.missionType(), new MissionItem(it.seq(), it.frame(), it.command(),
+                    it.autocontinue(), it.param1(), it.param2(), it.param3(), it.param4(), lat, lon, it.z()), false);
+        } else if (m instanceof MissionRequestList) {
+            MissionRequestList r = (MissionRequestList) m;
+            if (forMe(r.targetSystem())) {
+                c.send(new MissionCount(0, 0, r.missionType() == 0 ? v.mission().size() : 0, r.missionType()));
+            }
+        } else if (m instanceof MissionRequestInt) {
+            MissionRequestInt r = (MissionRequestInt) m;
+            if (forMe(r.targetSystem())) {
+                sendItem(c, r.seq(), r.missionType(), true);
+            }
+        } else if (m instanceof MissionRequest) {
+            MissionRequest r = (MissionRequest) m;
+            if (forMe(r.targetSystem())) {
+                sendItem(c, r.seq(), r.missionType(), false);
+            }
+        } else if (m instanceof MissionClearAll) {
+            MissionClearAll r = (MissionClearAll) m;
+            if (!forMe(r.targetSystem())) {
+                return;
+            }
+            if (r.missionType() != 0) {
+                c.send(new MissionAck(0, 0, MavMissionResult.UNSUPPORTED, r.missionType()));
+                return;
+            }
+            upLink = null;
+            v.installMission(List.of(v.homeItem()));
+            c.send(new MissionAck(0, 0, MavMissionResult.ACCEPTED, 0));
+        } else if (m instanceof MissionSetCurrent) {
+            MissionSetCurrent s = (MissionSetCurrent) m;
+            if (!forMe(s.targetSystem())) {
+                return;
+            }
+            if (v.missionRunner().setCurrent(s.seq())) {
+                if (v.modes().current() instanceof ModeAuto) {
+                    ((ModeAuto) v.modes().current()).restartAt(s.seq());
+                }
+            } else {
+                v.statustext(MavSeverity.WARNING, "Mission: invalid item " + s.seq());
+            }
+            broadcast(build(S_MISSION_CURRENT));
+        }
+        // MISSION_ACK from the GCS closes a download: nothing to do (downloads are stateless)
+    }
+
+    private void guidedItem(Connection c, int current, int frame, int latE7, int lonE7, float alt) {
+        Mode m = v.modes().current();
+        if (!(m instanceof ModeGuided)) {
+            c.send(new MissionAck(0, 0, MavMissionResult.ERROR, 0));
+            return;
+        }
+        ModeGuided g = (ModeGuided) m;
+        boolean ok;
+        if (current == 3) {
+            ok = g.setAltitude(v.zOf(frame, alt));
+        } else {
+            double x = latE7 == 0 && lonE7 == 0 ? v.target().px : v.northOf(latE7);
+            double y = latE7 == 0 && lonE7 == 0 ? v.target().py : v.eastOf(lonE7);
+            ok = g.setPosition(x, y, v.zOf(frame, alt));
+        }
+        c.send(new MissionAck(0, 0, ok ? MavMissionResult.ACCEPTED : MavMissionResult.ERROR, 0));
+    }
+
+    private void receiveItem(Connection c, int seq, int missionType, MissionItem item, boolean isInt) {
+        if (c != upLink || missionType != 0) {
+            // no upload in progress on this link: ArduPilot answers with an error
+            c.send(new MissionAck(0, 0, MavMissionResult.ERROR, missionType));
+            return;
+        }
+        if (!isInt) {
+            upInt = false;
+        }
+        if (seq != upExpected) {
+            if (seq >= upCount) {
+                c.send(new MissionAck(0, 0, MavMissionResult.INVALID_SEQUENCE, 0));
+            }
+            requestItem();
+            return;
+        }
+        int bad = validate(item);
+        if (bad != MavMissionResult.ACCEPTED) {
+            c.send(new MissionAck(0, 0, bad, 0));
+            upLink = null;
+            return;
+        }
+        upItems.add(item);
+        upExpected++;
+        upRetries = 0;
+        if (upExpected >= upCount) {
+            upLink = null;
+            v.installMission(new ArrayList<>(upItems));
+            c.send(new MissionAck(0, 0, MavMissionResult.ACCEPTED, 0));
+        } else {
+            requestItem();
+        }
+    }
+
+    private static int validate(MissionItem it) {
+        if (it.seq() == 0) {
+            return MavMissionResult.ACCEPTED; // home: replaced anyway
+        }
+        if (!MissionItem.isSupported(it.command())) {
+            return MavMissionResult.UNSUPPORTED;
+        }
+        if (it.isNav()) {
+            int f = it.frame();
+            if (f != MavFrame.GLOBAL && f != MavFrame.GLOBAL_INT && f != MavFrame.GLOBAL_RELATIVE_ALT
+                    && f != MavFrame.GLOBAL_RELATIVE_ALT_INT && f != MavFrame.GLOBAL_TERRAIN_ALT
+                    && f != MavFrame.GLOBAL_TERRAIN_ALT_INT && f != MavFrame.MISSION) {
+                return MavMissionResult.UNSUPPORTED_FRAME;
+            }
+            if (Math.abs(it.latE7()) > 900_000_000) {
+                return MavMissionResult.INVALID_PARAM5_X;
+            }
+            if (Math.abs(it.lonE7()) > 1_800_000_000L) {
+                return MavMissionResult.INVALID_PARAM6_Y;
+            }
+        }
+        return MavMissionResult.ACCEPTED;
+    }
+
+    private void requestItem() {
+        if (upLink == null) {
+            return;
+        }
+        if (upInt) {
+            upLink.send(new MissionRequestInt(0, 0, upExpected, 0));
+        } else {
+            upLink.send(new MissionRequest(0, 0, upExpected, 0));
+        }
+        upLastS = v.timeS();
+    }
+
+    private void missionUploadTimeout() {
+        if (upLink == null || v.timeS() - upLastS < UPLOAD_TIMEOUT_S) {
+            return;
+        }
+        if (++upRetries > UPLOAD_RETRIES) {
+            upLink.send(new MissionAck(0, 0, MavMissionResult.OPERATION_CANCELLED, 0));
+            v.statustext(MavSeverity.WARNING, "Mission upload timed out");
+            upLink = null;
+            return;
+        }
+        requestItem();
+    }
+
+    private void sendItem(Connection c, int seq, int missionType, boolean asInt) {
+        List<MissionItem> mission = v.mission();
+        if (missionType != 0 || seq < 0 || seq >= mission.size()) {
+            c.send(new MissionAck(0, 0, MavMissionResult.INVALID_SEQUENCE, missionType));
+            return;
+        }
+        MissionItem it = seq == 0 ? v.homeItem() : mission.get(seq);
+        int current = seq == v.missionRunner().current() ? 1 : 0;
+        if (asInt) {
+            c.send(new MissionItemInt(0, 0, seq, it.frame(), it.command(), current, it.autocontinue(), it.param1(),
+                    it.param2(), it.param3(), it.param4(), it.latE7(), it.lonE7(), it.altM(), 0));
+        } else {
+            c.send(new org.ardusim.mavlink.messages.MissionItem(0, 0, seq, it.frame(), it.command(), current,
+                    it.autocontinue(), it.param1(), it.param2(), it.param3(), it.param4(), (float) (it.latE7() / 1e7),
+                    (float) (it.lonE7() / 1e7), it.altM(), 0));
+        }
+    }
+
+    /** A link closed: an upload bound to it is abandoned (the stored mission is unchanged). */
+    void linkClosed(Connection c) {
+        if (c == upLink) {
+            upLink = null;
+            upItems.clear();
+        }
+    }
+
+    boolean uploadInProgress() {
+        return upLink != null;
+    }
+}

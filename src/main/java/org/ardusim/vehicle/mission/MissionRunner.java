@@ -1,0 +1,111 @@
+package org.ardusim.vehicle.mission;
+
+import java.util.List;
+import org.ardusim.mavlink.MavCmd;
+
+/**
+ * Mission sequencing, apart from executing commands (as ArduPilot's AP_Mission): which navigation item is current,
+ * DO_JUMP repeat counters, and the DO commands that start together with a navigation command (those that follow it
+ * up to the next navigation command, as ArduPilot runs them). The executor is told what to start.
+ */
+public final class MissionRunner {
+    /** Executes what the runner hands over. */
+    public interface Executor {
+        void startNav(MissionItem item);
+
+        void runDo(MissionItem item);
+    }
+
+    private List<MissionItem> items = List.of();
+    private int[] jumpCounts = new int[0];
+    private int current = 1;
+
+    /** Installs a new mission (index 0 = home); resets the jump counters and the current item to 1. */
+    public void load(List<MissionItem> mission) {
+        items = List.copyOf(mission);
+        jumpCounts = new int[items.size()];
+        current = 1;
+    }
+
+    public int current() {
+        return current;
+    }
+
+    /** MISSION_SET_CURRENT: false when out of range. */
+    public boolean setCurrent(int seq) {
+        if (seq < 1 || seq >= items.size()) {
+            return false;
+        }
+        current = seq;
+        return true;
+    }
+
+    public int size() {
+        return items.size();
+    }
+
+    public MissionItem item(int seq) {
+        return items.get(seq);
+    }
+
+    public boolean hasNavItems() {
+        for (int i = 1; i < items.size(); i++) {
+            if (items.get(i).isNav()) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** Starts the navigation item at or after {@code from} (following jumps); false when the mission is over. */
+    public boolean startFrom(int from, Executor ex) {
+        int seq = resolve(from, true);
+        if (seq < 0) {
+            return false;
+        }
+        current = seq;
+        ex.startNav(items.get(seq));
+        for (int i = seq + 1; i < items.size(); i++) {
+            MissionItem it = items.get(i);
+            if (it.isNav() || it.command() == MavCmd.DO_JUMP) {
+                break;
+            }
+            ex.runDo(it);
+        }
+        return true;
+    }
+
+    /** Moves to the next navigation item after the current one; false when the mission is complete. */
+    public boolean advance(Executor ex) {
+        return startFrom(current + 1, ex);
+    }
+
+    /** The navigation item that {@link #advance} would start, without side effects; null at the end. */
+    public MissionItem peekNextNav() {
+        int seq = resolve(current + 1, false);
+        return seq < 0 ? null : items.get(seq);
+    }
+
+    private int resolve(int from, boolean commit) {
+        int[] counts = commit ? jumpCounts : jumpCounts.clone();
+        int i = from;
+        int guard = 0;
+        while (i >= 1 && i < items.size() && guard++ < 10_000) {
+            MissionItem it = items.get(i);
+            if (it.isNav()) {
+                return i;
+            }
+            if (it.command() == MavCmd.DO_JUMP) {
+                int target = (int) it.param1();
+                int repeat = (int) it.param2();
+                if (repeat < 0 || counts[i] < repeat) {
+                    counts[i]++;
+                    i = target;
+                    continue;
+                }
+            }
+            i++;
+        }
+        return -1;
+    }
+}

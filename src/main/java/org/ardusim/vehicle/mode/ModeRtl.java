@@ -1,0 +1,65 @@
+package org.ardusim.vehicle.mode;
+
+import org.ardusim.mavlink.CopterMode;
+import org.ardusim.vehicle.Vehicle;
+
+/** RTL (6): climb to the return altitude, fly home, loiter RTL_LOIT_TIME, land and disarm (or hover at RTL_ALT_FINAL). */
+public final class ModeRtl extends Mode {
+    private final WpNav wp;
+    private final RtlNav rtl;
+
+    ModeRtl(Vehicle v) {
+        super(v);
+        wp = new WpNav(v);
+        rtl = new RtlNav(v, wp);
+    }
+
+    @Override
+    public CopterMode id() {
+        return CopterMode.RTL;
+    }
+
+    @Override
+    public String init() {
+        if (!v.homeSet()) {
+            return "home not set";
+        }
+        rtl.start();
+        return null;
+    }
+
+    @Override
+    public void run(double dt) {
+        if (!v.armed()) {
+            v.groundIdle();
+            return;
+        }
+        rtl.run(dt);
+    }
+
+    @Override
+    public void exit() {
+        rtl.stop();
+        wp.stop();
+    }
+
+    @Override
+    public String state() {
+        return "RTL/" + rtl.state();
+    }
+
+    @Override
+    public boolean requiresPosition() {
+        return true;
+    }
+
+    @Override
+    public boolean allowsArming() {
+        return false;
+    }
+
+    @Override
+    public boolean isAutopilot() {
+        return true;
+    }
+}

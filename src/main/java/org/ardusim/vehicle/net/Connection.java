@@ -1,0 +1,122 @@
+package org.ardusim.vehicle.net;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.channels.SocketChannel;
+import org.ardusim.mavlink.MavlinkEncoder;
+import org.ardusim.mavlink.MavlinkFrame;
+import org.ardusim.mavlink.MavlinkMessage;
+import org.ardusim.mavlink.MavlinkParser;
+
+/**
+ * One GCS connection to one vehicle. The selector thread owns the parser and the reading side; the physics thread
+ * owns the encoder and the bounded outgoing buffer, which it writes with non-blocking writes at the end of each
+ * step (a frame that does not fit in the buffer is dropped and counted: a slow client loses its newest telemetry,
+ * never stalls the loop). The peer's MAVLink version is followed: a MAVLink 1 peer is answered in MAVLink 1.
+ */
+public final class Connection {
+    /** Outgoing buffer per connection: about 2 s of full-rate telemetry. */
+    public static final int OUT_CAPACITY = 64 * 1024;
+
+    private final SocketChannel channel;
+    private final Object owner;
+    final MavlinkParser parser;
+    private final ByteBuffer out = ByteBuffer.allocate(OUT_CAPACITY);
+    private final MavlinkEncoder encoder;
+    private final byte[] frame = new byte[MavlinkFrame.MAX_FRAME_LENGTH];
+    private volatile boolean peerV1;
+    private volatile boolean closed;
+    private long droppedFrames;
+    private long sentFrames;
+    /** Next parameter index of a PARAM_REQUEST_LIST in progress on this link, or -1 (physics thread). */
+    public int paramCursor = -1;
+
+    Connection(SocketChannel channel, Object owner, int sysId, int compId, MavlinkParser parserOrNull,
+               java.util.function.Function<Connection, MavlinkParser> parserFactory) {
+        this.channel = channel;
+        this.owner = owner;
+        this.encoder = new MavlinkEncoder(sysId, compId);
+        this.parser = parserOrNull != null ? parserOrNull : parserFactory.apply(this);
+    }
+
+    /** The vehicle (or other owner) this connection belongs to. */
+    public Object owner() {
+        return owner;
+    }
+
+    void markPeerVersion(int version) {
+        if ((version == 1) != peerV1) {
+            peerV1 = version == 1;
+        }
+    }
+
+    public boolean peerV1() {
+        return peerV1;
+    }
+
+    /** Encodes one message into the outgoing buffer; false (and counted) when it does not fit or the link is closed. */
+    public boolean send(MavlinkMessage m) {
+        if (closed) {
+            return false;
+        }
+        boolean v1 = peerV1 && m.def().id() <= 255;
+        int n = encoder.encode(m, v1, frame, 0);
+        if (out.remaining() < n) {
+            droppedFrames++;
+            return false;
+        }
+        out.put(frame, 0, n);
+        sentFrames++;
+        return true;
+    }
+
+    /** Free space in the outgoing buffer (bytes). */
+    public int free() {
+        return out.remaining();
+    }
+
+    /** Writes what the socket accepts now, without blocking; keeps the rest for the next step. */
+    public void flush() {
+        if (out.position() == 0 || closed) {
+            return;
+        }
+        out.flip();
+        try {
+            channel.write(out);
+        } catch (IOException e) {
+            closed = true;
+        }
+        out.compact();
+    }
+
+    public boolean closed() {
+        return closed;
+    }
+
+    void markClosed() {
+        closed = true;
+    }
+
+    public long droppedFrames() {
+        return droppedFrames;
+    }
+
+    public long sentFrames() {
+        return sentFrames;
+    }
+
+    SocketChannel channel() {
+        return channel;
+    }
+
+    @Override
+    public String toString() {
+        String peer;
+        try {
+            peer = String.valueOf(channel.getRemoteAddress());
+        } catch (IOException | RuntimeException e) {
+            peer = "?";
+        }
+        return "link " + peer;
+    }
+}

@@ -449,11 +449,11 @@ public final class Vehicle implements LinkListener {
         }
         Mode m = modes.current();
         if (!force && param(P_ARMING_CHECK) != 0) {
-            if (!gpsLock) {
-                return "PreArm: Need Position Estimate";
-            }
             if (!m.allowsArming()) {
                 return "Arm: Mode not armable";
+            }
+            if (!gpsLock && m.requiresPosition()) {
+                return "PreArm: Need Position Estimate";
             }
             if (m.usesPilotThrottle() && rc(3) > param(P_RC3_MIN) + 100) {
                 return "Arm: Throttle too high";

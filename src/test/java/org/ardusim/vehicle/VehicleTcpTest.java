@@ -1,0 +1,476 @@
+package org.ardusim.vehicle;
+
+import static org.ardusim.vehicle.FleetHarness.T;
+import static org.ardusim.vehicle.FleetHarness.setMode;
+import static org.ardusim.vehicle.FleetHarness.streams;
+import static org.ardusim.vehicle.FleetHarness.takeoff;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.io.IOException;
+import java.net.ServerSocket;
+import java.time.Duration;
+import java.util.List;
+import org.ardusim.mavlink.CopterMode;
+import org.ardusim.mavlink.MavCmd;
+import org.ardusim.mavlink.MavFrame;
+import org.ardusim.mavlink.MavMissionResult;
+import org.ardusim.mavlink.MavModeFlag;
+import org.ardusim.mavlink.MavResult;
+import org.ardusim.mavlink.MavlinkEncoder;
+import org.ardusim.mavlink.messages.AutopilotVersion;
+import org.ardusim.mavlink.messages.CommandAck;
+import org.ardusim.mavlink.messages.GlobalPositionInt;
+import org.ardusim.mavlink.messages.Heartbeat;
+import org.ardusim.mavlink.messages.MissionAck;
+import org.ardusim.mavlink.messages.MissionClearAll;
+import org.ardusim.mavlink.messages.MissionCount;
+import org.ardusim.mavlink.messages.MissionItemInt;
+import org.ardusim.mavlink.messages.MissionItemReached;
+import org.ardusim.mavlink.messages.MissionRequest;
+import org.ardusim.mavlink.messages.MissionRequestInt;
+import org.ardusim.mavlink.messages.MissionRequestList;
+import org.ardusim.mavlink.messages.MissionSetCurrent;
+import org.ardusim.mavlink.messages.ParamRequestList;
+import org.ardusim.mavlink.messages.ParamRequestRead;
+import org.ardusim.mavlink.messages.ParamSet;
+import org.ardusim.mavlink.messages.ParamValue;
+import org.ardusim.mavlink.messages.RcChannelsOverride;
+import org.ardusim.mavlink.messages.SetPositionTargetGlobalInt;
+import org.ardusim.mavlink.messages.Statustext;
+import org.ardusim.vehicle.param.ParamTable;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+
+/** The embedded fleet seen from a ground station over real TCP sockets (speed-up 20). */
+class VehicleTcpTest {
+    private static final double LAT = 39.482;
+    private static final double LON = -0.346;
+    private FleetHarness h;
+
+    @BeforeEach
+    void setUp() {
+        h = new FleetHarness();
+    }
+
+    @AfterEach
+    void tearDown() throws Exception {
+        h.close();
+    }
+
+    private static int latE7(double north) {
+        return (int) Math.round((LAT + Math.toDegrees(north / 6378137.0)) * 1e7);
+    }
+
+    private static int lonE7(double east) {
+        return (int) Math.round((LON + Math.toDegrees(east / (6378137.0 * Math.cos(Math.toRadians(LAT))))) * 1e7);
+    }
+
+    private static double northOf(GlobalPositionInt p) {
+        return Math.toRadians(p.lat() / 1e7 - LAT) * 6378137.0;
+    }
+
+    private static double eastOf(GlobalPositionInt p) {
+        return Math.toRadians(p.lon() / 1e7 - LON) * 6378137.0 * Math.cos(Math.toRadians(LAT));
+    }
+
+    @Test
+    void heartbeatFlowsWithoutRequestAndTelemetryOnlyOnRequest() throws Exception {
+        h.start(2, 20);
+        TestGcs g = h.gcs(1);
+        TestGcs.In hb = g.nextIn(Heartbeat.class, x -> true, T);
+        Heartbeat b = (Heartbeat) hb.msg();
+        assertThat(hb.sysId()).isEqualTo(2);
+        assertThat(hb.version()).isEqualTo(2);
+        assertThat(b.type()).isEqualTo(2);
+        assertThat(b.autopilot()).isEqualTo(3);
+        assertThat(b.customMode()).isEqualTo(CopterMode.STABILIZE.number());
+        assertThat(b.baseMode() & MavModeFlag.CUSTOM_MODE_ENABLED).isNotZero();
+        assertThat(b.baseMode() & MavModeFlag.SAFETY_ARMED).isZero();
+        g.next(Heartbeat.class, T);
+        g.next(Heartbeat.class, T);
+        assertThat(g.all(GlobalPositionInt.class)).as("no position stream before a request").isEmpty();
+        g.command(MavCmd.SET_MESSAGE_INTERVAL, GlobalPositionInt.ID, 250_000);
+        g.next(GlobalPositionInt.class, T);
+        g.mark();
+        g.command(MavCmd.REQUEST_MESSAGE, AutopilotVersion.ID);
+        AutopilotVersion av = g.next(AutopilotVersion.class, T);
+        assertThat(av.capabilities() & 4).as("MISSION_INT").isNotZero();
+        assertThat(av.capabilities() & 8).as("COMMAND_INT").isNotZero();
+        assertThat(av.capabilities() & 8192).as("MAVLINK2").isNotZero();
+        assertThat(av.capabilities() & 131072).as("PARAM_ENCODE_C_CAST").isNotZero();
+    }
+
+    @Test
+    void armTakeOffGotoAndLand() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.mark();
+        g.send(new SetPositionTargetGlobalInt(0, 1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, 0b110111111000,
+                latE7(40), lonE7(30), 15, 0, 0, 0, 0, 0, 0, 0, 0));
+        GlobalPositionInt p = g.awaitPosition(q -> Math.hypot(northOf(q) - 40, eastOf(q) - 30) < 0.5
+                && Math.abs(q.relativeAlt() - 15000) < 500 && Math.hypot(q.vx(), q.vy()) < 30, T);
+        assertThat(p.relativeAlt()).isBetween(14_000, 16_000);
+        setMode(g, CopterMode.LAND);
+        g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) == 0, Duration.ofSeconds(60));
+        GlobalPositionInt last = g.all(GlobalPositionInt.class).get(g.all(GlobalPositionInt.class).size() - 1);
+        assertThat(last.relativeAlt()).isLessThan(200);
+        assertThat(Math.hypot(northOf(last) - 40, eastOf(last) - 30)).isLessThan(1.0);
+    }
+
+    @Test
+    void everySupportedModeIsEnteredAndOthersRefused() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1500, 1500, 0, 0, 0, 0,
+                0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+        for (CopterMode m : List.of(CopterMode.LOITER, CopterMode.ALT_HOLD, CopterMode.BRAKE, CopterMode.GUIDED,
+                CopterMode.STABILIZE, CopterMode.RTL, CopterMode.LAND)) {
+            setMode(g, m);
+        }
+        g.mark();
+        assertThat(g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.ACRO.number()))
+                .isEqualTo(MavResult.FAILED);
+        assertThat(g.awaitText("Mode change to ACRO failed", T).text()).contains("not supported");
+        // AUTO without a mission is refused with the reason
+        g.mark();
+        assertThat(g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.AUTO.number()))
+                .isEqualTo(MavResult.FAILED);
+        g.awaitText("Mode change to AUTO failed: no mission", T);
+    }
+
+    @Test
+    void unknownCommandIsAckedUnsupported() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        assertThat(g.commandAck(31_337)).isEqualTo(MavResult.UNSUPPORTED);
+        assertThat(g.commandAck(MavCmd.PREFLIGHT_REBOOT_SHUTDOWN, 1)).isEqualTo(MavResult.UNSUPPORTED);
+    }
+
+    @Test
+    void parametersListSetAndGet() throws Exception {
+        h.start(2, 20);
+        TestGcs g = h.gcs(1);
+        int n = ParamTable.standard().size();
+        g.send(new ParamRequestList(2, 1));
+        long deadline = System.nanoTime() + T.toNanos();
+        while (g.all(ParamValue.class).size() < n) {
+            g.next(ParamValue.class, T);
+            assertThat(System.nanoTime()).isLessThan(deadline);
+        }
+        List<ParamValue> all = g.all(ParamValue.class);
+        assertThat(all).hasSize(n);
+        assertThat(all).allMatch(p -> p.paramCount() == n);
+        assertThat(all.stream().map(ParamValue::paramIndex).distinct().count()).isEqualTo(n);
+        ParamValue sys = all.stream().filter(p -> p.paramId().equals("MAV_SYSID")).findFirst().orElseThrow();
+        assertThat(sys.paramValue()).isEqualTo(2f);
+        ParamValue wp = all.stream().filter(p -> p.paramId().equals("WPNAV_SPEED")).findFirst().orElseThrow();
+        assertThat(wp.paramValue()).isEqualTo(1000f);
+
+        g.mark();
+        g.send(new ParamSet(2, 1, "WPNAV_SPEED", 750, 9));
+        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(750f);
+        g.send(new ParamRequestRead(2, 1, "WPNAV_SPEED", -1));
+        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(750f);
+        g.send(new ParamRequestRead(2, 1, "", wp.paramIndex()));
+        ParamValue byIndex = g.next(ParamValue.class, p -> p.paramIndex() == wp.paramIndex(), T);
+        assertThat(byIndex.paramId()).isEqualTo("WPNAV_SPEED");
+        assertThat(byIndex.paramValue()).isEqualTo(750f);
+        g.send(new ParamRequestRead(2, 1, "SYSID_THISMAV", -1));
+        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("SYSID_THISMAV"), T).paramValue()).isEqualTo(2f);
+    }
+
+    @Test
+    void outOfRangeParameterIsRejectedAndOldValueEchoed() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        g.send(new ParamSet(1, 1, "ANGLE_MAX", 20_000, 4));
+        g.awaitText("out of range", T);
+        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("ANGLE_MAX"), T).paramValue()).isEqualTo(3000f);
+        g.send(new ParamSet(1, 1, "WPNAV_SPEED", Float.NaN, 9));
+        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(1000f);
+    }
+
+    private void upload(TestGcs g, List<MissionItemInt> items) throws IOException {
+        g.mark();
+        g.send(new MissionCount(1, 1, items.size(), 0));
+        for (int i = 0; i < items.size(); i++) {
+            final int seq = i;
+            g.next(MissionRequestInt.class, r -> r.seq() == seq, T);
+            g.send(items.get(i));
+        }
+        assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.ACCEPTED);
+    }
+
+    private static MissionItemInt wp(int seq, int cmd, double north, double east, float alt, float p1) {
+        return new MissionItemInt(1, 1, seq, MavFrame.GLOBAL_RELATIVE_ALT_INT, cmd, 0, 1, p1, 0, 0, 0,
+                latE7(north), lonE7(east), alt, 0);
+    }
+
+    private static List<MissionItemInt> squareMission() {
+        return List.of(wp(0, MavCmd.NAV_WAYPOINT, 0, 0, 0, 0),
+                wp(1, MavCmd.NAV_TAKEOFF, 0, 0, 10, 0),
+                wp(2, MavCmd.NAV_WAYPOINT, 30, 0, 10, 0),
+                new MissionItemInt(1, 1, 3, MavFrame.MISSION, MavCmd.DO_CHANGE_SPEED, 0, 1, 1, 5, -1, 0, 0, 0, 0, 0),
+                wp(4, MavCmd.NAV_WAYPOINT, 30, 30, 12, 0),
+                wp(5, MavCmd.NAV_WAYPOINT, 0, 30, 12, 1),
+                wp(6, MavCmd.NAV_RETURN_TO_LAUNCH, 0, 0, 0, 0));
+    }
+
+    @Test
+    void missionUploadDownloadAndClear() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        List<MissionItemInt> items = squareMission();
+        upload(g, items);
+        g.mark();
+        g.send(new MissionRequestList(1, 1, 0));
+        assertThat(g.next(MissionCount.class, T).count()).isEqualTo(items.size());
+        for (int i = 1; i < items.size(); i++) {
+            g.send(new MissionRequestInt(1, 1, i, 0));
+            final int seq = i;
+            MissionItemInt got = g.next(MissionItemInt.class, x -> x.seq() == seq, T);
+            assertThat(got.command()).isEqualTo(items.get(i).command());
+            assertThat(got.x()).isEqualTo(items.get(i).x());
+            assertThat(got.y()).isEqualTo(items.get(i).y());
+            assertThat(got.z()).isEqualTo(items.get(i).z());
+            assertThat(got.param2()).isEqualTo(items.get(i).param2());
+        }
+        // legacy float download of item 2
+        g.send(new MissionRequest(1, 1, 2, 0));
+        org.ardusim.mavlink.messages.MissionItem legacy = g.next(org.ardusim.mavlink.messages.MissionItem.class, T);
+        assertThat(legacy.x()).isCloseTo((float) (items.get(2).x() / 1e7), org.assertj.core.data.Offset.offset(1e-5f));
+        // item 0 is home
+        g.send(new MissionRequestInt(1, 1, 0, 0));
+        MissionItemInt home = g.next(MissionItemInt.class, x -> x.seq() == 0, T);
+        assertThat(home.x()).isEqualTo(latE7(0));
+        g.mark();
+        g.send(new MissionClearAll(1, 1, 0));
+        assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.ACCEPTED);
+        g.send(new MissionRequestList(1, 1, 0));
+        assertThat(g.next(MissionCount.class, T).count()).isEqualTo(1);
+    }
+
+    @Test
+    void missionItemOutOfSequenceIsRequestedAgain() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        List<MissionItemInt> items = squareMission();
+        g.send(new MissionCount(1, 1, items.size(), 0));
+        g.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        g.send(items.get(0));
+        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.mark();
+        g.send(items.get(3)); // skips ahead
+        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.mark();
+        g.send(new MissionItemInt(1, 1, 40, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.NAV_WAYPOINT, 0, 1,
+                0, 0, 0, 0, 0, 0, 0, 0));
+        assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.INVALID_SEQUENCE);
+        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        for (int i = 1; i < items.size(); i++) {
+            final int seq = i;
+            if (i > 1) {
+                g.next(MissionRequestInt.class, r -> r.seq() == seq, T);
+            }
+            g.send(items.get(i));
+        }
+        assertThat(g.next(MissionAck.class, a -> a.type() == MavMissionResult.ACCEPTED, T)).isNotNull();
+        // a bad command aborts the upload with UNSUPPORTED
+        g.mark();
+        g.send(new MissionCount(1, 1, 2, 0));
+        g.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        g.send(items.get(0));
+        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.send(new MissionItemInt(1, 1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, 31_000, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0));
+        assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.UNSUPPORTED);
+        g.mark();
+        g.send(new MissionRequestList(1, 1, 0));
+        assertThat(g.next(MissionCount.class, T).count()).as("old mission kept").isEqualTo(items.size());
+    }
+
+    @Test
+    void autoMissionReportsEveryItemAndLandsAtHome() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        upload(g, squareMission());
+        takeoff(g, 10);
+        g.send(new MissionSetCurrent(1, 1, 2));
+        setMode(g, CopterMode.AUTO);
+        for (int seq : new int[] {2, 4, 5}) {
+            g.next(MissionItemReached.class, r -> r.seq() == seq, Duration.ofSeconds(60));
+        }
+        g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) == 0, Duration.ofSeconds(60));
+        List<GlobalPositionInt> ps = g.all(GlobalPositionInt.class);
+        GlobalPositionInt last = ps.get(ps.size() - 1);
+        assertThat(Math.hypot(northOf(last), eastOf(last))).isLessThan(1.5);
+        assertThat(last.relativeAlt()).isLessThan(200);
+        // the second leg was flown at the DO_CHANGE_SPEED speed (5 m/s), the first at WPNAV_SPEED
+        double maxSecondLeg = ps.stream().filter(p -> northOf(p) > 28 && eastOf(p) > 5 && eastOf(p) < 25)
+                .mapToDouble(p -> Math.hypot(p.vx(), p.vy()) / 100.0).max().orElse(0);
+        assertThat(maxSecondLeg).isBetween(3.0, 5.6);
+        assertThat(g.all(Statustext.class)).anyMatch(s -> s.text().equals("Reached command #2"));
+    }
+
+    @Test
+    void rtlClimbsReturnsAndDisarms() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 5);
+        g.send(new SetPositionTargetGlobalInt(0, 1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, 0b110111111000,
+                latE7(60), lonE7(0), 5, 0, 0, 0, 0, 0, 0, 0, 0));
+        g.awaitPosition(q -> northOf(q) > 55, T);
+        setMode(g, CopterMode.RTL);
+        g.awaitPosition(q -> q.relativeAlt() > 14_500, T);
+        g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) == 0, Duration.ofSeconds(90));
+        List<GlobalPositionInt> ps = g.all(GlobalPositionInt.class);
+        GlobalPositionInt last = ps.get(ps.size() - 1);
+        assertThat(Math.hypot(northOf(last), eastOf(last))).isLessThan(1.0);
+        assertThat(ps.stream().mapToInt(GlobalPositionInt::relativeAlt).max().orElse(0)).isBetween(14_500, 15_600);
+    }
+
+    @Test
+    void windDriftsAltHoldButLoiterHoldsPosition() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new ParamSet(1, 1, "SIM_WIND_SPD", 5, 9));
+        g.send(new ParamSet(1, 1, "SIM_WIND_DIR", 180, 9)); // from the south: drifts north
+        g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1500, 1500, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+        setMode(g, CopterMode.LOITER);
+        g.mark();
+        // hold against the wind for 10 simulated seconds (~0.5 s wall): keep the override alive meanwhile
+        GlobalPositionInt start = g.next(GlobalPositionInt.class, T);
+        GlobalPositionInt p = start;
+        while (p.timeBootMs() < start.timeBootMs() + 10_000) {
+            g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1500, 1500, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+            p = g.next(GlobalPositionInt.class, T);
+        }
+        assertThat(Math.hypot(northOf(p) - northOf(start), eastOf(p) - eastOf(start))).as("LOITER holds").isLessThan(1.5);
+        setMode(g, CopterMode.ALT_HOLD);
+        start = g.next(GlobalPositionInt.class, T);
+        p = start;
+        while (p.timeBootMs() < start.timeBootMs() + 10_000) {
+            g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1500, 1500, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+            p = g.next(GlobalPositionInt.class, T);
+        }
+        assertThat(northOf(p) - northOf(start)).as("ALT_HOLD drifts downwind").isGreaterThan(10);
+        assertThat(Math.abs(p.relativeAlt() - start.relativeAlt())).as("altitude held").isLessThan(1000);
+    }
+
+    @Test
+    void loiterThrottleMidHoldsAndLowDescends() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 15);
+        g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1500, 1500, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+        setMode(g, CopterMode.LOITER);
+        GlobalPositionInt start = g.next(GlobalPositionInt.class, T);
+        GlobalPositionInt p = start;
+        while (p.timeBootMs() < start.timeBootMs() + 5_000) {
+            g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1500, 1500, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+            p = g.next(GlobalPositionInt.class, T);
+        }
+        assertThat(Math.abs(p.relativeAlt() - start.relativeAlt())).isLessThan(300);
+        start = p;
+        while (p.timeBootMs() < start.timeBootMs() + 5_000) {
+            g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1100, 1500, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+            p = g.next(GlobalPositionInt.class, T);
+        }
+        assertThat(start.relativeAlt() - p.relativeAlt()).as("low throttle descends").isGreaterThan(5000);
+    }
+
+    @Test
+    void batteryFailsafeTriggersRtl() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        g.send(new ParamSet(1, 1, "FS_BATT_ENABLE", 2, 2));
+        g.send(new ParamSet(1, 1, "FS_BATT_MAH", 3250, 9));
+        takeoff(g, 10);
+        g.awaitText("Battery 1 is low", Duration.ofSeconds(60));
+        g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
+    }
+
+    @Test
+    void garbageBytesAreIgnored() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        byte[] junk = new byte[5000];
+        new java.util.Random(7).nextBytes(junk);
+        for (int i = 0; i < junk.length; i += 97) {
+            junk[i] = (byte) 0xFD; // plenty of false frame starts
+        }
+        g.sendRaw(junk);
+        assertThat(g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.ALT_HOLD.number()))
+                .isEqualTo(MavResult.ACCEPTED);
+        g.next(Heartbeat.class, h2 -> h2.customMode() == CopterMode.ALT_HOLD.number(), T);
+    }
+
+    @Test
+    void connectionClosedMidUploadLeavesVehicleUnharmed() throws Exception {
+        h.start(1, 20);
+        TestGcs a = h.gcs(0);
+        upload(a, squareMission());
+        a.send(new MissionCount(1, 1, 4, 0));
+        a.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        a.send(squareMission().get(0));
+        a.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        a.close();
+        TestGcs b = h.gcs(0);
+        b.next(Heartbeat.class, T);
+        b.send(new MissionRequestList(1, 1, 0));
+        assertThat(b.next(MissionCount.class, T).count()).as("old mission intact").isEqualTo(7);
+        // an item without an upload in progress is refused, a new upload works
+        b.mark();
+        b.send(squareMission().get(2));
+        assertThat(b.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.ERROR);
+        upload(b, squareMission().subList(0, 3));
+        takeoff(b, 5);
+    }
+
+    @Test
+    void mavlink1PeerIsAnsweredInMavlink1() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        g.useV1(true);
+        g.mark();
+        g.command(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.LOITER.number());
+        TestGcs.In ack = g.nextIn(CommandAck.class, x -> true, T);
+        assertThat(ack.version()).isEqualTo(1);
+    }
+
+    @Test
+    void portInUseIsReportedByNumber() throws Exception {
+        try (ServerSocket taken = new ServerSocket(0, 1, java.net.InetAddress.getByName("127.0.0.1"))) {
+            int port = taken.getLocalPort();
+            assertThatThrownBy(() -> Fleet.start(FleetConfig.of(1).withBasePort(port)))
+                    .isInstanceOf(IOException.class).hasMessageContaining(":" + port).hasMessageContaining("in use");
+        }
+    }
+
+    @Test
+    void armingIsRefusedWithReasonInLand() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        g.next(Heartbeat.class, T);
+        setMode(g, CopterMode.LAND);
+        assertThat(g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1)).isEqualTo(MavResult.FAILED);
+        g.awaitText("Mode not armable", T);
+        // armed on the ground without take-off: disarms by itself after DISARM_DELAY
+        setMode(g, CopterMode.GUIDED);
+        long deadline = System.nanoTime() + T.toNanos();
+        while (g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1) != MavResult.ACCEPTED) {
+            assertThat(System.nanoTime()).isLessThan(deadline);
+        }
+        g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) != 0, T);
+        g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) == 0, T);
+    }
+
+    @SuppressWarnings("unused")
+    private static byte[] frame(org.ardusim.mavlink.MavlinkMessage m) {
+        return MavlinkEncoder.toBytes(m, 0, 255, 190);
+    }
+}

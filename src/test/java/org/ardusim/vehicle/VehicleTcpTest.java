@@ -366,6 +366,7 @@ class VehicleTcpTest {
         h.start(1, 20);
         TestGcs g = h.gcs(0);
         takeoff(g, 15);
+        g.awaitPosition(q -> q.relativeAlt() > 14_900 && Math.abs(q.vz()) < 5, T);
         g.send(new RcChannelsOverride(1, 1, 1500, 1500, 1500, 1500, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0));
         setMode(g, CopterMode.LOITER);
         GlobalPositionInt start = g.next(GlobalPositionInt.class, T);
@@ -460,8 +461,11 @@ class VehicleTcpTest {
         assertThat(g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1)).isEqualTo(MavResult.FAILED);
         g.awaitText("Mode not armable", T);
         // armed on the ground without take-off: disarms by itself after DISARM_DELAY
-        setMode(g, CopterMode.GUIDED);
         long deadline = System.nanoTime() + T.toNanos();
+        while (g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.GUIDED.number())
+                != MavResult.ACCEPTED) {
+            assertThat(System.nanoTime()).isLessThan(deadline);
+        }
         while (g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1) != MavResult.ACCEPTED) {
             assertThat(System.nanoTime()).isLessThan(deadline);
         }

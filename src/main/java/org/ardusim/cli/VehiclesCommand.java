@@ -74,7 +74,7 @@ final class VehiclesCommand implements Callable<Integer> {
         System.out.printf("%d virtual ArduCopter(s) ready in %.0f ms, speed-up %s:%n", count, fleet.startupMs(), speedup);
         int shown = Math.min(ports.size(), 20);
         for (int i = 0; i < shown; i++) {
-            System.out.printf("  vehicle %d: tcp:127.0.0.1:%d  (system id %d)%n", i, ports.get(i), i + 1);
+            System.out.printf("  vehicle %d: tcp:127.0.0.1:%d  (system id %d)%n", i, ports.get(i), Fleet.sysIdOf(i));
         }
         if (ports.size() > shown) {
             System.out.printf("  ... vehicle %d: tcp:127.0.0.1:%d%n", ports.size() - 1, ports.get(ports.size() - 1));

@@ -45,7 +45,7 @@ public final class Fleet implements AutoCloseable {
         this.net = new NetServer();
         try {
             for (int i = 0; i < c.count(); i++) {
-                vehicles[i] = new Vehicle(i, i + 1, c.home(i), dt, c.gpsLockDelayS(), c.seed() * 1_000_003L + i);
+                vehicles[i] = new Vehicle(i, sysIdOf(i), c.home(i), dt, c.gpsLockDelayS(), c.seed() * 1_000_003L + i);
                 int want = c.basePort() == 0 ? 0 : c.basePort() + 10 * i;
                 ports[i] = net.listen(c.host(), want, vehicles[i]);
             }
@@ -117,6 +117,14 @@ public final class Fleet implements AutoCloseable {
         steps++;
     }
 
+    /**
+     * MAVLink system id of vehicle i: i+1, wrapping after 255 (ids are 8-bit; every vehicle has its own port, so a
+     * GCS per port never sees two vehicles with one id).
+     */
+    public static int sysIdOf(int i) {
+        return i % 255 + 1;
+    }
+
     /** Lockstep only: advances every vehicle by n physics steps on the caller's thread. */
     public void step(int n) {
         if (!config.lockstep()) {
@@ -161,11 +169,25 @@ public final class Fleet implements AutoCloseable {
     }
 
     public LoopStats stats() {
-        long n = steps;
+        long n = steps - statsBaseSteps;
         double wall = (System.nanoTime() - startWallNanos) / 1e9;
         return new LoopStats(n, n * dt, wall, wall > 0 ? n / wall : 0, worstOverrunMs,
-                n > 0 ? stepNanosTotal / 1e3 / n : 0, lateSteps);
+                n > 0 ? (stepNanosTotal - statsBaseNanos) / 1e3 / n : 0, lateSteps);
     }
+
+    /** Restarts the loop statistics (benchmarks: measure after a warm-up). */
+    public void resetStats() {
+        synchronized (stepLock) {
+            statsBaseSteps = steps;
+            statsBaseNanos = stepNanosTotal;
+            worstOverrunMs = 0;
+            lateSteps = 0;
+            startWallNanos = System.nanoTime();
+        }
+    }
+
+    private long statsBaseSteps;
+    private long statsBaseNanos;
 
     /** Direct access for tests in this package and benchmarks: vehicle i (physics-thread state!). */
     Vehicle vehicle(int i) {

@@ -621,11 +621,16 @@ public final class Vehicle implements LinkListener {
 
     /** LAND descent rate at a height (m/s). */
     public double landDescentSpeed(double heightM) {
-        if (heightM > param(P_LAND_ALT_LOW) / 100.0) {
-            double high = param(P_LAND_SPEED_HIGH);
-            return high > 0 ? high / 100.0 : descentSpeed();
+        double slow = param(P_LAND_SPEED) / 100.0;
+        double low = Math.max(1, param(P_LAND_ALT_LOW) / 100.0);
+        if (heightM <= low) {
+            return slow;
         }
-        return param(P_LAND_SPEED) / 100.0;
+        // as ArduCopter: approach LAND_ALT_LOW with a square-root profile, between LAND_SPEED and the high speed
+        double high = param(P_LAND_SPEED_HIGH) > 0 ? param(P_LAND_SPEED_HIGH) / 100.0 : descentSpeed();
+        high = Math.max(high, slow);
+        double v = org.ardusim.vehicle.dynamics.Shaping.sqrtController(heightM - low, param(P_PSC_POSZ_P), accelZ());
+        return Math.max(slow, Math.min(high, v));
     }
 
     public MissionRunner missionRunner() {

@@ -74,6 +74,11 @@ public final class SCurve {
         return length;
     }
 
+    /** Duration of the acceleration phase (equal to the deceleration phase), s. */
+    public double accelTime() {
+        return total <= 0 ? 0 : tacc;
+    }
+
     public double peakSpeed() {
         return vpeak;
     }

@@ -18,6 +18,13 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
     /** What the current command is doing. */
     public enum SubMode { WAITING, TAKEOFF, WP, LOITER, RTL, LAND_APPROACH, LAND, DONE }
 
+    /**
+     * Corner blending: the next leg of a pass-through waypoint starts when the time left on this leg falls below
+     * this fraction of its acceleration-phase time (or the target is within the acceptance radius). ArduCopter starts
+     * the next S-curve while the current one decelerates; 0.5 of our constant-jerk profiles' acceleration time gives
+     * its corner speeds (≈3 m/s at 90° with the defaults).
+     */
+    static final double BLEND = 0.5;
     private final WpNav wp;
     private final RtlNav rtl;
     private final LandNav land;
@@ -117,7 +124,7 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
                 wp.update(dt);
                 autoYawAlongLeg();
                 if (fast) {
-                    if (wp.remaining() <= radiusM) {
+                    if (wp.remaining() <= radiusM || wp.timeRemaining() <= BLEND * wp.accelTime()) {
                         blendNext = true;
                         reached();
                     }

@@ -158,6 +158,16 @@ public final class WpNav {
         return braking ? Double.MAX_VALUE : cur.length() - cur.s();
     }
 
+    /** Simulated time left on the current leg's profile (s), at the current speed scaling. */
+    public double timeRemaining() {
+        return braking ? Double.MAX_VALUE : Math.max(0, cur.duration() - t) / Math.max(0.05, timeScale);
+    }
+
+    /** The current leg's acceleration-phase duration (s). */
+    public double accelTime() {
+        return cur.accelTime();
+    }
+
     /** The current leg's profile has ended (the target rests at the destination). */
     public boolean finished() {
         return active && !braking && t >= cur.duration() && !prevActive;

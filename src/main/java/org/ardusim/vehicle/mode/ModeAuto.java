@@ -28,6 +28,8 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
     private final WpNav wp;
     private final RtlNav rtl;
     private final LandNav land;
+    private static final String[] STATES = java.util.Arrays.stream(SubMode.values())
+            .map(x -> "AUTO/" + x).toArray(String[]::new);
     private SubMode sub = SubMode.WAITING;
     private boolean started;
     private boolean fast;
@@ -321,7 +323,7 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
 
     @Override
     public String state() {
-        return "AUTO/" + sub;
+        return STATES[sub.ordinal()];
     }
 
     @Override

@@ -14,6 +14,8 @@ public final class ModeGuided extends Mode {
     /** Guided sub-modes, as ArduCopter's. */
     public enum SubMode { IDLE, TAKEOFF, POS, VELOCITY }
 
+    private static final String[] STATES = java.util.Arrays.stream(SubMode.values())
+            .map(x -> "GUIDED/" + x).toArray(String[]::new);
     private SubMode sub = SubMode.IDLE;
     private double tx, ty, tz;
     private double wvx, wvy, wvz;
@@ -179,7 +181,7 @@ public final class ModeGuided extends Mode {
 
     @Override
     public String state() {
-        return "GUIDED/" + sub;
+        return STATES[sub.ordinal()];
     }
 
     @Override

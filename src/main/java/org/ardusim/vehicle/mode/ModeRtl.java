@@ -5,6 +5,8 @@ import org.ardusim.vehicle.Vehicle;
 
 /** RTL (6): climb to the return altitude, fly home, loiter RTL_LOIT_TIME, land and disarm (or hover at RTL_ALT_FINAL). */
 public final class ModeRtl extends Mode {
+    private static final String[] STATES = java.util.Arrays.stream(RtlNav.State.values())
+            .map(x -> "RTL/" + x).toArray(String[]::new);
     private final WpNav wp;
     private final RtlNav rtl;
 
@@ -45,7 +47,7 @@ public final class ModeRtl extends Mode {
 
     @Override
     public String state() {
-        return "RTL/" + rtl.state();
+        return STATES[rtl.state().ordinal()];
     }
 
     @Override

@@ -204,7 +204,7 @@ final class GcsProtocol {
         } else if (m instanceof Timesync) {
             Timesync t = (Timesync) m;
             if (t.tc1() == 0) {
-                c.send(new Timesync(v.timeBootMs() * 1_000_000L, t.ts1(), 0, 0));
+                c.send(new Timesync(v.timeBootMs() * 1_000_000L, t.ts1(), c.peerSys(), c.peerComp()));
             }
         } else {
             missionMessage(c, m);
@@ -213,7 +213,7 @@ final class GcsProtocol {
 
     private void ack(Connection c, int command, int result) {
         if (result >= 0) {
-            c.send(new CommandAck(command, result, 0, 0, 0, 0));
+            c.send(new CommandAck(command, result, 0, 0, c.peerSys(), c.peerComp()));
         }
     }
 
@@ -712,13 +712,13 @@ final class GcsProtocol {
                 return;
             }
             if (mc.missionType() != 0) {
-                c.send(new MissionAck(0, 0, MavMissionResult.UNSUPPORTED, mc.missionType()));
+                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, mc.missionType()));
                 return;
             }
             if (mc.count() == 0) {
                 upLink = null;
                 v.installMission(List.of(v.homeItem()));
-                c.send(new MissionAck(0, 0, MavMissionResult.ACCEPTED, 0));
+                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
                 return;
             }
             upLink = c;
@@ -755,7 +755,7 @@ final class GcsProtocol {
         } else if (m instanceof MissionRequestList) {
             MissionRequestList r = (MissionRequestList) m;
             if (forMe(r.targetSystem())) {
-                c.send(new MissionCount(0, 0, r.missionType() == 0 ? v.mission().size() : 0, r.missionType()));
+                c.send(new MissionCount(c.peerSys(), c.peerComp(), r.missionType() == 0 ? v.mission().size() : 0, r.missionType()));
             }
         } else if (m instanceof MissionRequestInt) {
             MissionRequestInt r = (MissionRequestInt) m;
@@ -773,12 +773,12 @@ final class GcsProtocol {
                 return;
             }
             if (r.missionType() != 0) {
-                c.send(new MissionAck(0, 0, MavMissionResult.UNSUPPORTED, r.missionType()));
+                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, r.missionType()));
                 return;
             }
             upLink = null;
             v.installMission(List.of(v.homeItem()));
-            c.send(new MissionAck(0, 0, MavMissionResult.ACCEPTED, 0));
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
         } else if (m instanceof MissionSetCurrent) {
             MissionSetCurrent s = (MissionSetCurrent) m;
             if (!forMe(s.targetSystem())) {
@@ -799,7 +799,7 @@ final class GcsProtocol {
     private void guidedItem(Connection c, int current, int frame, int latE7, int lonE7, float alt) {
         Mode m = v.modes().current();
         if (!(m instanceof ModeGuided)) {
-            c.send(new MissionAck(0, 0, MavMissionResult.ERROR, 0));
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, 0));
             return;
         }
         ModeGuided g = (ModeGuided) m;
@@ -811,13 +811,13 @@ final class GcsProtocol {
             double y = latE7 == 0 && lonE7 == 0 ? v.target().py : v.eastOf(lonE7);
             ok = g.setPosition(x, y, v.zOf(frame, alt));
         }
-        c.send(new MissionAck(0, 0, ok ? MavMissionResult.ACCEPTED : MavMissionResult.ERROR, 0));
+        c.send(new MissionAck(c.peerSys(), c.peerComp(), ok ? MavMissionResult.ACCEPTED : MavMissionResult.ERROR, 0));
     }
 
     private void receiveItem(Connection c, int seq, int missionType, MissionItem item, boolean isInt) {
         if (c != upLink || missionType != 0) {
             // no upload in progress on this link: ArduPilot answers with an error
-            c.send(new MissionAck(0, 0, MavMissionResult.ERROR, missionType));
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, missionType));
             return;
         }
         if (!isInt) {
@@ -825,14 +825,14 @@ final class GcsProtocol {
         }
         if (seq != upExpected) {
             if (seq >= upCount) {
-                c.send(new MissionAck(0, 0, MavMissionResult.INVALID_SEQUENCE, 0));
+                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, 0));
             }
             requestItem();
             return;
         }
         int bad = validate(item);
         if (bad != MavMissionResult.ACCEPTED) {
-            c.send(new MissionAck(0, 0, bad, 0));
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), bad, 0));
             upLink = null;
             return;
         }
@@ -842,7 +842,7 @@ final class GcsProtocol {
         if (upExpected >= upCount) {
             upLink = null;
             v.installMission(new ArrayList<>(upItems));
-            c.send(new MissionAck(0, 0, MavMissionResult.ACCEPTED, 0));
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
         } else {
             requestItem();
         }
@@ -877,9 +877,9 @@ final class GcsProtocol {
             return;
         }
         if (upInt) {
-            upLink.send(new MissionRequestInt(0, 0, upExpected, 0));
+            upLink.send(new MissionRequestInt(upLink.peerSys(), upLink.peerComp(), upExpected, 0));
         } else {
-            upLink.send(new MissionRequest(0, 0, upExpected, 0));
+            upLink.send(new MissionRequest(upLink.peerSys(), upLink.peerComp(), upExpected, 0));
         }
         upLastS = v.timeS();
     }
@@ -889,7 +889,7 @@ final class GcsProtocol {
             return;
         }
         if (++upRetries > UPLOAD_RETRIES) {
-            upLink.send(new MissionAck(0, 0, MavMissionResult.OPERATION_CANCELLED, 0));
+            upLink.send(new MissionAck(upLink.peerSys(), upLink.peerComp(), MavMissionResult.OPERATION_CANCELLED, 0));
             v.statustext(MavSeverity.WARNING, "Mission upload timed out");
             upLink = null;
             return;
@@ -900,16 +900,16 @@ final class GcsProtocol {
     private void sendItem(Connection c, int seq, int missionType, boolean asInt) {
         List<MissionItem> mission = v.mission();
         if (missionType != 0 || seq < 0 || seq >= mission.size()) {
-            c.send(new MissionAck(0, 0, MavMissionResult.INVALID_SEQUENCE, missionType));
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, missionType));
             return;
         }
         MissionItem it = seq == 0 ? v.homeItem() : mission.get(seq);
         int current = seq == v.missionRunner().current() ? 1 : 0;
         if (asInt) {
-            c.send(new MissionItemInt(0, 0, seq, it.frame(), it.command(), current, it.autocontinue(), it.param1(),
+            c.send(new MissionItemInt(c.peerSys(), c.peerComp(), seq, it.frame(), it.command(), current, it.autocontinue(), it.param1(),
                     it.param2(), it.param3(), it.param4(), it.latE7(), it.lonE7(), it.altM(), 0));
         } else {
-            c.send(new org.ardusim.mavlink.messages.MissionItem(0, 0, seq, it.frame(), it.command(), current,
+            c.send(new org.ardusim.mavlink.messages.MissionItem(c.peerSys(), c.peerComp(), seq, it.frame(), it.command(), current,
                     it.autocontinue(), it.param1(), it.param2(), it.param3(), it.param4(), (float) (it.latE7() / 1e7),
                     (float) (it.lonE7() / 1e7), it.altM(), 0));
         }

@@ -148,6 +148,9 @@ class VehicleTcpTest {
         TestGcs g = h.gcs(0);
         assertThat(g.commandAck(31_337)).isEqualTo(MavResult.UNSUPPORTED);
         assertThat(g.commandAck(MavCmd.PREFLIGHT_REBOOT_SHUTDOWN, 1)).isEqualTo(MavResult.UNSUPPORTED);
+        CommandAck a = g.all(CommandAck.class).get(0);
+        assertThat(a.targetSystem()).as("ACK addressed to the asker").isEqualTo(255);
+        assertThat(a.targetComponent()).isEqualTo(190);
     }
 
     @Test

@@ -44,6 +44,27 @@ public final class Connection {
         return owner;
     }
 
+    private volatile int peerSys;
+    private volatile int peerComp;
+
+    /** System and component id of the peer's last frame (replies are addressed to it). */
+    public int peerSys() {
+        return peerSys;
+    }
+
+    public int peerComp() {
+        return peerComp;
+    }
+
+    void markPeer(int sys, int comp) {
+        if (sys != peerSys) {
+            peerSys = sys;
+        }
+        if (comp != peerComp) {
+            peerComp = comp;
+        }
+    }
+
     void markPeerVersion(int version) {
         if ((version == 1) != peerV1) {
             peerV1 = version == 1;

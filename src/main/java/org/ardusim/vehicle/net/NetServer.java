@@ -109,6 +109,7 @@ public final class NetServer implements AutoCloseable {
         ch.setOption(StandardSocketOptions.TCP_NODELAY, true);
         Connection c = new Connection(ch, l, l.sysId(), 1, null, conn -> new MavlinkParser(frame -> {
             conn.markPeerVersion(frame.version());
+            conn.markPeer(frame.sysId(), frame.compId());
             if (l.wants(frame.msgId())) {
                 l.received(conn, frame.decode());
             }

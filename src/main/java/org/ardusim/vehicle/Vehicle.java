@@ -111,6 +111,10 @@ public final class Vehicle implements LinkListener {
     private List<MissionItem> mission = new ArrayList<>();
     final GcsProtocol gcs;
     final ConcurrentLinkedQueue<Object[]> inbox = new ConcurrentLinkedQueue<>();
+    /** Messages waiting in the inbox; beyond {@link #INBOX_LIMIT} further messages are dropped (a flooding GCS). */
+    private final java.util.concurrent.atomic.AtomicInteger inboxSize = new java.util.concurrent.atomic.AtomicInteger();
+    static final int INBOX_LIMIT = 20_000;
+    private final java.util.concurrent.atomic.AtomicLong inboxDropped = new java.util.concurrent.atomic.AtomicLong();
     final List<Connection> links = new ArrayList<>();
 
     private long tick;
@@ -207,6 +211,7 @@ public final class Vehicle implements LinkListener {
     private void drainInbox() {
         Object[] e;
         while ((e = inbox.poll()) != null) {
+            inboxSize.decrementAndGet();
             Connection c = (Connection) e[0];
             if (e[1] == null) {
                 if (c.closed()) {
@@ -856,17 +861,29 @@ public final class Vehicle implements LinkListener {
 
     @Override
     public void connected(Connection c) {
+        inboxSize.incrementAndGet();
         inbox.add(new Object[] {c, null});
     }
 
     @Override
     public void received(Connection c, MavlinkMessage m) {
+        if (inboxSize.get() >= INBOX_LIMIT) {
+            inboxDropped.incrementAndGet();
+            return;
+        }
+        inboxSize.incrementAndGet();
         inbox.add(new Object[] {c, m});
     }
 
     @Override
     public void disconnected(Connection c) {
+        inboxSize.incrementAndGet();
         inbox.add(new Object[] {c, null});
+    }
+
+    /** Incoming messages dropped because the inbox was full. */
+    public long inboxDropped() {
+        return inboxDropped.get();
     }
 
     @Override

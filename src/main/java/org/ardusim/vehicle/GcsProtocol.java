@@ -638,7 +638,7 @@ final class GcsProtocol {
                 int total = Math.max(0, v.mission().size() - 1);
                 boolean inAuto = v.modes().current().id() == CopterMode.AUTO;
                 int state = total == 0 ? 1 : inAuto ? 3 : 2;
-                return new MissionCurrent(v.missionRunner().current(), total, state, inAuto ? 1 : 0);
+                return new MissionCurrent(v.missionRunner().reported(), total, state, inAuto ? 1 : 0);
             }
             case S_BATTERY_STATUS: {
                 java.util.Arrays.fill(voltages, 65535);
@@ -904,7 +904,7 @@ final class GcsProtocol {
             return;
         }
         MissionItem it = seq == 0 ? v.homeItem() : mission.get(seq);
-        int current = seq == v.missionRunner().current() ? 1 : 0;
+        int current = seq == v.missionRunner().reported() ? 1 : 0;
         if (asInt) {
             c.send(new MissionItemInt(c.peerSys(), c.peerComp(), seq, it.frame(), it.command(), current, it.autocontinue(), it.param1(),
                     it.param2(), it.param3(), it.param4(), it.latE7(), it.lonE7(), it.altM(), 0));

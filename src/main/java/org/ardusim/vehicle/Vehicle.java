@@ -764,9 +764,9 @@ public final class Vehicle implements LinkListener {
             m.add(items.get(i).withSeq(i));
         }
         mission = m;
-        int cur = runner.current();
+        int cur = runner.reported();
         runner.load(mission);
-        if (cur < mission.size()) {
+        if (cur > 0 && cur < mission.size()) {
             runner.setCurrent(cur);
         }
         if (modes.current() instanceof ModeAuto) {
@@ -849,7 +849,7 @@ public final class Vehicle implements LinkListener {
         Mode m = modes.current();
         snapshot = new VehicleSnapshot(index, sysId, m.id(), m.state(), armed, landed, latDeg(body.x), lonDeg(body.y),
                 body.z - homeZ, body.x, body.y, body.z, body.vx, body.vy, body.vz, body.yawDeg,
-                battery.remainingPercent(capacityMah()), battery.voltageV(), runner.current(), timeS(), links.size());
+                battery.remainingPercent(capacityMah()), battery.voltageV(), runner.reported(), timeS(), links.size());
     }
 
     /** The latest published state (every 10 steps), readable from any thread. */

@@ -19,12 +19,22 @@ public final class MissionRunner {
     private List<MissionItem> items = List.of();
     private int[] jumpCounts = new int[0];
     private int current = 1;
+    private boolean touched;
 
     /** Installs a new mission (index 0 = home); resets the jump counters and the current item to 1. */
     public void load(List<MissionItem> mission) {
         items = List.copyOf(mission);
         jumpCounts = new int[items.size()];
         current = 1;
+        touched = false;
+    }
+
+    /**
+     * What MISSION_CURRENT reports: 0 until the mission has been started or MISSION_SET_CURRENT was used (as
+     * ArduPilot, whose current item is "none" before that), then the current navigation item.
+     */
+    public int reported() {
+        return touched ? current : 0;
     }
 
     public int current() {
@@ -37,6 +47,7 @@ public final class MissionRunner {
             return false;
         }
         current = seq;
+        touched = true;
         return true;
     }
 
@@ -64,6 +75,7 @@ public final class MissionRunner {
             return false;
         }
         current = seq;
+        touched = true;
         ex.startNav(items.get(seq));
         for (int i = seq + 1; i < items.size(); i++) {
             MissionItem it = items.get(i);

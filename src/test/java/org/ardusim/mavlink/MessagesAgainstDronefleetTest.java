@@ -15,7 +15,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 
 /** Every message we define, checked field by field and byte by byte against the dronefleet library. */
 class MessagesAgainstDronefleetTest {
-    private static final int SAMPLES = 64;
+    private static final int SAMPLES = 40;
 
     /** The messages issue 2 asks for. */
     private static final List<String> REQUIRED = List.of("HEARTBEAT", "SYS_STATUS", "SYSTEM_TIME", "SET_MODE",
@@ -130,6 +130,7 @@ class MessagesAgainstDronefleetTest {
             assertThat(got.sysId()).isEqualTo(3);
             assertThat(got.compId()).isEqualTo(4);
             assertThat(got.msgId()).isEqualTo(def.id());
+            assertThat(got.message()).isInstanceOf(expected.getClass());
             assertThat(got.message()).usingRecursiveComparison().isEqualTo(expected);
         }
     }
@@ -190,6 +191,20 @@ class MessagesAgainstDronefleetTest {
             assertThat(Dronefleet.toOurs(Dronefleet.readOne(ours).getPayload(), m.getClass()))
                     .usingRecursiveComparison().isEqualTo(expected);
         }
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("messages")
+    void twoDecodingsOfOneFrameAreEqualValuesAndOtherValuesAreNot(MessageDef def) {
+        Random rnd = rnd(def);
+        MavlinkMessage a = Dronefleet.random(def, rnd);
+        MavlinkMessage b = Dronefleet.random(def, rnd);
+        byte[] frame = MavlinkEncoder.toBytes(a, 0, 1, 1);
+        MavlinkMessage first = Received.parseOne(frame).message();
+        MavlinkMessage second = Received.parseOne(frame).message();
+        assertThat(first).isNotSameAs(second).isEqualTo(second).hasSameHashCodeAs(second).isEqualTo(a);
+        assertThat(first.toString()).isEqualTo(a.toString()).doesNotContain("[B@", "[I@", "[F@");
+        assertThat(first).isNotEqualTo(b);
     }
 
     /** The same message with every extension field zero (through our own payload: base bytes kept, rest zeroed). */

@@ -399,6 +399,33 @@ class VehicleTcpTest {
     }
 
     @Test
+    void radioLossTriggersRtlWhenFsThrEnableIsSet() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new ParamSet(1, 1, "SIM_RC_FAIL", 1, 2));
+        g.awaitText("Radio Failsafe", T);
+        Heartbeat hb = g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
+        assertThat(hb.systemStatus()).isEqualTo(org.ardusim.mavlink.MavState.CRITICAL);
+        g.send(new ParamSet(1, 1, "SIM_RC_FAIL", 0, 2));
+        g.awaitText("Radio Failsafe Cleared", T);
+    }
+
+    @Test
+    void guidedVelocityTargetStopsAfterGuidTimeout() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new org.ardusim.mavlink.messages.SetPositionTargetLocalNed(0, 1, 1, MavFrame.LOCAL_NED, 0b110111000111,
+                0, 0, 0, 3, 0, 0, 0, 0, 0, 0, 0));
+        GlobalPositionInt moving = g.awaitPosition(q -> q.vx() > 280, T);
+        // no further updates: after GUID_TIMEOUT (3 s) the vehicle stops, having covered roughly 3 s × 3 m/s
+        GlobalPositionInt stopped = g.awaitPosition(q -> q.timeBootMs() > moving.timeBootMs() + 3000
+                && Math.abs(q.vx()) < 10 && Math.abs(q.vy()) < 10, T);
+        assertThat(northOf(stopped)).isBetween(8.0, 20.0);
+    }
+
+    @Test
     void garbageBytesAreIgnored() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);

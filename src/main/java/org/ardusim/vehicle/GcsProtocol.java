@@ -535,7 +535,14 @@ final class GcsProtocol {
             }
         }
         missionUploadTimeout();
+        // as ArduPilot, a TIMESYNC request now and then (every 10 s, staggered) even when nothing was asked for
+        long every = Math.max(1, Math.round(TIMESYNC_PERIOD_S / v.dt()));
+        if (!links.isEmpty() && (tick + v.index * 13L) % every == 0) {
+            broadcast(new Timesync(0, v.timeBootMs() * 1_000_000L, 0, 0));
+        }
     }
+
+    private static final double TIMESYNC_PERIOD_S = 10;
 
     void heartbeatNow() {
         broadcast(build(S_HEARTBEAT));

@@ -399,6 +399,31 @@ class VehicleTcpTest {
     }
 
     @Test
+    void doRepositionAndGuidedMissionItemFlyToTheGivenPoint() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.mark();
+        g.send(new org.ardusim.mavlink.messages.CommandInt(1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.DO_REPOSITION,
+                0, 0, -1, 0, 0, Float.NaN, latE7(-25), lonE7(10), 12));
+        assertThat(g.next(CommandAck.class, a -> a.command() == MavCmd.DO_REPOSITION, T).result())
+                .isEqualTo(MavResult.ACCEPTED);
+        g.awaitPosition(q -> Math.hypot(northOf(q) + 25, eastOf(q) - 10) < 0.5 && Math.abs(q.relativeAlt() - 12000) < 300, T);
+        g.mark();
+        g.send(new MissionItemInt(1, 1, 0, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.NAV_WAYPOINT, 2, 1, 0, 0, 0, 0,
+                latE7(5), lonE7(5), 8, 0));
+        assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.ACCEPTED);
+        g.awaitPosition(q -> Math.hypot(northOf(q) - 5, eastOf(q) - 5) < 0.5 && Math.abs(q.relativeAlt() - 8000) < 300, T);
+        // outside GUIDED, DO_REPOSITION without the change-mode flag is denied
+        setMode(g, CopterMode.LOITER);
+        g.mark();
+        g.send(new org.ardusim.mavlink.messages.CommandInt(1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.DO_REPOSITION,
+                0, 0, -1, 0, 0, Float.NaN, latE7(0), lonE7(0), 10));
+        assertThat(g.next(CommandAck.class, a -> a.command() == MavCmd.DO_REPOSITION, T).result())
+                .isEqualTo(MavResult.DENIED);
+    }
+
+    @Test
     void radioLossTriggersRtlWhenFsThrEnableIsSet() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);

@@ -1,0 +1,23 @@
+package org.ardusim.link;
+
+import java.util.concurrent.Executor;
+
+/**
+ * A single-threaded executor with timers. Everything a link (and the Controller above it) owns is touched
+ * only by tasks of its loop, so none of that state needs locks. {@link #execute} and {@link #schedule} may
+ * be called from any thread; tasks run in submission order, must be short and must never block.
+ */
+public interface EventLoop extends Executor {
+    /** Runs {@code task} on the loop, after the tasks already submitted. */
+    @Override
+    void execute(Runnable task);
+
+    /** Runs {@code task} on the loop once, {@code delayNanos} from now (by {@link #nanoTime()}). */
+    Cancellable schedule(Runnable task, long delayNanos);
+
+    /** The loop's clock, monotonic nanoseconds: wall time for {@link NioLoop}, fake time for {@link ManualLoop}. */
+    long nanoTime();
+
+    /** True when called from a task of this loop. */
+    boolean inLoop();
+}

@@ -1,0 +1,30 @@
+package org.ardusim.copter;
+
+import org.ardusim.mavlink.CopterMode;
+
+/**
+ * Events of one UAV. Called on the link loop thread: implementations must be fast, never block, never
+ * throw (a thrown exception is logged and swallowed) and never wait on a Copter call; hand work to your
+ * own thread (e.g. complete a future or offer to a queue).
+ */
+public interface CopterListener {
+    /** The vehicle reports MISSION_ITEM_REACHED for {@code seq}. */
+    default void onWaypointReached(int uavId, int seq) {
+    }
+
+    /** The flight mode changed ({@code previous} null on the first heartbeat). */
+    default void onModeChanged(int uavId, CopterMode previous, CopterMode current) {
+    }
+
+    /** The link was declared lost: every pending command failed with LINK_LOST. */
+    default void onLinkLost(int uavId, String reason) {
+    }
+
+    /** Heartbeats flow again after a loss (or for the first time). */
+    default void onLinkUp(int uavId) {
+    }
+
+    /** The Controller's state machine moved (debugging, state histories in tests). */
+    default void onStateChanged(int uavId, ControllerState from, ControllerState to) {
+    }
+}

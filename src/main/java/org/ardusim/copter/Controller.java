@@ -202,6 +202,7 @@ public final class Controller implements Copter, AutoCloseable {
     private double homeAlt = Double.NaN;
     private double originLat;
     private double originLon;
+    private Geo geo;
     private long lastHeartbeat;
     private long positionTime;
 
@@ -576,7 +577,7 @@ public final class Controller implements Copter, AutoCloseable {
     }
 
     private void onHeartbeat(Heartbeat hb) {
-        lastHeartbeat = loop.nanoTime();
+        lastHeartbeat = Math.max(1, loop.nanoTime()); // 0 means never
         armed = (hb.baseMode() & MavModeFlag.SAFETY_ARMED) != 0;
         customMode = hb.customMode();
         changeMode(CopterMode.of(hb.customMode()));
@@ -621,10 +622,10 @@ public final class Controller implements Copter, AutoCloseable {
         ve = p.vy() / 100.0;
         vd = p.vz() / 100.0;
         heading = p.hdg() == 65535 ? Double.NaN : p.hdg() / 100.0;
-        positionTime = loop.nanoTime();
+        positionTime = Math.max(1, loop.nanoTime()); // 0 means never
         adoptOrigin(lat, lon);
         double[] en = new double[2];
-        Geo.toLocal(originLat, originLon, lat, lon, en);
+        geo.toLocal(lat, lon, en);
         east = en[0];
         north = en[1];
         Geo.toUtm(lat, lon, utm);
@@ -636,6 +637,9 @@ public final class Controller implements Copter, AutoCloseable {
         if (Double.isNaN(originLat) && !Double.isNaN(la)) {
             originLat = la;
             originLon = lo;
+        }
+        if (geo == null && !Double.isNaN(originLat)) {
+            geo = new Geo(originLat, originLon);
         }
     }
 
@@ -1319,7 +1323,7 @@ public final class Controller implements Copter, AutoCloseable {
 
     @Override
     public CompletableFuture<CommandResult> sendMissionAsync(List<MissionItem> items) {
-        if (items == null || items.size() > 65535 || items.contains(null)) {
+        if (items == null || items.size() > 65535 || items.stream().anyMatch(java.util.Objects::isNull)) {
             return invalid("mission must be a list of at most 65535 non-null items");
         }
         Request r = new Request(Kind.MISSION_UPLOAD, "sendMission (" + items.size() + " items)");

@@ -1,0 +1,12 @@
+/**
+ * The UAV side of ArduSim: {@link org.ardusim.copter.Copter}, the command API of the paper's Table 1 for
+ * protocol code, and {@link org.ardusim.copter.Controller}, the state machine ({@link
+ * org.ardusim.copter.ControllerState}) that drives one flight controller over one link and publishes an
+ * immutable {@link org.ardusim.copter.Telemetry} snapshot; {@link org.ardusim.copter.MissionHelper} for
+ * the usual mission sequence.
+ *
+ * <p>May import: {@code org.ardusim.link}, {@code org.ardusim.mavlink}, {@code org.ardusim.mission}
+ * (geodesy). Never {@code vehicle}, {@code sitl}, GUI or radio code: the same Controller drives SITL, the
+ * embedded fleet and a real Pixhawk.
+ */
+package org.ardusim.copter;

@@ -164,6 +164,7 @@ public final class Controller implements Copter, AutoCloseable {
     private volatile ControllerState state = ControllerState.CONNECTING;
     private volatile Telemetry snapshot;
     private volatile CompletableFuture<Void> ready = new CompletableFuture<>();
+    private volatile CompletableFuture<Void> linkUp = new CompletableFuture<>();
     private boolean started;
     private Request current;
     private Cancellable requestTimer;
@@ -477,6 +478,10 @@ public final class Controller implements Copter, AutoCloseable {
             ready.completeExceptionally(new IllegalStateException(lastLossReason));
         }
         ready = new CompletableFuture<>();
+        if (!linkUp.isDone()) {
+            linkUp.completeExceptionally(new IllegalStateException(lastLossReason));
+        }
+        linkUp = new CompletableFuture<>();
         CommandResult lost = CommandResult.of(CommandResult.Status.LINK_LOST, uav + ": " + lastLossReason);
         failAll(lost);
         for (CopterListener l : listeners) {
@@ -592,6 +597,7 @@ public final class Controller implements Copter, AutoCloseable {
                 }
             }
             requestStreams();
+            linkUp.complete(null);
             maybeReady();
         }
         publish();
@@ -1040,6 +1046,11 @@ public final class Controller implements Copter, AutoCloseable {
         return ready;
     }
 
+    @Override
+    public CompletableFuture<Void> linkUpAsync() {
+        return linkUp;
+    }
+
     /** The link this Controller drives. */
     public Link link() {
         return link;
@@ -1361,9 +1372,8 @@ public final class Controller implements Copter, AutoCloseable {
                             c.cancel();
                         }
                     }
-                    if (!ready.isDone()) {
-                        ready.completeExceptionally(new IllegalStateException(uav + " controller closed"));
-                    }
+                    ready.completeExceptionally(new IllegalStateException(uav + " controller closed"));
+                    linkUp.completeExceptionally(new IllegalStateException(uav + " controller closed"));
                     link.close();
                 }
             } finally {

@@ -33,10 +33,22 @@ public interface Copter {
     /** Completes when the vehicle's heartbeat and first position arrived (again after a loss). */
     CompletableFuture<Void> readyAsync();
 
+    /** Completes when the vehicle's heartbeat arrived (again after a loss), position or not. */
+    CompletableFuture<Void> linkUpAsync();
+
+    /** Waits up to {@code timeout} for {@link #linkUpAsync()}; false on timeout or interruption. */
+    default boolean awaitLinkUp(Duration timeout) {
+        return awaitQuietly(linkUpAsync(), timeout);
+    }
+
     /** Waits up to {@code timeout} for {@link #readyAsync()}; false on timeout or interruption. */
     default boolean awaitReady(Duration timeout) {
+        return awaitQuietly(readyAsync(), timeout);
+    }
+
+    private static boolean awaitQuietly(CompletableFuture<Void> f, Duration timeout) {
         try {
-            readyAsync().get(timeout.toNanos(), java.util.concurrent.TimeUnit.NANOSECONDS);
+            f.get(timeout.toNanos(), java.util.concurrent.TimeUnit.NANOSECONDS);
             return true;
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();

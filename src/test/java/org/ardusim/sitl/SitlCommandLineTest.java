@@ -1,0 +1,104 @@
+package org.ardusim.sitl;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class SitlCommandLineTest {
+    @TempDir
+    Path tmp;
+
+    SitlOptions base() {
+        return SitlOptions.of(Path.of("/opt/sitl/arducopter"), 3).withDefaults(List.of(Path.of("/p/copter.parm")));
+    }
+
+    @Test
+    void instanceCommandLineHasEveryOptionTheIssueAsks() {
+        List<String> c = SitlCommandLine.command(base().withSpeedup(5), 2, Path.of("/w/uav-2/o.parm"));
+        assertThat(c).containsExactly("/opt/sitl/arducopter", "-S", "--model", "+", "--speedup", "5", "--home",
+                "39.4820000,-0.3460000,10.00,0.0", "-I", "2", "--sysid", "3", "--defaults",
+                "/p/copter.parm,/w/uav-2/o.parm");
+    }
+
+    @Test
+    void portPlanIsTenApartFromSitlsBase() {
+        SitlOptions o = base();
+        assertThat(SitlCommandLine.port(o, 0)).isEqualTo(5760);
+        assertThat(SitlCommandLine.port(o, 2)).isEqualTo(5780);
+        assertThat(SitlCommandLine.portsOf(o, 1)).containsExactly(5770, 5772, 5773);
+    }
+
+    @Test
+    void anotherBasePortUsesTheBasePortOption() {
+        List<String> c = SitlCommandLine.command(base().withBasePort(6000), 1, Path.of("/o.parm"));
+        assertThat(c).containsSubsequence("-I", "1", "--base-port", "6000");
+        assertThat(SitlCommandLine.port(base().withBasePort(6000), 1)).isEqualTo(6010);
+    }
+
+    @Test
+    void homesRepeatTheLastOne() {
+        SitlOptions o = base().withHomes(List.of(new SitlHome(40, -3, 600, 90)));
+        assertThat(SitlCommandLine.command(o, 2, Path.of("/o"))).contains("40.0000000,-3.0000000,600.00,90.0");
+    }
+
+    @Test
+    void overridesCarryWindLoggingAndUserParameters() {
+        String text = SitlCommandLine.overrideFileText(base().withWind(3.5, 270).withLogging(true)
+                .withOverrides(Map.of("WPNAV_SPEED", 800.0)), 0);
+        assertThat(text).contains("SIM_WIND_SPD     3.5", "SIM_WIND_DIR     270", "LOG_BACKEND_TYPE 1",
+                "WPNAV_SPEED      800").doesNotContain("SYSID_THISMAV");
+    }
+
+    @Test
+    void withoutTheSysidFlagTheSystemIdGoesIntoTheParameters() {
+        SitlOptions o = base().withSysidFlag(false);
+        assertThat(SitlCommandLine.command(o, 4, Path.of("/o"))).doesNotContain("--sysid");
+        assertThat(SitlCommandLine.overridesOf(o, 4)).containsEntry("SYSID_THISMAV", 5.0);
+    }
+
+    @Test
+    void badOptionsAreRefused() {
+        assertThatThrownBy(() -> SitlOptions.of(Path.of("x"), 0)).hasMessageContaining("1..255");
+        assertThatThrownBy(() -> SitlOptions.of(Path.of("x"), 2).withSpeedup(0)).hasMessageContaining("speed-up");
+        assertThatThrownBy(() -> SitlOptions.of(Path.of("x"), 10).withBasePort(65530)).hasMessageContaining("fit");
+    }
+
+    @Test
+    void binaryIsFoundFlagFirstThenConfigThenEnvironmentThenDefault() throws Exception {
+        Path a = exe("a");
+        Path b = exe("b");
+        Path c = exe("c");
+        Files.createDirectories(tmp.resolve("sitl"));
+        Path d = exe("sitl/arducopter");
+        Map<String, String> env = Map.of(SitlBinary.ENV, c.toString());
+        assertThat(SitlBinary.locate(a.toString(), b.toString(), env, tmp)).isEqualTo(a);
+        assertThat(SitlBinary.locate(null, b.toString(), env, tmp)).isEqualTo(b);
+        assertThat(SitlBinary.locate(null, null, env, tmp)).isEqualTo(c);
+        assertThat(SitlBinary.locate(null, null, Map.of(), tmp)).isEqualTo(d);
+    }
+
+    @Test
+    void missingBinarySaysWhereItLookedAndWhereToGetIt() {
+        assertThatThrownBy(() -> SitlBinary.locate("/nope/arducopter", null, Map.of(), tmp))
+                .isInstanceOf(SitlException.class)
+                .hasMessageContaining("/nope/arducopter (does not exist)")
+                .hasMessageContaining("sitl/arducopter")
+                .hasMessageContaining("--sitl PATH")
+                .hasMessageContaining("ARDUSIM_SITL")
+                .hasMessageContaining("firmware.ardupilot.org");
+    }
+
+    private Path exe(String name) throws Exception {
+        Path p = tmp.resolve(name);
+        Files.writeString(p, "#!/bin/sh\n");
+        Files.setPosixFilePermissions(p, PosixFilePermissions.fromString("rwxr-xr-x"));
+        return p;
+    }
+}

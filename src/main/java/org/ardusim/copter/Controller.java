@@ -682,6 +682,13 @@ public final class Controller implements Copter, AutoCloseable {
         texts[(int) (textCount % texts.length)] = text;
         textCount++;
         LOG.debug("{} says: {}", uav, text);
+        for (CopterListener l : listeners) {
+            try {
+                l.onStatusText(cfg.uavId(), s.severity(), text);
+            } catch (RuntimeException e) {
+                LOG.warn("{}: listener failed", uav, e);
+            }
+        }
     }
 
     /** The vehicle's STATUSTEXTs since {@code mark}, joined, or null when none. */

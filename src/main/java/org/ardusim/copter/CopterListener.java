@@ -24,6 +24,10 @@ public interface CopterListener {
     default void onLinkUp(int uavId) {
     }
 
+    /** The vehicle sent a STATUSTEXT (e.g. "PreArm: ...", "EKF3 IMU0 is using GPS"). */
+    default void onStatusText(int uavId, int severity, String text) {
+    }
+
     /** The Controller's state machine moved (debugging, state histories in tests). */
     default void onStateChanged(int uavId, ControllerState from, ControllerState to) {
     }

@@ -85,7 +85,8 @@ class KmlFileTest {
         Path file = TestFiles.resource("external-entity.kml");
         assertThatThrownBy(() -> KmlFile.read(file)).isInstanceOfSatisfying(MissionFormatException.class, e -> {
             assertThat(e.line()).isEqualTo(2);
-            assertThat(e.detail()).contains("DOCTYPE").doesNotContain("root:");
+            assertThat(e.detail()).isEqualTo(
+                    "expected a KML document without DOCTYPE: DTDs and entities are refused for safety");
         });
     }
 
@@ -98,6 +99,20 @@ class KmlFileTest {
                     assertThat(e.getMessage()).isEqualTo("swapped.kml:4: bad coordinate tuple '200.5,39.483':"
                             + " expected longitude in -180..180 and latitude in -90..90 (lon,lat order)");
                 });
+    }
+
+    @Test
+    void writtenMissionsReadBackWithTheirNamesAndPositions(@org.junit.jupiter.api.io.TempDir Path dir)
+            throws Exception {
+        List<Mission> ten = MissionFiles.load(TestFiles.MISSIONS.resolve("ten"));
+        Path file = dir.resolve("missions.kml");
+        KmlFile.write(file, ten.stream().map(m -> m.withName(m.name() + " <&>")).toList());
+        List<Mission> back = KmlFile.read(file);
+        assertThat(back).hasSize(10);
+        for (int i = 0; i < ten.size(); i++) {
+            assertThat(back.get(i).name()).isEqualTo(ten.get(i).name() + " <&>");
+            assertThat(back.get(i).path()).isEqualTo(ten.get(i).path());
+        }
     }
 
     private static void assertRefused(String resource, int line, String detail) {

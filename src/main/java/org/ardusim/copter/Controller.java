@@ -1387,7 +1387,7 @@ public final class Controller implements Copter, AutoCloseable {
                 done.complete(null);
             }
         };
-        if (loop.inLoop()) {
+        if (loop.inLoop() || loop.isShutdown()) {
             r.run();
             return;
         }

@@ -20,4 +20,9 @@ public interface EventLoop extends Executor {
 
     /** True when called from a task of this loop. */
     boolean inLoop();
+
+    /** True once the loop no longer runs tasks (closed); owners of loop state may then touch it directly. */
+    default boolean isShutdown() {
+        return false;
+    }
 }

@@ -224,6 +224,11 @@ public final class NioLoop implements EventLoop, AutoCloseable {
         }
     }
 
+    @Override
+    public boolean isShutdown() {
+        return !running;
+    }
+
     /** True once the loop thread has ended. */
     public boolean isTerminated() {
         return !thread.isAlive();

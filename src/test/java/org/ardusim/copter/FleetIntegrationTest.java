@@ -19,7 +19,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.Timeout;
 
-/** Every Copter call against the embedded ArduCopter fleet over real TCP (ephemeral ports, speed-up 5). */
+/** Every Copter call against the embedded ArduCopter fleet over real TCP (ephemeral ports, speed-up 10). */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 @Timeout(value = 90, unit = TimeUnit.SECONDS)
 class FleetIntegrationTest {
@@ -29,7 +29,7 @@ class FleetIntegrationTest {
 
     @BeforeAll
     void startFleet() throws Exception {
-        fleet = Fleet.start(FleetConfig.of(3).withBasePort(0).withSpeedup(5).withGpsLockDelayS(0));
+        fleet = Fleet.start(FleetConfig.of(3).withBasePort(0).withSpeedup(10).withGpsLockDelayS(0));
         loop = new NioLoop("test-link-loop");
     }
 
@@ -111,6 +111,13 @@ class FleetIntegrationTest {
             CommandResult range = c.setParam("ANGLE_MAX", 1e9);
             assertThat(range.status()).isEqualTo(Status.FAILED);
             assertThat(range.message()).contains("ANGLE_MAX");
+
+            SimpleCopter paper = new SimpleCopter(c);
+            assertThat(paper.doTakeOff(5)).isFalse();
+            assertThat(paper.lastResult().message()).contains("Takeoff: only in GUIDED");
+            assertThat(paper.getParam("WPNAV_SPEED")).isPositive();
+            assertThat(paper.setSpeed(4)).isTrue();
+            assertThat(paper.getWPList()).isNotNull();
 
             ParamResult unknown = c.getParam("NO_SUCH_PARAM");
             assertThat(unknown.result().status()).isEqualTo(Status.TIMEOUT);

@@ -35,6 +35,7 @@ class SitlIntegrationTest {
                 .withSpeedup(2).withHomes(List.of(new SitlHome(39.482, -0.346, 10, 0),
                         new SitlHome(39.482, -0.3458, 10, 0), new SitlHome(39.482, -0.3456, 10, 0)));
         List<Controller> cs = new ArrayList<>();
+        // closing order: Controllers, then the loop, then SITL
         try (SitlLauncher sitl = SitlLauncher.start(o); NioLoop loop = new NioLoop("sitl-test-loop")) {
             List<CompletableFuture<Void>> gps = new ArrayList<>();
             for (SitlInstance s : sitl.instances()) {
@@ -75,7 +76,6 @@ class SitlIntegrationTest {
                 CommandResult r = f.get(200, TimeUnit.SECONDS);
                 assertThat(r.ok()).as("%s", r).isTrue();
             }
-        } finally {
             cs.forEach(Controller::close);
         }
     }

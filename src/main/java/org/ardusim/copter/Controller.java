@@ -1190,9 +1190,8 @@ public final class Controller implements Copter, AutoCloseable {
         String what = String.format(java.util.Locale.ROOT, "moveTo %.7f,%.7f,%.1fm", latitudeDeg, longitudeDeg,
                 altitudeRelM);
         Request r = new Request(Kind.NO_ACK, what);
-        r.precheck = requireGuided("moveTo");
         r.messages = new MavlinkMessage[1];
-        Supplier<CommandResult> guided = r.precheck;
+        Supplier<CommandResult> guided = requireGuided("moveTo");
         r.precheck = () -> {
             CommandResult bad = guided.get();
             if (bad == null) {

@@ -41,6 +41,7 @@ public final class NioLoop implements EventLoop, AutoCloseable {
     private final AtomicLong order = new AtomicLong();
     private final ByteBuffer readBuffer = ByteBuffer.allocateDirect(64 * 1024);
     private volatile boolean running = true;
+    private volatile long maxTimerLagNanos;
 
     public NioLoop() {
         this("ardusim-link-" + COUNTER.incrementAndGet());
@@ -180,9 +181,18 @@ public final class NioLoop implements EventLoop, AutoCloseable {
         while ((t = timers.peek()) != null && t.deadlineNanos <= now) {
             timers.poll();
             if (!t.cancelled) {
+                long lag = now - t.deadlineNanos;
+                if (lag > maxTimerLagNanos) {
+                    maxTimerLagNanos = lag;
+                }
                 safeRun(t.task);
             }
         }
+    }
+
+    /** The longest a timer fired after its deadline so far: how far behind this loop has been (ns). */
+    public long maxTimerLagNanos() {
+        return maxTimerLagNanos;
     }
 
     private void safeRun(Runnable r) {

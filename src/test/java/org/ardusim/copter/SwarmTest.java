@@ -25,10 +25,12 @@ import org.junit.jupiter.api.Timeout;
  * point and lands (async API, no protocol threads); afterwards no thread or socket is left behind.
  */
 class SwarmTest {
-    static final int N = 200;
+    /** 200 in the suite; {@code -Dardusim.swarm=1000} for a manual scale run. */
+    static final int N = Integer.getInteger("ardusim.swarm", 200);
+    static final double SPEEDUP = Double.parseDouble(System.getProperty("ardusim.swarm.speedup", "10"));
 
     @Test
-    @Timeout(value = 150, unit = TimeUnit.SECONDS)
+    @Timeout(value = 300, unit = TimeUnit.SECONDS)
     void twoHundredCoptersTakeOffFlyAndLandWithoutLeaks() throws Exception {
         warmUp();
         int threadsBefore = liveThreads();
@@ -37,7 +39,7 @@ class SwarmTest {
         List<Controller> controllers = new ArrayList<>();
         List<CompletableFuture<CommandResult>> flights = new ArrayList<>();
         List<String> failures = new ArrayList<>();
-        try (Fleet fleet = Fleet.start(FleetConfig.of(N).withBasePort(0).withSpeedup(10).withGpsLockDelayS(0)
+        try (Fleet fleet = Fleet.start(FleetConfig.of(N).withBasePort(0).withSpeedup(SPEEDUP).withGpsLockDelayS(0)
                 .withHomes(FleetConfig.line(Home.DEFAULT, N, 8)));
              NioLoop loop = new NioLoop("swarm-link-loop")) {
             for (int i = 0; i < N; i++) {
@@ -48,7 +50,11 @@ class SwarmTest {
             for (Controller c : controllers) {
                 flights.add(c.readyAsync().thenCompose(x -> fly(c)));
             }
+            long t0 = System.nanoTime();
             CompletableFuture.allOf(flights.toArray(CompletableFuture[]::new)).get(120, TimeUnit.SECONDS);
+            System.out.printf("SWARM %d UAVs flown in %.1f s wall at speed-up %.0f; link loop max timer lag %.0f ms"
+                    + "; fleet %s%n", N, (System.nanoTime() - t0) / 1e9, SPEEDUP, loop.maxTimerLagNanos() / 1e6,
+                    fleet.stats());
             for (int i = 0; i < N; i++) {
                 CommandResult r = flights.get(i).join();
                 if (!r.ok()) {

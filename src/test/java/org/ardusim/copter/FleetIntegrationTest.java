@@ -29,7 +29,7 @@ class FleetIntegrationTest {
 
     @BeforeAll
     void startFleet() throws Exception {
-        fleet = Fleet.start(FleetConfig.of(3).withBasePort(0).withSpeedup(10).withGpsLockDelayS(0));
+        fleet = Fleet.start(FleetConfig.of(4).withBasePort(0).withSpeedup(10).withGpsLockDelayS(0));
         loop = new NioLoop("test-link-loop");
     }
 
@@ -112,6 +112,12 @@ class FleetIntegrationTest {
             assertThat(range.status()).isEqualTo(Status.FAILED);
             assertThat(range.message()).contains("ANGLE_MAX");
 
+            assertThat(c.overrideRc(0, 0, 1900).ok()).isTrue();
+            CommandResult throttleHigh = c.arm();
+            assertThat(throttleHigh.ok()).isFalse();
+            assertThat(throttleHigh.message()).isEqualTo("Arm: Throttle too high");
+            assertThat(c.releaseRc().ok()).isTrue();
+
             SimpleCopter paper = new SimpleCopter(c);
             assertThat(paper.doTakeOff(5)).isFalse();
             assertThat(paper.lastResult().message()).contains("Takeoff: only in GUIDED");
@@ -127,6 +133,30 @@ class FleetIntegrationTest {
             CommandResult sent = c.sendMission(bad);
             assertThat(sent.ok()).isFalse();
             assertThat(sent.message()).contains("INVALID_PARAM5_X");
+        }
+    }
+
+    @Test
+    void groundCallsAndReturnToLaunch() {
+        try (Controller c = connect(fleet, 3)) {
+            Telemetry t0 = c.telemetry();
+            assertThat(c.setMode(CopterMode.GUIDED).ok()).isTrue();
+            assertThat(c.arm().ok()).isTrue();
+            assertThat(c.telemetry().armed()).isTrue();
+            assertThat(c.disarm().ok()).isTrue();
+            assertThat(c.telemetry().armed()).isFalse();
+            CommandResult home = c.setHome(t0.latitudeDeg() + 0.0001, t0.longitudeDeg(), t0.altitudeAmslM());
+            assertThat(home.ok()).as("%s", home).isTrue();
+            assertThat(c.telemetry().homeLatitudeDeg()).isCloseTo(t0.latitudeDeg() + 0.0001,
+                    org.assertj.core.data.Offset.offset(1e-6));
+            assertThat(c.setHomeHere().ok()).isTrue();
+            assertThat(c.overrideRc(1500, 1500, 1000, 1500).ok()).isTrue();
+            assertThat(c.releaseRc().ok()).isTrue();
+            assertThat(c.arm().ok()).isTrue();
+            assertThat(c.takeOff(5).ok()).isTrue();
+            assertThat(c.returnToLaunch().ok()).isTrue();
+            assertThat(c.telemetry().mode()).isEqualTo(CopterMode.RTL);
+            assertThat(c.waitUntil(t -> !t.armed(), Duration.ofSeconds(80), "back home and disarmed").ok()).isTrue();
         }
     }
 

@@ -567,18 +567,57 @@ public final class Controller implements Copter, AutoCloseable {
             case MissionCurrent.ID -> onMissionCurrent(MissionCurrent.decode(f.reader()));
             case MissionItemReached.ID -> onItemReached(MissionItemReached.decode(f.reader()).seq());
             case Statustext.ID -> onStatusText(Statustext.decode(f.reader()));
-            case CommandAck.ID -> onCommandAck(CommandAck.decode(f.reader()));
+            case CommandAck.ID -> {
+                CommandAck a = CommandAck.decode(f.reader());
+                if (forUs(a.targetSystem())) {
+                    onCommandAck(a);
+                }
+            }
             case ParamValue.ID -> onParamValue(ParamValue.decode(f.reader()));
-            case MissionRequestInt.ID -> onMissionRequest(MissionRequestInt.decode(f.reader()).seq(), false);
-            case MissionRequest.ID -> onMissionRequest(MissionRequest.decode(f.reader()).seq(), true);
-            case MissionCount.ID -> onMissionCount(MissionCount.decode(f.reader()));
-            case MissionItemInt.ID -> onMissionItem(MissionItemInt.decode(f.reader()));
-            case org.ardusim.mavlink.messages.MissionItem.ID -> onMissionItem(
-                    toInt(org.ardusim.mavlink.messages.MissionItem.decode(f.reader())));
-            case MissionAck.ID -> onMissionAck(MissionAck.decode(f.reader()));
+            case MissionRequestInt.ID -> {
+                MissionRequestInt m = MissionRequestInt.decode(f.reader());
+                if (forUs(m.targetSystem()) && m.missionType() == MISSION_TYPE_MISSION) {
+                    onMissionRequest(m.seq(), false);
+                }
+            }
+            case MissionRequest.ID -> {
+                MissionRequest m = MissionRequest.decode(f.reader());
+                if (forUs(m.targetSystem()) && m.missionType() == MISSION_TYPE_MISSION) {
+                    onMissionRequest(m.seq(), true);
+                }
+            }
+            case MissionCount.ID -> {
+                MissionCount m = MissionCount.decode(f.reader());
+                if (forUs(m.targetSystem())) {
+                    onMissionCount(m);
+                }
+            }
+            case MissionItemInt.ID -> {
+                MissionItemInt m = MissionItemInt.decode(f.reader());
+                if (forUs(m.targetSystem())) {
+                    onMissionItem(m);
+                }
+            }
+            case org.ardusim.mavlink.messages.MissionItem.ID -> {
+                MissionItemInt m = toInt(org.ardusim.mavlink.messages.MissionItem.decode(f.reader()));
+                if (forUs(m.targetSystem())) {
+                    onMissionItem(m);
+                }
+            }
+            case MissionAck.ID -> {
+                MissionAck m = MissionAck.decode(f.reader());
+                if (forUs(m.targetSystem())) {
+                    onMissionAck(m);
+                }
+            }
             default -> {
             }
         }
+    }
+
+    /** Answers addressed to us, or broadcast (0): another GCS's transfer must not drive ours. */
+    private boolean forUs(int targetSystem) {
+        return targetSystem == 0 || targetSystem == cfg.gcsSysId();
     }
 
     private void onHeartbeat(Heartbeat hb) {

@@ -257,6 +257,19 @@ class ControllerTest {
     }
 
     @Test
+    void anAckAddressedToAnotherGcsIsIgnored() {
+        connect();
+        CompletableFuture<CommandResult> f = c.setSpeedAsync(5);
+        loop.runPending();
+        v.send(new CommandAck(MavCmd.DO_CHANGE_SPEED, MavResult.DENIED, 0, 0, 42, 190));
+        loop.runPending();
+        assertThat(f).isNotDone();
+        v.send(new CommandAck(MavCmd.DO_CHANGE_SPEED, MavResult.ACCEPTED, 0, 0, 255, 190));
+        loop.runPending();
+        assertThat(f.join().ok()).isTrue();
+    }
+
+    @Test
     void temporarilyRejectedIsBusy() {
         connect();
         v.commandResults.put(MavCmd.COMPONENT_ARM_DISARM, MavResult.TEMPORARILY_REJECTED);

@@ -84,6 +84,12 @@ class ControllerTest {
         loop.runPending();
     }
 
+    /** The value of a future that must already be complete: a test never blocks on the fake loop. */
+    static <T> T done(CompletableFuture<T> f) {
+        assertThat(f).as("completed").isDone();
+        return f.join();
+    }
+
     /** First heartbeat and position; the stream requests are answered; history cleared. */
     void connect() {
         v.mode = CopterMode.GUIDED;
@@ -156,8 +162,8 @@ class ControllerTest {
         CompletableFuture<CommandResult> f = c.armAsync();
         loop.runPending();
         assertThat(f).isCompleted();
-        assertThat(f.join().status()).isEqualTo(Status.LINK_LOST);
-        assertThat(f.join().message()).contains("no heartbeat yet");
+        assertThat(done(f).status()).isEqualTo(Status.LINK_LOST);
+        assertThat(done(f).message()).contains("no heartbeat yet");
     }
 
     @Test
@@ -167,9 +173,9 @@ class ControllerTest {
         v.commandTexts.put(MavCmd.COMPONENT_ARM_DISARM, "PreArm: GPS not ready");
         CompletableFuture<CommandResult> f = c.armAsync();
         loop.runPending();
-        assertThat(f.join().status()).isEqualTo(Status.DENIED);
-        assertThat(f.join()).hasToString("DENIED: PreArm: GPS not ready");
-        assertThat(f.join().ok()).isFalse();
+        assertThat(done(f).status()).isEqualTo(Status.DENIED);
+        assertThat(done(f)).hasToString("DENIED: PreArm: GPS not ready");
+        assertThat(done(f).ok()).isFalse();
         assertThat(states).containsExactly(ControllerState.COMMAND_WAIT_ACK, ControllerState.IDLE);
     }
 
@@ -179,8 +185,8 @@ class ControllerTest {
         v.commandResults.put(MavCmd.NAV_TAKEOFF, MavResult.FAILED);
         CompletableFuture<CommandResult> f = c.takeOffAsync(10);
         loop.runPending();
-        assertThat(f.join().status()).isEqualTo(Status.FAILED);
-        assertThat(f.join().message()).contains("NAV_TAKEOFF", "FAILED", "UAV 3", "GUIDED");
+        assertThat(done(f).status()).isEqualTo(Status.FAILED);
+        assertThat(done(f).message()).contains("NAV_TAKEOFF", "FAILED", "UAV 3", "GUIDED");
     }
 
     @Test
@@ -191,8 +197,8 @@ class ControllerTest {
         advance(3900);
         assertThat(f).isNotDone();
         advance(200);
-        assertThat(f.join().status()).isEqualTo(Status.TIMEOUT);
-        assertThat(f.join().message()).contains("no COMMAND_ACK", "4 attempts");
+        assertThat(done(f).status()).isEqualTo(Status.TIMEOUT);
+        assertThat(done(f).message()).contains("no COMMAND_ACK", "4 attempts");
         assertThat(v.commands(MavCmd.DO_CHANGE_SPEED)).extracting(CommandLong::confirmation)
                 .containsExactly(0, 1, 2, 3);
         assertThat(c.state()).isEqualTo(ControllerState.IDLE);
@@ -206,7 +212,7 @@ class ControllerTest {
         advance(1500);
         v.send(new CommandAck(MavCmd.DO_CHANGE_SPEED, MavResult.ACCEPTED, 0, 0, 255, 190));
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
     }
 
     @Test
@@ -221,7 +227,7 @@ class ControllerTest {
         assertThat(v.commands(MavCmd.PREFLIGHT_REBOOT_SHUTDOWN)).hasSize(1);
         v.send(new CommandAck(MavCmd.PREFLIGHT_REBOOT_SHUTDOWN, MavResult.ACCEPTED, 100, 0, 255, 190));
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
     }
 
     @Test
@@ -244,12 +250,12 @@ class ControllerTest {
         assertThat(v.got(CommandLong.class)).extracting(CommandLong::command).containsExactly(MavCmd.DO_CHANGE_SPEED);
         v.send(new CommandAck(MavCmd.DO_CHANGE_SPEED, MavResult.ACCEPTED, 0, 0, 255, 190));
         loop.runPending();
-        assertThat(a.join().ok()).isTrue();
+        assertThat(done(a).ok()).isTrue();
         assertThat(v.got(CommandLong.class)).extracting(CommandLong::command)
                 .containsExactly(MavCmd.DO_CHANGE_SPEED, MavCmd.CONDITION_YAW);
         v.send(new CommandAck(MavCmd.CONDITION_YAW, MavResult.UNSUPPORTED, 0, 0, 255, 190));
         loop.runPending();
-        assertThat(b.join().status()).isEqualTo(Status.UNSUPPORTED);
+        assertThat(done(b).status()).isEqualTo(Status.UNSUPPORTED);
         assertThat(v.got(CommandLong.class)).extracting(CommandLong::command).endsWith(MavCmd.DO_SET_HOME);
         assertThat(d).isNotDone();
         assertThat(states).containsExactly(ControllerState.COMMAND_WAIT_ACK, ControllerState.IDLE,
@@ -266,7 +272,7 @@ class ControllerTest {
         assertThat(f).isNotDone();
         v.send(new CommandAck(MavCmd.DO_CHANGE_SPEED, MavResult.ACCEPTED, 0, 0, 255, 190));
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
     }
 
     @Test
@@ -275,7 +281,7 @@ class ControllerTest {
         v.commandResults.put(MavCmd.COMPONENT_ARM_DISARM, MavResult.TEMPORARILY_REJECTED);
         CompletableFuture<CommandResult> f = c.armAsync();
         loop.runPending();
-        assertThat(f.join().status()).isEqualTo(Status.BUSY);
+        assertThat(done(f).status()).isEqualTo(Status.BUSY);
     }
 
     @Test
@@ -288,8 +294,8 @@ class ControllerTest {
         CompletableFuture<CommandResult> m = c.setModeAsync(CopterMode.GUIDED);
         CompletableFuture<CommandResult> g = c.moveToAsync(LAT + 0.001, LON, 10, false);
         loop.runPending();
-        assertThat(m.join().ok()).isTrue();
-        assertThat(g.join().ok()).isTrue();
+        assertThat(done(m).ok()).isTrue();
+        assertThat(done(g).ok()).isTrue();
         assertThat(c.telemetry().mode()).isEqualTo(CopterMode.GUIDED);
         SetPositionTargetGlobalInt t = v.got(SetPositionTargetGlobalInt.class).get(0);
         assertThat(t.latInt()).isEqualTo(394830000);
@@ -308,9 +314,9 @@ class ControllerTest {
         CompletableFuture<CommandResult> g = c.moveToAsync(LAT, LON, 10, true);
         CompletableFuture<CommandResult> vel = c.moveVelocityAsync(1, 0, 0);
         loop.runPending();
-        assertThat(g.join().status()).isEqualTo(Status.DENIED);
-        assertThat(g.join().message()).isEqualTo("moveTo needs GUIDED mode, UAV 3 is in LOITER");
-        assertThat(vel.join().status()).isEqualTo(Status.DENIED);
+        assertThat(done(g).status()).isEqualTo(Status.DENIED);
+        assertThat(done(g).message()).isEqualTo("moveTo needs GUIDED mode, UAV 3 is in LOITER");
+        assertThat(done(vel).status()).isEqualTo(Status.DENIED);
         assertThat(v.got(SetPositionTargetGlobalInt.class)).isEmpty();
         assertThat(v.got(SetPositionTargetLocalNed.class)).isEmpty();
     }
@@ -325,7 +331,7 @@ class ControllerTest {
         assertThat(g).isNotDone();
         v.position(LAT + 0.001, LON + 0.000001, 10.3);
         loop.runPending();
-        assertThat(g.join().ok()).isTrue();
+        assertThat(done(g).ok()).isTrue();
     }
 
     @Test
@@ -333,7 +339,7 @@ class ControllerTest {
         connect();
         CompletableFuture<CommandResult> f = c.moveVelocityAsync(1, -2, 0.5);
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
         SetPositionTargetLocalNed t = v.got(SetPositionTargetLocalNed.class).get(0);
         assertThat(new float[] {t.vx(), t.vy(), t.vz()}).containsExactly(1f, -2f, 0.5f);
         assertThat(t.typeMask() & 0b111).isEqualTo(0b111);
@@ -353,7 +359,7 @@ class ControllerTest {
         assertThat(f).isNotDone();
         v.position(LAT, LON, 9.1);
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
     }
 
     @Test
@@ -367,8 +373,8 @@ class ControllerTest {
         v.mode = CopterMode.LAND;
         v.heartbeat();
         loop.runPending();
-        assertThat(f.join().status()).isEqualTo(Status.FAILED);
-        assertThat(f.join().message()).contains("mode changed to LAND");
+        assertThat(done(f).status()).isEqualTo(Status.FAILED);
+        assertThat(done(f).message()).contains("mode changed to LAND");
     }
 
     @Test
@@ -382,10 +388,10 @@ class ControllerTest {
     @Test
     void invalidArgumentsAreRejectedWithoutSending() {
         connect();
-        assertThat(c.takeOffAsync(-1).join().status()).isEqualTo(Status.INVALID);
-        assertThat(c.setSpeedAsync(0).join().status()).isEqualTo(Status.INVALID);
-        assertThat(c.overrideRcAsync(5000).join().status()).isEqualTo(Status.INVALID);
-        assertThat(c.getParamAsync("A_NAME_LONGER_THAN_16").join().result().status()).isEqualTo(Status.INVALID);
+        assertThat(done(c.takeOffAsync(-1)).status()).isEqualTo(Status.INVALID);
+        assertThat(done(c.setSpeedAsync(0)).status()).isEqualTo(Status.INVALID);
+        assertThat(done(c.overrideRcAsync(5000)).status()).isEqualTo(Status.INVALID);
+        assertThat(done(c.getParamAsync("A_NAME_LONGER_THAN_16")).result().status()).isEqualTo(Status.INVALID);
         loop.runPending();
         assertThat(v.received).isEmpty();
     }
@@ -398,9 +404,9 @@ class ControllerTest {
         CompletableFuture<CommandResult> s = c.setParamAsync("WPNAV_SPEED", 750);
         CompletableFuture<ParamResult> g2 = c.getParamAsync("WPNAV_SPEED");
         loop.runPending();
-        assertThat(g.join().value()).isEqualTo(500.0);
-        assertThat(s.join().ok()).isTrue();
-        assertThat(g2.join().value()).isEqualTo(750.0);
+        assertThat(done(g).value()).isEqualTo(500.0);
+        assertThat(done(s).ok()).isTrue();
+        assertThat(done(g2).value()).isEqualTo(750.0);
         assertThat(states).containsExactly(ControllerState.PARAM_GET_WAIT_VALUE, ControllerState.IDLE,
                 ControllerState.PARAM_SET_WAIT_VALUE, ControllerState.IDLE, ControllerState.PARAM_GET_WAIT_VALUE,
                 ControllerState.IDLE);
@@ -413,8 +419,8 @@ class ControllerTest {
         v.readOnlyParams.add("SYSID_THISMAV");
         CompletableFuture<CommandResult> s = c.setParamAsync("SYSID_THISMAV", 7);
         loop.runPending();
-        assertThat(s.join().status()).isEqualTo(Status.FAILED);
-        assertThat(s.join().message()).contains("kept SYSID_THISMAV=1.0");
+        assertThat(done(s).status()).isEqualTo(Status.FAILED);
+        assertThat(done(s).message()).contains("kept SYSID_THISMAV=1.0");
     }
 
     @Test
@@ -423,8 +429,8 @@ class ControllerTest {
         CompletableFuture<ParamResult> g = c.getParamAsync("NO_SUCH_PARAM");
         loop.runPending();
         advance(4100);
-        assertThat(g.join().result().status()).isEqualTo(Status.TIMEOUT);
-        assertThat(g.join().result().message()).contains("PARAM_VALUE", "NO_SUCH_PARAM");
+        assertThat(done(g).result().status()).isEqualTo(Status.TIMEOUT);
+        assertThat(done(g).result().message()).contains("PARAM_VALUE", "NO_SUCH_PARAM");
     }
 
     static List<MissionItem> square() {
@@ -438,7 +444,7 @@ class ControllerTest {
         connect();
         CompletableFuture<CommandResult> f = c.sendMissionAsync(square());
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
         assertThat(v.got(MissionCount.class).get(0).count()).isEqualTo(5);
         assertThat(v.stored).extracting(MissionItemInt::seq).containsExactly(0, 1, 2, 3, 4);
         assertThat(v.stored.get(2).x()).isEqualTo(394825000);
@@ -459,7 +465,7 @@ class ControllerTest {
         v.send(new MissionRequest(255, 190, 1, 0));
         v.send(new org.ardusim.mavlink.messages.MissionAck(255, 190, MavMissionResult.ACCEPTED, 0));
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
     }
 
     @Test
@@ -469,8 +475,8 @@ class ControllerTest {
         v.rejectResult = MavMissionResult.INVALID_PARAM1;
         CompletableFuture<CommandResult> f = c.sendMissionAsync(square());
         loop.runPending();
-        assertThat(f.join().status()).isEqualTo(Status.FAILED);
-        assertThat(f.join().message()).isEqualTo("mission rejected: INVALID_PARAM1 at item 2");
+        assertThat(done(f).status()).isEqualTo(Status.FAILED);
+        assertThat(done(f).message()).isEqualTo("mission rejected: INVALID_PARAM1 at item 2");
     }
 
     @Test
@@ -481,7 +487,7 @@ class ControllerTest {
         loop.runPending();
         assertThat(f).isNotDone();
         advance(1600);
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
         assertThat(v.got(MissionItemInt.class)).extracting(MissionItemInt::seq).containsExactly(0, 1, 2, 2, 3, 4);
     }
 
@@ -494,7 +500,7 @@ class ControllerTest {
         advance(8900);
         assertThat(f).isNotDone();
         advance(200);
-        assertThat(f.join().status()).isEqualTo(Status.TIMEOUT);
+        assertThat(done(f).status()).isEqualTo(Status.TIMEOUT);
         assertThat(v.got(MissionCount.class)).hasSize(6);
         assertThat(v.got(org.ardusim.mavlink.messages.MissionAck.class)).extracting(a -> a.type())
                 .containsExactly(MavMissionResult.OPERATION_CANCELLED);
@@ -506,7 +512,7 @@ class ControllerTest {
         c.sendMissionAsync(square());
         CompletableFuture<MissionResult> f = c.getMissionAsync();
         loop.runPending();
-        MissionResult r = f.join();
+        MissionResult r = done(f);
         assertThat(r.ok()).isTrue();
         assertThat(r.items()).hasSize(5);
         for (int i = 0; i < 5; i++) {
@@ -529,7 +535,7 @@ class ControllerTest {
         loop.runPending();
         assertThat(f).isNotDone();
         advance(1600);
-        assertThat(f.join().items()).hasSize(5);
+        assertThat(done(f).items()).hasSize(5);
         assertThat(v.got(MissionRequestInt.class)).extracting(MissionRequestInt::seq).containsExactly(0, 1, 2, 2, 3,
                 4);
     }
@@ -539,8 +545,8 @@ class ControllerTest {
         connect();
         CompletableFuture<MissionResult> f = c.getMissionAsync();
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
-        assertThat(f.join().items()).isEmpty();
+        assertThat(done(f).ok()).isTrue();
+        assertThat(done(f).items()).isEmpty();
     }
 
     @Test
@@ -549,7 +555,7 @@ class ControllerTest {
         c.sendMissionAsync(square());
         CompletableFuture<CommandResult> f = c.clearMissionAsync();
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
         assertThat(v.stored).isEmpty();
         assertThat(states).contains(ControllerState.MISSION_CLEAR_WAIT_ACK);
     }
@@ -565,7 +571,7 @@ class ControllerTest {
         assertThat(f).isNotDone();
         v.send(new org.ardusim.mavlink.messages.MissionCurrent(2, 5, 0, 0));
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
         assertThat(c.telemetry().currentWaypoint()).isEqualTo(2);
     }
 
@@ -574,7 +580,7 @@ class ControllerTest {
         connect();
         CompletableFuture<CommandResult> f = c.setThrottleAsync(1500);
         loop.runPending();
-        assertThat(f.join().ok()).isTrue();
+        assertThat(done(f).ok()).isTrue();
         assertThat(states).containsExactly(ControllerState.SENDING_NO_ACK, ControllerState.IDLE);
         advance(1000);
         List<RcChannelsOverride> sent = v.got(RcChannelsOverride.class);
@@ -599,13 +605,13 @@ class ControllerTest {
         assertThat(c.state()).isEqualTo(ControllerState.COMMAND_WAIT_ACK);
         loop.advanceMillis(200);
         assertThat(c.state()).isEqualTo(ControllerState.LINK_LOST);
-        assertThat(a.join().status()).isEqualTo(Status.LINK_LOST);
-        assertThat(b.join().status()).isEqualTo(Status.LINK_LOST);
-        assertThat(a.join().message()).contains("no heartbeat for");
+        assertThat(done(a).status()).isEqualTo(Status.LINK_LOST);
+        assertThat(done(b).status()).isEqualTo(Status.LINK_LOST);
+        assertThat(done(a).message()).contains("no heartbeat for");
         assertThat(events).anyMatch(e -> e.startsWith("lost: "));
         CompletableFuture<CommandResult> late = c.armAsync();
         loop.runPending();
-        assertThat(late.join().status()).isEqualTo(Status.LINK_LOST);
+        assertThat(done(late).status()).isEqualTo(Status.LINK_LOST);
         assertThat(c.telemetry().linkUp()).isFalse();
         // the vehicle comes back
         v.heartbeat();
@@ -615,7 +621,7 @@ class ControllerTest {
         v.commandResults.put(MavCmd.COMPONENT_ARM_DISARM, MavResult.ACCEPTED);
         CompletableFuture<CommandResult> again = c.armAsync();
         loop.runPending();
-        assertThat(again.join().ok()).isTrue();
+        assertThat(done(again).ok()).isTrue();
     }
 
     @Test
@@ -626,8 +632,8 @@ class ControllerTest {
         loop.runPending();
         pair.a().cut();
         loop.runPending();
-        assertThat(f.join().status()).isEqualTo(Status.LINK_LOST);
-        assertThat(f.join().message()).contains("cable cut");
+        assertThat(done(f).status()).isEqualTo(Status.LINK_LOST);
+        assertThat(done(f).message()).contains("cable cut");
         assertThat(c.state()).isEqualTo(ControllerState.LINK_LOST);
         pair.a().restore();
         loop.runPending();
@@ -662,10 +668,10 @@ class ControllerTest {
         loop.runPending();
         c.close();
         loop.runPending();
-        assertThat(a.join().status()).isEqualTo(Status.CANCELLED);
+        assertThat(done(a).status()).isEqualTo(Status.CANCELLED);
         CompletableFuture<CommandResult> late = c.armAsync();
         loop.runPending();
-        assertThat(late.join().status()).isEqualTo(Status.CANCELLED);
+        assertThat(done(late).status()).isEqualTo(Status.CANCELLED);
         assertThat(c.state()).isEqualTo(ControllerState.CLOSED);
         assertThat(loop.pendingTimers()).isZero();
     }
@@ -677,6 +683,6 @@ class ControllerTest {
                 "high");
         loop.runPending();
         advance(2100);
-        assertThat(f.join().status()).isEqualTo(Status.TIMEOUT);
+        assertThat(done(f).status()).isEqualTo(Status.TIMEOUT);
     }
 }

@@ -185,7 +185,10 @@ final class FakeVehicle implements LinkHandler {
                 return;
             }
             if (r.seq() < stored.size()) {
-                send(stored.get(r.seq()));
+                MissionItemInt m0 = stored.get(r.seq());
+                send(new MissionItemInt(255, 190, m0.seq(), m0.frame(), m0.command(), m0.current(),
+                        m0.autocontinue(), m0.param1(), m0.param2(), m0.param3(), m0.param4(), m0.x(), m0.y(),
+                        m0.z(), m0.missionType()));
             }
         } else if (missions && m instanceof MissionClearAll) {
             stored.clear();

@@ -235,6 +235,7 @@ class FleetIntegrationTest {
             assertThat(c.state()).isEqualTo(ControllerState.LINK_LOST);
 
             try (Fleet again = Fleet.start(FleetConfig.of(1).withBasePort(port).withGpsLockDelayS(0))) {
+                assertThat(again.port(0)).isEqualTo(port);
                 assertThat(c.awaitReady(READY)).isTrue();
                 assertThat(c.state().busy() || c.state() == ControllerState.IDLE).isTrue();
                 assertThat(c.getParam("WPNAV_SPEED").ok()).isTrue();

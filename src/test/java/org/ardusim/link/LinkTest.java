@@ -131,6 +131,7 @@ class LinkTest {
                 assertThat(link.isConnected()).isFalse();
                 // the same listening socket accepts the reconnection
                 try (Socket s2 = server.accept()) {
+                    assertThat(s2.isConnected()).isTrue();
                     assertThat(r.next()).isEqualTo("connected");
                     assertThat(link.connectCount()).isGreaterThanOrEqualTo(2);
                 }
@@ -144,10 +145,11 @@ class LinkTest {
 
     @Test
     void sendWhileDownIsDroppedAndCounted() throws Exception {
-        try (NioLoop loop = new NioLoop("test-down");
-             ServerSocket probe = new ServerSocket(0, 1, java.net.InetAddress.getLoopbackAddress())) {
-            int freePort = probe.getLocalPort();
-            probe.close();
+        int freePort;
+        try (ServerSocket probe = new ServerSocket(0, 1, java.net.InetAddress.getLoopbackAddress())) {
+            freePort = probe.getLocalPort();
+        }
+        try (NioLoop loop = new NioLoop("test-down")) {
             TcpClientLink link = TcpClientLink.localhost(loop, freePort);
             link.open(new Recorder());
             CompletableFuture<Boolean> sent = new CompletableFuture<>();

@@ -96,6 +96,7 @@ class SitlLauncherTest {
         Path bin = FakeSitl.write(tmp, "fake-ok");
         SitlOptions o = options(bin, 2);
         try (ServerSocket busy = new ServerSocket(o.basePort() + 10, 1, InetAddress.getLoopbackAddress())) {
+            assertThat(busy.isBound()).isTrue();
             assertThatThrownBy(() -> SitlLauncher.start(o)).isInstanceOf(SitlException.class)
                     .hasMessageContaining("TCP port " + (o.basePort() + 10))
                     .hasMessageContaining("UAV 1")

@@ -1,0 +1,644 @@
+package org.ardusim.experiment;
+
+import java.io.IOException;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import org.ardusim.copter.CommandResult;
+import org.ardusim.copter.Controller;
+import org.ardusim.copter.ControllerConfig;
+import org.ardusim.copter.Telemetry;
+import org.ardusim.experiment.collision.CollisionDetector;
+import org.ardusim.experiment.collision.CollisionEvent;
+import org.ardusim.experiment.collision.UavPosition;
+import org.ardusim.experiment.config.Backend;
+import org.ardusim.experiment.config.ConfigException;
+import org.ardusim.experiment.config.ConfigKeys;
+import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.results.PathSample;
+import org.ardusim.experiment.results.RadioStatistics;
+import org.ardusim.experiment.results.ResultsFolder;
+import org.ardusim.experiment.results.ResultsWriter;
+import org.ardusim.experiment.results.RunSummary;
+import org.ardusim.experiment.results.UavResult;
+import org.ardusim.link.NioLoop;
+import org.ardusim.link.TcpClientLink;
+import org.ardusim.mavlink.CopterMode;
+import org.ardusim.mission.Mission;
+import org.ardusim.mission.MissionFiles;
+import org.ardusim.mission.MissionFormatException;
+import org.ardusim.protocol.Clock;
+import org.ardusim.protocol.ExperimentInfo;
+import org.ardusim.protocol.Protocol;
+import org.ardusim.protocol.ProtocolThreads;
+import org.ardusim.protocol.Protocols;
+import org.ardusim.protocol.StartPosition;
+import org.ardusim.protocol.UavContext;
+import org.ardusim.radio.RadioConfig;
+import org.ardusim.radio.RadioFactory;
+import org.ardusim.radio.RadioStats;
+import org.ardusim.radio.SimulatedMedium;
+import org.ardusim.radio.SystemRadioClock;
+import org.ardusim.vehicle.Fleet;
+import org.ardusim.vehicle.FleetConfig;
+import org.ardusim.vehicle.Home;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * Runs one experiment from its {@link ExperimentConfig}, headless, on the calling thread ({@link #run()}), through
+ * the lifecycle of {@link ExperimentState}: loads the missions (one UAV per mission when {@code uavs.count} is not
+ * given), starts the embedded fleet with each vehicle's home at its mission's take-off point (or the protocol's
+ * start positions), connects a Controller per UAV, builds the simulated radio medium (positions from the
+ * Controllers' telemetry, local metres around the experiment origin), runs the protocol, and while the test runs
+ * samples paths at {@code output.pathSampleRateHz}, checks collisions every {@code collision.periodS} and
+ * publishes progress once a second. The test ends when the protocol says so, at the time limit, or on
+ * {@link #stop} (Ctrl-C, a Stop button); the results folder is then written with the matching {@link Outcome}.
+ * Every controller, the fleet, the radio and every protocol thread are closed on every path.
+ *
+ * <p>Threads: the caller's thread is the supervisor (sampling, collisions, end condition); the fleet's physics
+ * and network threads, one link loop for all Controllers, and the protocol's threads (owned by
+ * {@link ProtocolThreads}) — all stopped before {@link #run()} returns.
+ */
+public final class ExperimentRunner {
+    private static final Logger LOG = LoggerFactory.getLogger(ExperimentRunner.class);
+    /** TCP port of vehicle 0 when not told otherwise, as SITL instance 0. */
+    public static final int DEFAULT_BASE_PORT = 5760;
+    private static final Duration CONNECT_TIMEOUT = Duration.ofSeconds(60);
+    private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
+    private static final double GPS_LOCK_DELAY_S = 2.0;
+
+    private final ExperimentConfig config;
+    private final ExperimentStateMachine machine = new ExperimentStateMachine();
+    private final CountDownLatch stopRequested = new CountDownLatch(1);
+    private final CountDownLatch finished = new CountDownLatch(1);
+    private volatile String stopReason = "stopped";
+    private volatile int basePort = DEFAULT_BASE_PORT;
+    private volatile RunResult result;
+
+    public ExperimentRunner(ExperimentConfig config) {
+        this.config = java.util.Objects.requireNonNull(config, "config");
+    }
+
+    /** TCP port of vehicle 0 (vehicle i on base + 10·i); 0 = an ephemeral port each (tests). */
+    public ExperimentRunner basePort(int port) {
+        this.basePort = port;
+        return this;
+    }
+
+    /** The lifecycle, to observe (add listeners before {@link #run()}). */
+    public ExperimentStateMachine machine() {
+        return machine;
+    }
+
+    /** Asks the run to end now (first reason wins); results are still written, marked INTERRUPTED. */
+    public void stop(String reason) {
+        synchronized (stopRequested) {
+            if (stopRequested.getCount() > 0) {
+                stopReason = reason;
+                stopRequested.countDown();
+            }
+        }
+    }
+
+    /** Waits until {@link #run()} has returned or thrown; false on timeout. */
+    public boolean awaitFinished(Duration timeout) throws InterruptedException {
+        return finished.await(timeout.toNanos(), TimeUnit.NANOSECONDS);
+    }
+
+    /** The result once {@link #run()} has returned, else null. */
+    public RunResult result() {
+        return result;
+    }
+
+    /**
+     * Runs the experiment to its end.
+     *
+     * @throws ExperimentException when it cannot start (the message is one line; no results folder written)
+     */
+    public RunResult run() throws ExperimentException {
+        RunLogCapture logCapture = new RunLogCapture();
+        logCapture.attach();
+        try {
+            result = runAttached(logCapture);
+            return result;
+        } finally {
+            logCapture.detach();
+            finished.countDown();
+        }
+    }
+
+    // ---- preparation (nothing started yet) ------------------------------------------------------------------
+
+    private record Plan(ExperimentConfig effective, Protocol protocol, List<Mission> missions, List<Home> homes,
+            ExperimentInfo info) {
+    }
+
+    private Plan prepare() throws ExperimentException {
+        List<String> problems = config.validate();
+        if (!problems.isEmpty()) {
+            throw new ExperimentException(String.join("; ", problems));
+        }
+        Protocol protocol;
+        try {
+            protocol = Protocols.byName(config.protocol().name());
+        } catch (IllegalArgumentException e) {
+            throw new ExperimentException(ConfigKeys.PROTOCOL_NAME.name() + ": " + e.getMessage());
+        }
+        try {
+            protocol.configure(config.protocolOptions());
+        } catch (IllegalArgumentException e) {
+            throw new ExperimentException(ConfigKeys.PROTOCOL_OPTIONS.name() + " of " + protocol.name() + ": "
+                    + e.getMessage());
+        }
+        List<Mission> missions = loadMissions();
+        int count = config.uavs().count();
+        if (!missions.isEmpty()) {
+            if (!config.isExplicit(ConfigKeys.UAVS_COUNT.name())) {
+                count = Math.min(missions.size(), 1000);
+            } else if (count > missions.size()) {
+                throw new ExperimentException(ConfigKeys.UAVS_COUNT.name() + " is " + count + " but "
+                        + config.missions().path() + " holds " + missions.size() + " mission(s): one per UAV needed");
+            }
+            missions = List.copyOf(missions.subList(0, count));
+        } else if (protocol.needsMissions()) {
+            throw new ExperimentException("protocol " + protocol.name()
+                    + " needs missions: set missions.path (--missions FILE|DIR)");
+        }
+        ExperimentConfig effective;
+        try {
+            effective = config.withValue(ConfigKeys.UAVS_COUNT.name(), count);
+        } catch (ConfigException e) {
+            throw new ExperimentException(String.join("; ", e.problems()));
+        }
+        if (config.uavs().backend() == Backend.SITL) {
+            throw new ExperimentException("uavs.backend SITL is not wired into the runner yet: use EMBEDDED "
+                    + "(or start SITL yourself and fly it with a ground station)");
+        }
+        var home = config.home();
+        ExperimentInfo info = new ExperimentInfo(count, home.latDeg(), home.lonDeg(), missions,
+                config.missionOptions(), config.simulation().seed(), config.simulation().speedup());
+        List<Home> homes = new ArrayList<>(count);
+        if (!missions.isEmpty()) {
+            for (Mission m : missions) {
+                var p = m.takeoffPoint();
+                homes.add(new Home(p.latDeg(), p.lonDeg(), m.home().altM(), home.headingDeg()));
+            }
+        } else {
+            List<StartPosition> starts;
+            try {
+                starts = protocol.startPositions(info);
+            } catch (RuntimeException e) {
+                throw new ExperimentException("protocol " + protocol.name() + ": start positions: " + e.getMessage());
+            }
+            if (starts.size() < count) {
+                throw new ExperimentException("protocol " + protocol.name() + " gave " + starts.size()
+                        + " start positions for " + count + " UAVs");
+            }
+            for (int i = 0; i < count; i++) {
+                StartPosition s = starts.get(i);
+                homes.add(new Home(s.latDeg(), s.lonDeg(), home.altM(), s.headingDeg()));
+            }
+        }
+        return new Plan(effective, protocol, missions, homes, info);
+    }
+
+    private List<Mission> loadMissions() throws ExperimentException {
+        String path = config.missions().path();
+        if (path.isBlank()) {
+            return List.of();
+        }
+        try {
+            List<Mission> m = MissionFiles.load(Path.of(path));
+            if (m.isEmpty()) {
+                throw new ExperimentException(ConfigKeys.MISSIONS_PATH.name() + ": no mission in " + path);
+            }
+            return m;
+        } catch (MissionFormatException e) {
+            throw new ExperimentException(e.getMessage());
+        } catch (NoSuchFileException e) {
+            throw new ExperimentException(ConfigKeys.MISSIONS_PATH.name() + ": no such file or folder: "
+                    + e.getFile());
+        } catch (IOException e) {
+            throw new ExperimentException(ConfigKeys.MISSIONS_PATH.name() + ": cannot read " + path + ": "
+                    + e.getMessage());
+        }
+    }
+
+    // ---- the run ---------------------------------------------------------------------------------------------
+
+    /** Everything started, closed in reverse order. */
+    private static final class Started implements AutoCloseable {
+        Fleet fleet;
+        NioLoop loop;
+        final List<Controller> controllers = new ArrayList<>();
+        SimulatedMedium medium;
+        final ProtocolThreads threads = new ProtocolThreads();
+
+        @Override
+        public void close() {
+            threads.stopAll(THREAD_STOP_DEADLINE);
+            if (medium != null) {
+                quietly(medium::close, "radio");
+            }
+            for (Controller c : controllers) {
+                quietly(c::close, "controller " + c.uavId());
+            }
+            if (loop != null) {
+                quietly(loop::close, "link loop");
+            }
+            if (fleet != null) {
+                quietly(fleet::close, "fleet");
+            }
+        }
+
+        private static void quietly(Runnable r, String what) {
+            try {
+                r.run();
+            } catch (RuntimeException e) {
+                LOG.warn("closing {}: {}", what, e.toString());
+            }
+        }
+    }
+
+    private RunResult runAttached(RunLogCapture logCapture) throws ExperimentException {
+        Instant startedAt = Instant.now();
+        Plan plan = prepare();
+        int count = plan.info().uavCount();
+        var sim = config.simulation();
+        try (Started s = new Started()) {
+            machine.moveTo(ExperimentState.STARTING_UAVS);
+            log(count + " UAV(s), protocol " + plan.protocol().name() + ", backend EMBEDDED, speed-up "
+                    + sim.speedup() + ", seed " + sim.seed());
+            try {
+                s.fleet = Fleet.start(new FleetConfig(count, "127.0.0.1", basePort, plan.homes(), sim.physicsRateHz(),
+                        sim.speedup(), false, GPS_LOCK_DELAY_S, sim.seed()));
+            } catch (IOException e) {
+                throw new ExperimentException("cannot start the vehicles: " + e.getMessage());
+            }
+            s.loop = new NioLoop("ardusim-link");
+            var home = config.home();
+            for (int i = 0; i < count; i++) {
+                Controller c = new Controller(TcpClientLink.localhost(s.loop, s.fleet.port(i)),
+                        ControllerConfig.defaults(i).withOrigin(home.latDeg(), home.lonDeg()));
+                s.controllers.add(c);
+                c.start();
+            }
+            if (!awaitAll(s.controllers.stream().map(Controller::readyAsync).toList(), "vehicles ready")) {
+                return notStarted(startedAt, "interrupted while starting the UAVs");
+            }
+            if (!configureVehicles(s.controllers)) {
+                return notStarted(startedAt, "interrupted while configuring the UAVs");
+            }
+            Clock clock = Clock.system(sim.speedup());
+            var r = config.radio();
+            RadioConfig radioConfig = new RadioConfig(r.model().name(), r.rangeM(), r.carrierSensing(),
+                    r.collisionDetection(), r.bufferBytes(), r.dcf(), sim.seed());
+            double originAltM = home.altM();
+            List<Controller> cs = s.controllers;
+            s.medium = RadioFactory.simulated(radioConfig, count, (uav, out) -> {
+                Telemetry t = cs.get(uav).telemetry();
+                out[0] = finiteOr0(t.localEastM());
+                out[1] = finiteOr0(t.localNorthM());
+                out[2] = finiteOr0(t.altitudeAmslM() - originAltM);
+            }, new SystemRadioClock(sim.speedup()));
+            machine.moveTo(ExperimentState.UAVS_CONFIGURED);
+            log("every UAV connected and configured");
+
+            ResultsWriter writer;
+            try {
+                writer = new ResultsWriter(ResultsFolder.create(config.output().folderPath(), plan.protocol().name(),
+                        java.time.Clock.systemDefaultZone()));
+            } catch (IOException e) {
+                throw new ExperimentException(ConfigKeys.OUTPUT_FOLDER.name() + ": " + e.getMessage());
+            }
+            return test(plan, s, clock, writer, startedAt, logCapture);
+        } finally {
+            machine.shutDown();
+        }
+    }
+
+    private RunResult notStarted(Instant startedAt, String why) {
+        log(why + ": no results written");
+        return new RunResult(Outcome.INTERRUPTED, stopReason + " (" + why + ")", Optional.empty(), Optional.empty());
+    }
+
+    /** Waits for every future, giving up on a stop; throws when one fails or all take too long. */
+    private boolean awaitAll(List<? extends CompletableFuture<?>> futures, String what) throws ExperimentException {
+        CompletableFuture<Void> all = CompletableFuture.allOf(futures.toArray(CompletableFuture[]::new));
+        long deadline = System.nanoTime() + CONNECT_TIMEOUT.toNanos();
+        while (true) {
+            if (stopRequested.getCount() == 0) {
+                return false;
+            }
+            try {
+                all.get(100, TimeUnit.MILLISECONDS);
+                return true;
+            } catch (TimeoutException e) {
+                if (System.nanoTime() > deadline) {
+                    long done = futures.stream().filter(CompletableFuture::isDone).count();
+                    throw new ExperimentException(what + ": only " + done + " of " + futures.size()
+                            + " UAVs answered within " + CONNECT_TIMEOUT.toSeconds() + " s");
+                }
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return false;
+            } catch (java.util.concurrent.ExecutionException e) {
+                throw new ExperimentException(what + ": " + e.getCause().getMessage());
+            }
+        }
+    }
+
+    /** Cruise speed and wind on every vehicle, all at once. */
+    private boolean configureVehicles(List<Controller> controllers) throws ExperimentException {
+        Map<String, Double> params = new LinkedHashMap<>();
+        params.put("WPNAV_SPEED", config.uavs().flightSpeedMps() * 100);
+        var wind = config.wind();
+        if (wind.speedMps() > 0) {
+            params.put("SIM_WIND_SPD", wind.speedMps());
+            params.put("SIM_WIND_DIR", wind.directionDeg());
+        }
+        List<CompletableFuture<CommandResult>> futures = new ArrayList<>();
+        for (Controller c : controllers) {
+            for (var p : params.entrySet()) {
+                futures.add(c.setParamAsync(p.getKey(), p.getValue()));
+            }
+        }
+        if (!awaitAll(futures, "setting vehicle parameters")) {
+            return false;
+        }
+        for (int k = 0; k < futures.size(); k++) {
+            CommandResult r = futures.get(k).join();
+            if (!r.ok()) {
+                throw new ExperimentException("UAV " + (k / params.size()) + ": setting parameters failed: " + r);
+            }
+        }
+        return true;
+    }
+
+    private RunResult test(Plan plan, Started s, Clock clock, ResultsWriter writer, Instant startedAt,
+            RunLogCapture logCapture) {
+        Protocol protocol = plan.protocol();
+        int count = plan.info().uavCount();
+        PathRecorder recorder = new PathRecorder(count, config.home().altM());
+        List<CollisionEvent> collisions = new ArrayList<>();
+        Outcome outcome;
+        String reason;
+        long testStart = clock.nanoTime();
+        boolean testStarted = false;
+        try {
+            protocol.initialize(plan.info());
+            List<UavContext> contexts = new ArrayList<>(count);
+            for (int i = 0; i < count; i++) {
+                contexts.add(new UavContext(protocol.name(), i, count, s.controllers.get(i), s.medium.radio(i), clock,
+                        plan.info().mission(i), s.threads));
+            }
+            boolean ready = true;
+            if (protocol.hasSetup()) {
+                machine.moveTo(ExperimentState.SETUP_IN_PROGRESS);
+                ready = runSetup(protocol, contexts);
+            }
+            if (!ready) {
+                outcome = Outcome.INTERRUPTED;
+                reason = stopReason + " (during the setup)";
+            } else {
+                machine.moveTo(ExperimentState.READY_FOR_TEST);
+                machine.moveTo(ExperimentState.TEST_IN_PROGRESS);
+                testStart = clock.nanoTime();
+                testStarted = true;
+                log("test started");
+                for (UavContext c : contexts) {
+                    protocol.start(c);
+                }
+                String[] why = new String[1];
+                outcome = supervise(protocol, s, clock, testStart, recorder, collisions, why);
+                reason = why[0];
+                if (outcome.ranToItsEnd()) {
+                    machine.moveTo(ExperimentState.TEST_FINISHED);
+                }
+            }
+        } catch (RuntimeException e) {
+            LOG.error("experiment failed", e);
+            outcome = Outcome.FAILED;
+            reason = "protocol " + protocol.name() + " failed: " + oneLine(e);
+        }
+        double testDurationS = testStarted ? (clock.nanoTime() - testStart) / 1e9 : 0;
+        log("test ended: " + outcome + " — " + reason);
+        machine.shutDown();
+        List<String> alive = s.threads.stopAll(THREAD_STOP_DEADLINE);
+        if (!alive.isEmpty()) {
+            log("protocol threads that did not stop: " + alive);
+        }
+        return writeResults(plan, s, writer, recorder, collisions, outcome, reason, startedAt, testDurationS,
+                logCapture);
+    }
+
+    private boolean runSetup(Protocol protocol, List<UavContext> contexts) {
+        ProtocolThreads setupThreads = new ProtocolThreads();
+        for (UavContext c : contexts) {
+            setupThreads.start("uav" + c.uavId() + "-setup", () -> {
+                try {
+                    protocol.setup(c);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            });
+        }
+        try {
+            while (!setupThreads.allEnded()) {
+                if (stopRequested.await(100, TimeUnit.MILLISECONDS)) {
+                    setupThreads.stopAll(THREAD_STOP_DEADLINE);
+                    return false;
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            setupThreads.stopAll(THREAD_STOP_DEADLINE);
+            return false;
+        }
+        if (!setupThreads.failures().isEmpty()) {
+            throw new IllegalStateException("setup failed: " + setupThreads.failures().get(0));
+        }
+        return true;
+    }
+
+    /** The supervisor loop: samples, collisions, progress, end condition. Returns the outcome, why in why[0]. */
+    private Outcome supervise(Protocol protocol, Started s, Clock clock, long testStart, PathRecorder recorder,
+            List<CollisionEvent> collisions, String[] why) {
+        var collision = config.collision();
+        CollisionDetector detector = new CollisionDetector(collision.distanceM(), collision.altitudeDifferenceM(),
+                collision.oncePerContact());
+        double speedup = config.simulation().speedup();
+        double timeLimitS = config.simulation().timeLimitS();
+        long periodNanos = (long) (1e9 / config.output().pathSampleRateHz());
+        int count = s.controllers.size();
+        double nextCollisionS = 0;
+        double nextProgressS = 0;
+        boolean landedAll = false;
+        long next = testStart;
+        while (true) {
+            double t = (clock.nanoTime() - testStart) / 1e9;
+            List<Telemetry> snapshot = new ArrayList<>(count);
+            for (Controller c : s.controllers) {
+                snapshot.add(c.telemetry());
+            }
+            for (int i = 0; i < count; i++) {
+                recorder.sample(i, t, snapshot.get(i));
+            }
+            if (collision.enabled() && t >= nextCollisionS) {
+                nextCollisionS += collision.periodS();
+                List<CollisionEvent> found = detector.check(positions(snapshot, t));
+                for (CollisionEvent e : found) {
+                    collisions.add(e);
+                    log("COLLISION " + e.describe());
+                    machine.collision(e);
+                }
+                if (!found.isEmpty() && collision.landAllOnCollision() && !landedAll) {
+                    landedAll = true;
+                    log("collision: every UAV is told to land (collision.landAllOnCollision)");
+                    for (Controller c : s.controllers) {
+                        c.landAsync();
+                    }
+                }
+            }
+            if (t >= nextProgressS) {
+                nextProgressS += 1;
+                int flying = 0;
+                for (Telemetry tm : snapshot) {
+                    if (tm.flying()) {
+                        flying++;
+                    }
+                }
+                machine.progress(new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, t, flying, count,
+                        collisions.size()));
+            }
+            if (protocol.isFinished()) {
+                why[0] = "protocol finished";
+                return Outcome.COMPLETED;
+            }
+            if (timeLimitS > 0 && t >= timeLimitS) {
+                why[0] = "time limit of " + fmt(timeLimitS) + " s";
+                return Outcome.TIME_LIMIT;
+            }
+            next += periodNanos;
+            long now = clock.nanoTime();
+            if (next <= now) {
+                next = now + periodNanos;   // behind (a loaded machine): skip the missed samples, never bunch them
+            }
+            long waitWallNanos = (long) ((next - clock.nanoTime()) / speedup);
+            try {
+                if (stopRequested.await(Math.max(0, waitWallNanos), TimeUnit.NANOSECONDS)) {
+                    why[0] = stopReason;
+                    return Outcome.INTERRUPTED;
+                }
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                why[0] = "interrupted";
+                return Outcome.INTERRUPTED;
+            }
+        }
+    }
+
+    private List<UavPosition> positions(List<Telemetry> snapshot, double t) {
+        double originAltM = config.home().altM();
+        List<UavPosition> out = new ArrayList<>(snapshot.size());
+        for (Telemetry tm : snapshot) {
+            if (!tm.hasPosition() || !Double.isFinite(tm.localEastM())) {
+                continue;
+            }
+            boolean grounded = !tm.flying() || tm.mode() == CopterMode.LAND;
+            out.add(new UavPosition(tm.uavId(), t, tm.localEastM(), tm.localNorthM(), tm.altitudeAmslM() - originAltM,
+                    grounded));
+        }
+        return out;
+    }
+
+    private RunResult writeResults(Plan plan, Started s, ResultsWriter writer, PathRecorder recorder,
+            List<CollisionEvent> collisions, Outcome outcome, String reason, Instant startedAt, double testDurationS,
+            RunLogCapture logCapture) {
+        Protocol protocol = plan.protocol();
+        String protocolText;
+        try {
+            protocolText = protocol.resultsText();
+        } catch (RuntimeException e) {
+            protocolText = "(the protocol's results text failed: " + oneLine(e) + ")";
+        }
+        Map<Integer, List<PathSample>> paths = recorder.paths();
+        List<UavResult> uavs = new ArrayList<>();
+        for (var e : paths.entrySet()) {
+            uavs.add(UavResult.of(e.getKey(), e.getValue(), recorder.batteryUsedPercent(e.getKey())));
+        }
+        Map<Integer, Map<String, Long>> perUav = new LinkedHashMap<>();
+        for (int i = 0; i < s.controllers.size(); i++) {
+            perUav.put(i, counters(s.medium.radio(i).stats()));
+        }
+        RunSummary summary = new RunSummary(protocol.name(), outcome, reason, startedAt, Instant.now(), testDurationS,
+                config.simulation().seed(), uavs, RadioStatistics.ofPerUav(perUav), collisions,
+                protocolText == null ? "" : protocolText);
+        try {
+            writer.writeConfig(plan.effective());
+            writer.writeMissions(plan.missions());
+            writer.writePaths(paths, config.simulation().seed());
+            try {
+                protocol.writeResults(writer.dir());
+            } catch (IOException | RuntimeException e) {
+                log("the protocol's own result files failed: " + oneLine(e));
+            }
+            writer.writeSummary(summary);
+            log("results written: " + writer.folder().name());
+            writer.appendLog(logCapture.lines());
+            Path folder = writer.finish();
+            return new RunResult(outcome, reason, Optional.of(folder), Optional.of(summary));
+        } catch (IOException e) {
+            LOG.error("writing the results into {} failed: {}", writer.dir(), e.toString());
+            return new RunResult(Outcome.FAILED, "writing results failed: " + oneLine(e) + " (folder left as "
+                    + writer.dir() + ")", Optional.empty(), Optional.of(summary));
+        }
+    }
+
+    /** The radio's counters by name, for summary.json. */
+    static Map<String, Long> counters(RadioStats st) {
+        Map<String, Long> m = new LinkedHashMap<>();
+        m.put("sent", st.sent());
+        m.put("waitedOwnFrame", st.waitedOwnFrame());
+        m.put("waitedCarrier", st.waitedCarrier());
+        m.put("potentiallyReceived", st.potentiallyReceived());
+        m.put("lostChannel", st.lostChannel());
+        m.put("lostTransmitting", st.lostTransmitting());
+        m.put("collided", st.collided());
+        m.put("droppedBufferFull", st.droppedBufferFull());
+        m.put("delivered", st.delivered());
+        m.put("leftInBuffer", st.leftInBuffer());
+        m.put("inFlight", st.inFlight());
+        return m;
+    }
+
+    private void log(String line) {
+        LOG.info(line);
+        machine.log(line);
+    }
+
+    private static double finiteOr0(double v) {
+        return Double.isFinite(v) ? v : 0;
+    }
+
+    private static String fmt(double v) {
+        return v == Math.rint(v) ? String.valueOf((long) v) : String.valueOf(v);
+    }
+
+    static String oneLine(Throwable e) {
+        String m = e.getMessage();
+        return m == null || m.isBlank() ? e.getClass().getSimpleName() : m.lines().findFirst().orElse(m);
+    }
+}

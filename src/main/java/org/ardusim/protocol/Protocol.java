@@ -1,0 +1,85 @@
+package org.ardusim.protocol;
+
+import com.google.gson.JsonObject;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Optional;
+
+/**
+ * A protocol under test: found by {@link java.util.ServiceLoader} (list the class in
+ * {@code META-INF/services/org.ardusim.protocol.Protocol}; a jar on the class path adds one) and chosen by
+ * {@link #name()} ({@code protocol.name}). The experiment makes a fresh instance per run and calls, in order:
+ * <ol>
+ * <li>{@link #configure} with {@code protocol.options} — refuse bad options here, before anything starts;</li>
+ * <li>{@link #needsMissions}, and {@link #startPositions} when the experiment has no missions;</li>
+ * <li>{@link #initialize} once, when every UAV is connected;</li>
+ * <li>{@link #setup} for every UAV in parallel, only when {@link #hasSetup} (blocking, e.g. take-off to a
+ * formation);</li>
+ * <li>{@link #start} for every UAV: start the protocol's threads through {@link UavContext#startThread} and
+ * return;</li>
+ * <li>{@link #isFinished} polled (a few times a second) until true, the time limit or a stop;</li>
+ * <li>after its threads were stopped: {@link #resultsText} and {@link #writeResults}.</li>
+ * </ol>
+ * Protocol code reaches the world only through the {@link UavContext}: no sockets, SITL or Swing.
+ */
+public interface Protocol {
+
+    /** The name used in the configuration ({@code protocol.name}), e.g. {@code mission}. */
+    String name();
+
+    /**
+     * Reads and checks the protocol's options (the JSON object {@code protocol.options}; {@code {}} when none).
+     *
+     * @throws IllegalArgumentException with one line naming the option, e.g. {@code beaconPeriodMs must be > 0,
+     *                                  got -5}
+     */
+    default void configure(JsonObject options) {
+    }
+
+    /** Whether the experiment must have missions (one per UAV). */
+    default boolean needsMissions() {
+        return false;
+    }
+
+    /**
+     * Where the UAVs start when the experiment has no missions: one per UAV. By default a line eastward from
+     * the origin, 10 m apart.
+     */
+    default List<StartPosition> startPositions(ExperimentInfo info) {
+        return StartPosition.lineEast(info.originLatDeg(), info.originLonDeg(), info.uavCount(), 10);
+    }
+
+    /** Global initialisation, once, before any setup or start. */
+    default void initialize(ExperimentInfo info) {
+    }
+
+    /** Whether {@link #setup} does something (the experiment then passes through SETUP_IN_PROGRESS). */
+    default boolean hasSetup() {
+        return false;
+    }
+
+    /** The optional blocking setup step of one UAV, on its own thread. */
+    default void setup(UavContext uav) throws InterruptedException {
+    }
+
+    /** Starts the protocol on one UAV: its threads through {@link UavContext#startThread}. Returns promptly. */
+    void start(UavContext uav);
+
+    /** The end condition, polled by the experiment; true when the protocol has done its work. */
+    boolean isFinished();
+
+    /** The protocol's results text (summary.json {@code protocolResult} and the end of report.txt). */
+    default String resultsText() {
+        return "";
+    }
+
+    /** Writes the protocol's own files into the results folder (may be partial on an interrupted run). */
+    default void writeResults(Path folder) throws IOException {
+    }
+
+    /** What the protocol draws on the GUI's map, if anything. */
+    default Optional<MapDrawing> mapDrawing() {
+        return Optional.empty();
+    }
+}

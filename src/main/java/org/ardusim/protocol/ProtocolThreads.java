@@ -1,0 +1,100 @@
+package org.ardusim.protocol;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * The owner of every thread a protocol starts (through {@link UavContext#startThread}). The experiment calls
+ * {@link #stopAll} at its end: every thread is interrupted, then joined until a common deadline; the names of
+ * those still alive are returned (and logged) so a leak is visible. A thread that dies by an exception is logged
+ * with its name and remembered in {@link #failures()}.
+ */
+public final class ProtocolThreads {
+    private static final Logger LOG = LoggerFactory.getLogger(ProtocolThreads.class);
+    private final List<Thread> threads = new CopyOnWriteArrayList<>();
+    private final List<String> failures = new CopyOnWriteArrayList<>();
+    private volatile boolean stopped;
+
+    /** Starts {@code body} on a new daemon thread named {@code name}; refused after {@link #stopAll}. */
+    public Thread start(String name, Runnable body) {
+        if (stopped) {
+            throw new IllegalStateException("the experiment is ending: no new protocol thread " + name);
+        }
+        Thread t = new Thread(() -> {
+            try {
+                body.run();
+            } catch (RuntimeException | Error e) {
+                if (!stopped) {
+                    failures.add(name + ": " + e);
+                    LOG.error("protocol thread {} died", name, e);
+                }
+            }
+        }, name);
+        t.setDaemon(true);
+        threads.add(t);
+        t.start();
+        return t;
+    }
+
+    /** Every thread started so far (alive or not). */
+    public List<Thread> threads() {
+        return List.copyOf(threads);
+    }
+
+    /** Whether every thread started so far has ended. */
+    public boolean allEnded() {
+        for (Thread t : threads) {
+            if (t.isAlive()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Waits until every thread started so far has ended (without interrupting them). */
+    public void joinAll() throws InterruptedException {
+        for (Thread t : threads) {
+            t.join();
+        }
+    }
+
+    /** "name: exception" of each thread that died by an exception. */
+    public List<String> failures() {
+        return List.copyOf(failures);
+    }
+
+    /** Interrupts every thread, joins them until {@code deadline} in all; returns the names still alive. */
+    public List<String> stopAll(Duration deadline) {
+        stopped = true;
+        for (Thread t : threads) {
+            t.interrupt();
+        }
+        long end = System.nanoTime() + deadline.toNanos();
+        List<String> alive = new ArrayList<>();
+        boolean interrupted = false;
+        for (Thread t : threads) {
+            long left = end - System.nanoTime();
+            try {
+                if (left > 0) {
+                    t.join(Math.max(1, left / 1_000_000));
+                }
+            } catch (InterruptedException e) {
+                interrupted = true;
+            }
+            if (t.isAlive()) {
+                alive.add(t.getName());
+            }
+        }
+        if (interrupted) {
+            Thread.currentThread().interrupt();
+        }
+        if (!alive.isEmpty()) {
+            LOG.warn("protocol threads still alive {} ms after being interrupted: {}", deadline.toMillis(), alive);
+        }
+        return alive;
+    }
+}

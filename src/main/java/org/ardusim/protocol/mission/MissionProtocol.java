@@ -1,0 +1,169 @@
+package org.ardusim.protocol.mission;
+
+import com.google.gson.JsonObject;
+import java.time.Duration;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicReferenceArray;
+import org.ardusim.copter.CommandResult;
+import org.ardusim.copter.Copter;
+import org.ardusim.copter.MissionHelper;
+import org.ardusim.copter.MissionItem;
+import org.ardusim.mission.Mission;
+import org.ardusim.mission.MissionOptions;
+import org.ardusim.mission.MissionPlanner;
+import org.ardusim.protocol.ExperimentInfo;
+import org.ardusim.protocol.Protocol;
+import org.ardusim.protocol.UavContext;
+
+/**
+ * The built-in {@code mission} protocol: every UAV flies its own planned mission in AUTO. Per UAV, on one protocol
+ * thread: the mission options' vehicle parameters are set (WPNAV_RADIUS, WP_YAW_BEHAVIOR, ...), the planner's
+ * items are loaded with the Copter mission helper (clear, send, verify, current 1) and the mission is started from
+ * the ground (GUIDED, arm, MISSION_START). A UAV is done when it has disarmed after flying (a mission ending in
+ * LAND or RTL) or, for a mission that ends in the air, when its last waypoint is reached. The protocol is finished
+ * when every UAV is done or has failed. No options ({@code protocol.options} must be empty).
+ */
+public final class MissionProtocol implements Protocol {
+    public static final String NAME = "mission";
+
+    /** Where each UAV is in its mission. */
+    public enum UavPhase { WAITING, LOADING, FLYING, ENDED, FAILED }
+
+    private record Status(UavPhase phase, String detail) {
+    }
+
+    private volatile MissionOptions options = MissionOptions.defaults();
+    private volatile List<Mission> missions = List.of();
+    private AtomicReferenceArray<Status> status = new AtomicReferenceArray<>(0);
+
+    @Override
+    public String name() {
+        return NAME;
+    }
+
+    @Override
+    public void configure(JsonObject opts) {
+        if (opts != null && !opts.keySet().isEmpty()) {
+            throw new IllegalArgumentException("the mission protocol has no options; got "
+                    + String.join(", ", opts.keySet()) + " (mission options are the missions.* keys)");
+        }
+    }
+
+    @Override
+    public boolean needsMissions() {
+        return true;
+    }
+
+    @Override
+    public void initialize(ExperimentInfo info) {
+        if (info.missions().size() < info.uavCount()) {
+            throw new IllegalArgumentException("the mission protocol needs one mission per UAV: "
+                    + info.uavCount() + " UAVs, " + info.missions().size() + " missions");
+        }
+        options = info.missionOptions();
+        missions = info.missions();
+        status = new AtomicReferenceArray<>(info.uavCount());
+        for (int i = 0; i < info.uavCount(); i++) {
+            status.set(i, new Status(UavPhase.WAITING, ""));
+        }
+    }
+
+    /** The phase of UAV {@code uavId}. */
+    public UavPhase phase(int uavId) {
+        return status.get(uavId).phase();
+    }
+
+    @Override
+    public void start(UavContext uav) {
+        uav.startThread("mission", () -> fly(uav));
+    }
+
+    private void fly(UavContext uav) {
+        int id = uav.uavId();
+        Copter copter = uav.copter();
+        status.set(id, new Status(UavPhase.LOADING, ""));
+        List<org.ardusim.mission.MissionItem> planned = MissionPlanner.vehicleItems(missions.get(id), options);
+        List<MissionItem> items = CopterMissionItems.withoutHome(planned);
+        for (Map.Entry<String, Double> p : options.vehicleParameters().entrySet()) {
+            CommandResult r = copter.setParam(p.getKey(), p.getValue());
+            if (!r.ok()) {
+                fail(uav, "set " + p.getKey() + ": " + r);
+                return;
+            }
+        }
+        MissionHelper helper = new MissionHelper(copter);
+        CommandResult r = helper.load(items);
+        if (!r.ok()) {
+            fail(uav, r.toString());
+            return;
+        }
+        r = helper.start();
+        if (!r.ok()) {
+            fail(uav, r.toString());
+            return;
+        }
+        status.set(id, new Status(UavPhase.FLYING, ""));
+        uav.log().info("UAV {}: mission {} started ({} items)", id, missions.get(id).name(), items.size());
+        boolean endsOnGround = planned.get(planned.size() - 1).isMissionEnd();
+        double radiusM = options.acceptanceRadiusCm() / 100.0;
+        AtomicBoolean seenArmed = new AtomicBoolean();
+        r = copter.waitUntil(t -> {
+            if (t.armed()) {
+                seenArmed.set(true);
+            }
+            return endsOnGround ? seenArmed.get() && !t.armed() : helper.isEnded(radiusM);
+        }, Duration.ofDays(1), endsOnGround ? "landed and disarmed" : "last waypoint reached");
+        if (r.ok()) {
+            status.set(id, new Status(UavPhase.ENDED, ""));
+            uav.log().info("UAV {}: mission ended", id);
+        } else if (!Thread.currentThread().isInterrupted()) {
+            fail(uav, "waiting for the end: " + r);
+        }
+    }
+
+    private void fail(UavContext uav, String why) {
+        if (Thread.currentThread().isInterrupted()) {
+            return;   // stopped by the experiment: not a failure of the mission
+        }
+        status.set(uav.uavId(), new Status(UavPhase.FAILED, why));
+        uav.log().warn("UAV {}: mission failed: {}", uav.uavId(), why);
+    }
+
+    @Override
+    public boolean isFinished() {
+        AtomicReferenceArray<Status> s = status;
+        if (s.length() == 0) {
+            return false;
+        }
+        for (int i = 0; i < s.length(); i++) {
+            UavPhase p = s.get(i).phase();
+            if (p != UavPhase.ENDED && p != UavPhase.FAILED) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    @Override
+    public String resultsText() {
+        AtomicReferenceArray<Status> s = status;
+        StringBuilder b = new StringBuilder();
+        int ended = 0;
+        for (int i = 0; i < s.length(); i++) {
+            if (s.get(i).phase() == UavPhase.ENDED) {
+                ended++;
+            }
+        }
+        b.append(ended).append(" of ").append(s.length()).append(" UAVs completed their missions");
+        for (int i = 0; i < s.length(); i++) {
+            Status st = s.get(i);
+            if (st.phase() != UavPhase.ENDED) {
+                b.append("\nUAV ").append(i).append(": ").append(st.phase())
+                        .append(st.detail().isEmpty() ? "" : " — " + st.detail());
+            }
+        }
+        return b.toString();
+    }
+}

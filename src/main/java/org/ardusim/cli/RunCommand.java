@@ -111,7 +111,7 @@ final class RunCommand implements Callable<Integer> {
         runner.machine().addListener(status);
         CountDownLatch reported = new CountDownLatch(1);
         Thread hook = new Thread(() -> {
-            runner.stop("interrupted by SIGINT");
+            runner.stop("interrupted by a signal (Ctrl-C)");
             try {
                 reported.await(60, TimeUnit.SECONDS);
             } catch (InterruptedException e) {

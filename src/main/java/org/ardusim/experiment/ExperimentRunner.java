@@ -86,6 +86,7 @@ public final class ExperimentRunner {
     private volatile String stopReason = "stopped";
     private volatile int basePort = DEFAULT_BASE_PORT;
     private volatile RunResult result;
+    private final RunLogCapture runLog = new RunLogCapture();
 
     public ExperimentRunner(ExperimentConfig config) {
         this.config = java.util.Objects.requireNonNull(config, "config");
@@ -128,7 +129,7 @@ public final class ExperimentRunner {
      * @throws ExperimentException when it cannot start (the message is one line; no results folder written)
      */
     public RunResult run() throws ExperimentException {
-        RunLogCapture logCapture = new RunLogCapture();
+        RunLogCapture logCapture = runLog;
         logCapture.attach();
         try {
             result = runAttached(logCapture);
@@ -625,7 +626,11 @@ public final class ExperimentRunner {
     }
 
     private void log(String line) {
-        LOG.info(line);
+        if (LOG.isInfoEnabled()) {
+            LOG.info(line);
+        } else {
+            runLog.add(line);   // the log level hides it from logback: run.log still gets the runner's own lines
+        }
         machine.log(line);
     }
 

@@ -57,6 +57,17 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
         }
     }
 
+    /** A line of the runner's own, added directly. */
+    void add(String line) {
+        synchronized (lines) {
+            if (lines.size() < MAX_LINES) {
+                lines.add(TIME.format(Instant.now()) + " INFO " + ExperimentRunner.class.getName() + " - " + line);
+            } else {
+                dropped++;
+            }
+        }
+    }
+
     List<String> lines() {
         synchronized (lines) {
             List<String> out = new ArrayList<>(lines);

@@ -299,6 +299,18 @@ public final class ExperimentRunner {
             if (!awaitAll(s.controllers.stream().map(Controller::readyAsync).toList(), "vehicles ready")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
             }
+            // a GPS lock sets the home: only then can a UAV arm or switch to GUIDED/AUTO
+            List<CompletableFuture<CommandResult>> locks = s.controllers.stream().map(c -> c.waitUntilAsync(
+                    Telemetry::hasHome, CONNECT_TIMEOUT, "home set (GPS lock)")).toList();
+            if (!awaitAll(locks, "GPS lock")) {
+                return notStarted(startedAt, "interrupted while waiting for GPS lock");
+            }
+            for (int i = 0; i < count; i++) {
+                CommandResult lock = locks.get(i).join();
+                if (!lock.ok()) {
+                    throw new ExperimentException("UAV " + i + ": no GPS lock: " + lock);
+                }
+            }
             if (!configureVehicles(s.controllers)) {
                 return notStarted(startedAt, "interrupted while configuring the UAVs");
             }

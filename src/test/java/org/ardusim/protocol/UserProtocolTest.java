@@ -1,0 +1,72 @@
+package org.ardusim.protocol;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import org.ardusim.experiment.ExperimentException;
+import org.ardusim.experiment.ExperimentRunner;
+import org.ardusim.experiment.ExperimentState;
+import org.ardusim.experiment.RunResult;
+import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.results.Outcome;
+import org.ardusim.protocol.mission.MissionProtocol;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/** A protocol on the class path with its own META-INF/services entry is found and run like a built-in one. */
+class UserProtocolTest {
+    @TempDir
+    Path out;
+
+    @Test
+    void serviceLoaderFindsTheBuiltInAndTheUsersProtocol() {
+        assertThat(Protocols.names()).contains(MissionProtocol.NAME, EchoTestProtocol.NAME);
+        assertThat(Protocols.byName("TEST-ECHO")).isInstanceOf(EchoTestProtocol.class);
+        assertThat(Protocols.byName("mission")).isNotSameAs(Protocols.byName("mission"));
+        assertThatThrownBy(() -> Protocols.byName("nope")).hasMessageContaining("unknown protocol 'nope'")
+                .hasMessageContaining("mission");
+    }
+
+    @Test
+    @Timeout(120)
+    void usersProtocolRunsWithSetupRadioAndItsOwnResultFile() throws Exception {
+        ExperimentConfig config = ExperimentConfig.defaults().withAll(Map.of(
+                "protocol.name", EchoTestProtocol.NAME,
+                "protocol.options.altitudeM", "4",
+                "uavs.count", "3",
+                "simulation.speedup", "10",
+                "simulation.timeLimitS", "300",
+                "output.folder", out.toString()));
+        ExperimentRunner runner = new ExperimentRunner(config).basePort(0);
+        RunResult r = runner.run();
+
+        assertThat(r.outcome()).as(r.reason()).isEqualTo(Outcome.COMPLETED);
+        assertThat(runner.machine().history()).containsSubsequence(ExperimentState.UAVS_CONFIGURED,
+                ExperimentState.SETUP_IN_PROGRESS, ExperimentState.READY_FOR_TEST, ExperimentState.TEST_IN_PROGRESS,
+                ExperimentState.TEST_FINISHED, ExperimentState.SHUTTING_DOWN);
+        Path folder = r.folder().orElseThrow();
+        assertThat(Files.readAllLines(folder.resolve("echo.txt"))).hasSize(6);
+        assertThat(r.summary().orElseThrow().protocolResult()).isEqualTo("heard 6 pairs");
+        assertThat(r.summary().orElseThrow().radio().total().get("sent")).isGreaterThanOrEqualTo(3L);
+        assertThat(Files.exists(folder.resolve("missions.kml"))).as("no missions, no missions.kml").isFalse();
+    }
+
+    @Test
+    void badProtocolOptionsAreRefusedBeforeAnythingStarts() throws Exception {
+        ExperimentConfig config = ExperimentConfig.defaults().withAll(Map.of(
+                "protocol.name", EchoTestProtocol.NAME,
+                "protocol.options.altitudeM", "-3",
+                "output.folder", out.toString()));
+        ExperimentRunner runner = new ExperimentRunner(config).basePort(0);
+        assertThatThrownBy(runner::run).isInstanceOf(ExperimentException.class)
+                .hasMessage("protocol.options of test-echo: altitudeM must be 2..100, got -3.0");
+        assertThat(runner.machine().history()).doesNotContain(ExperimentState.STARTING_UAVS);
+        try (var files = Files.list(out)) {
+            assertThat(files).isEmpty();
+        }
+    }
+}

@@ -106,6 +106,11 @@ final class RunCommand implements Callable<Integer> {
             err.println("ardusim run: " + e.getMessage());
             return Main.EXIT_USAGE;
         }
+        List<String> problems = config.validate();
+        if (!problems.isEmpty()) {
+            err.println("ardusim run: " + String.join("; ", problems));
+            return Main.EXIT_USAGE;
+        }
         ExperimentRunner runner = new ExperimentRunner(config).basePort(basePort);
         StatusLine status = new StatusLine(err, System.console() != null, statusEveryS);
         runner.machine().addListener(status);

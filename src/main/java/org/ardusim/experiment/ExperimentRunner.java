@@ -299,17 +299,11 @@ public final class ExperimentRunner {
             if (!awaitAll(s.controllers.stream().map(Controller::readyAsync).toList(), "vehicles ready")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
             }
-            // a GPS lock sets the home: only then can a UAV arm or switch to GUIDED/AUTO
-            List<CompletableFuture<CommandResult>> locks = s.controllers.stream().map(c -> c.waitUntilAsync(
-                    Telemetry::hasHome, CONNECT_TIMEOUT, "home set (GPS lock)")).toList();
-            if (!awaitAll(locks, "GPS lock")) {
+            // Only after its GPS lock can a UAV arm or fly GUIDED/AUTO. The embedded vehicles lock after
+            // GPS_LOCK_DELAY_S of their own time; their HOME_POSITION cannot tell (they answer a request for it
+            // before the lock), and the fleet publishes no event, so poll its snapshots (cheap, a few ms apart).
+            if (!awaitGpsLock(s.fleet)) {
                 return notStarted(startedAt, "interrupted while waiting for GPS lock");
-            }
-            for (int i = 0; i < count; i++) {
-                CommandResult lock = locks.get(i).join();
-                if (!lock.ok()) {
-                    throw new ExperimentException("UAV " + i + ": no GPS lock: " + lock);
-                }
             }
             if (!configureVehicles(s.controllers)) {
                 return notStarted(startedAt, "interrupted while configuring the UAVs");
@@ -371,6 +365,28 @@ public final class ExperimentRunner {
                 throw new ExperimentException(what + ": " + e.getCause().getMessage());
             }
         }
+    }
+
+    private boolean awaitGpsLock(Fleet fleet) throws ExperimentException {
+        long deadline = System.nanoTime() + CONNECT_TIMEOUT.toNanos();
+        double lockedAtS = GPS_LOCK_DELAY_S + 0.1;   // snapshots are published every 10 physics steps
+        for (int i = 0; i < fleet.size(); i++) {
+            while (fleet.snapshot(i).timeS() < lockedAtS) {
+                if (System.nanoTime() > deadline) {
+                    throw new ExperimentException("UAV " + i + ": no GPS lock within " + CONNECT_TIMEOUT.toSeconds()
+                            + " s");
+                }
+                try {
+                    if (stopRequested.await(5, TimeUnit.MILLISECONDS)) {
+                        return false;
+                    }
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    return false;
+                }
+            }
+        }
+        return true;
     }
 
     /** Cruise speed and wind on every vehicle, all at once. */
@@ -537,8 +553,9 @@ public final class ExperimentRunner {
                         collisions.size()));
             }
             if (protocol.isFinished()) {
-                why[0] = "protocol finished";
-                return Outcome.COMPLETED;
+                Optional<String> failure = protocol.failure();
+                why[0] = failure.map(f -> "protocol " + protocol.name() + " failed: " + f).orElse("protocol finished");
+                return failure.isPresent() ? Outcome.FAILED : Outcome.COMPLETED;
             }
             if (timeLimitS > 0 && t >= timeLimitS) {
                 why[0] = "time limit of " + fmt(timeLimitS) + " s";

@@ -69,6 +69,14 @@ public interface Protocol {
     /** The end condition, polled by the experiment; true when the protocol has done its work. */
     boolean isFinished();
 
+    /**
+     * Asked once {@link #isFinished} is true: the reason when the protocol's work failed (the run then ends
+     * FAILED instead of COMPLETED), empty when it succeeded.
+     */
+    default Optional<String> failure() {
+        return Optional.empty();
+    }
+
     /** The protocol's results text (summary.json {@code protocolResult} and the end of report.txt). */
     default String resultsText() {
         return "";

@@ -147,6 +147,22 @@ public final class MissionProtocol implements Protocol {
     }
 
     @Override
+    public java.util.Optional<String> failure() {
+        AtomicReferenceArray<Status> s = status;
+        int failed = 0;
+        String first = "";
+        for (int i = 0; i < s.length(); i++) {
+            if (s.get(i).phase() == UavPhase.FAILED) {
+                if (failed++ == 0) {
+                    first = "UAV " + i + ": " + s.get(i).detail();
+                }
+            }
+        }
+        return failed == 0 ? java.util.Optional.empty()
+                : java.util.Optional.of(failed + " of " + s.length() + " UAVs failed their missions, first " + first);
+    }
+
+    @Override
     public String resultsText() {
         AtomicReferenceArray<Status> s = status;
         StringBuilder b = new StringBuilder();

@@ -13,7 +13,7 @@ import org.ardusim.mavlink.CopterMode;
 
 /**
  * A user's protocol, found only through src/test/resources/META-INF/services: a setup step takes every UAV off
- * to {@code altitudeM} in GUIDED; then each UAV broadcasts its id until it has heard every other UAV, and lands.
+ * to {@code altitudeM} in GUIDED; then each UAV broadcasts its id until every UAV has heard every other, and lands.
  * Finished when every UAV has landed and disarmed.
  */
 public final class EchoTestProtocol implements Protocol {
@@ -82,11 +82,11 @@ public final class EchoTestProtocol implements Protocol {
         });
         uav.startThread("talker", () -> {
             try {
-                while (others.size() < uav.uavCount() - 1) {
+                int pairs = uav.uavCount() * (uav.uavCount() - 1);
+                while (heard.size() < pairs) {   // until every UAV has heard every other
                     uav.radio().send(String.valueOf(uav.uavId()).getBytes(StandardCharsets.UTF_8));
                     uav.clock().sleep(Duration.ofMillis(500));
                 }
-                uav.clock().sleep(Duration.ofSeconds(2));   // let the others hear us once more
                 if (uav.copter().land().ok()
                         && uav.copter().waitUntil(t -> !t.armed(), Duration.ofMinutes(2), "disarmed").ok()) {
                     done.incrementAndGet();

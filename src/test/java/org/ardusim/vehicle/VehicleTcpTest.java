@@ -148,6 +148,9 @@ class VehicleTcpTest {
         TestGcs g = h.gcs(0);
         assertThat(g.commandAck(31_337)).isEqualTo(MavResult.UNSUPPORTED);
         assertThat(g.commandAck(MavCmd.PREFLIGHT_REBOOT_SHUTDOWN, 1)).isEqualTo(MavResult.UNSUPPORTED);
+        CommandAck a = g.all(CommandAck.class).get(0);
+        assertThat(a.targetSystem()).as("ACK addressed to the asker").isEqualTo(255);
+        assertThat(a.targetComponent()).isEqualTo(190);
     }
 
     @Test
@@ -393,6 +396,33 @@ class VehicleTcpTest {
         takeoff(g, 10);
         g.awaitText("Battery 1 is low", Duration.ofSeconds(60));
         g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
+    }
+
+    @Test
+    void radioLossTriggersRtlWhenFsThrEnableIsSet() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new ParamSet(1, 1, "SIM_RC_FAIL", 1, 2));
+        g.awaitText("Radio Failsafe", T);
+        Heartbeat hb = g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
+        assertThat(hb.systemStatus()).isEqualTo(org.ardusim.mavlink.MavState.CRITICAL);
+        g.send(new ParamSet(1, 1, "SIM_RC_FAIL", 0, 2));
+        g.awaitText("Radio Failsafe Cleared", T);
+    }
+
+    @Test
+    void guidedVelocityTargetStopsAfterGuidTimeout() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new org.ardusim.mavlink.messages.SetPositionTargetLocalNed(0, 1, 1, MavFrame.LOCAL_NED, 0b110111000111,
+                0, 0, 0, 3, 0, 0, 0, 0, 0, 0, 0));
+        GlobalPositionInt moving = g.awaitPosition(q -> q.vx() > 280, T);
+        // no further updates: after GUID_TIMEOUT (3 s) the vehicle stops, having covered roughly 3 s × 3 m/s
+        GlobalPositionInt stopped = g.awaitPosition(q -> q.timeBootMs() > moving.timeBootMs() + 3000
+                && Math.abs(q.vx()) < 10 && Math.abs(q.vy()) < 10, T);
+        assertThat(northOf(stopped)).isBetween(8.0, 20.0);
     }
 
     @Test

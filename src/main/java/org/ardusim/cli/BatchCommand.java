@@ -109,7 +109,7 @@ final class BatchCommand implements Callable<Integer> {
                 try {
                     r = runner.run();
                 } catch (ExperimentException e) {
-                    r = new RunResult(Outcome.FAILED, e.getMessage(), java.util.Optional.empty(),
+                    r = new RunResult(Outcome.FAILED, RunCommand.singleLine(e.getMessage()), java.util.Optional.empty(),
                             java.util.Optional.empty());
                 } catch (RuntimeException e) {
                     r = new RunResult(Outcome.FAILED, "internal error: " + Main.oneLine(e),

@@ -138,7 +138,7 @@ final class RunCommand implements Callable<Integer> {
             return r.outcome().ranToItsEnd() ? 0 : EXIT_FAILED;
         } catch (ExperimentException e) {
             status.end();
-            err.println("ardusim run: " + e.getMessage());
+            err.println("ardusim run: " + singleLine(e.getMessage()));
             hookRemoved = removeHook(hook);
             return EXIT_FAILED;
         } catch (RuntimeException e) {
@@ -154,6 +154,12 @@ final class RunCommand implements Callable<Integer> {
                 removeHook(hook);
             }
         }
+    }
+
+    /** Several lines (e.g. where the SITL binary was looked for) joined into one. */
+    static String singleLine(String message) {
+        return message == null ? "" : message.strip().replaceAll("([:;.])\\s*\\R\\s*", "$1 ")
+                .replaceAll("\\s*\\R\\s*", "; ");
     }
 
     private static boolean removeHook(Thread hook) {

@@ -50,6 +50,11 @@ import org.ardusim.radio.RadioFactory;
 import org.ardusim.radio.RadioStats;
 import org.ardusim.radio.SimulatedMedium;
 import org.ardusim.radio.SystemRadioClock;
+import org.ardusim.sitl.SitlBinary;
+import org.ardusim.sitl.SitlException;
+import org.ardusim.sitl.SitlHome;
+import org.ardusim.sitl.SitlLauncher;
+import org.ardusim.sitl.SitlOptions;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
@@ -183,9 +188,8 @@ public final class ExperimentRunner {
         } catch (ConfigException e) {
             throw new ExperimentException(String.join("; ", e.problems()));
         }
-        if (config.uavs().backend() == Backend.SITL) {
-            throw new ExperimentException("uavs.backend SITL is not wired into the runner yet: use EMBEDDED "
-                    + "(or start SITL yourself and fly it with a ground station)");
+        if (config.uavs().backend() == Backend.SITL && count > 255) {
+            throw new ExperimentException("uavs.count " + count + ": SITL runs at most 255 copters (one system id each)");
         }
         var home = config.home();
         ExperimentInfo info = new ExperimentInfo(count, home.latDeg(), home.lonDeg(), missions,
@@ -242,6 +246,7 @@ public final class ExperimentRunner {
     /** Everything started, closed in reverse order. */
     private static final class Started implements AutoCloseable {
         Fleet fleet;
+        SitlLauncher sitl;
         NioLoop loop;
         final List<Controller> controllers = new ArrayList<>();
         SimulatedMedium medium;
@@ -262,6 +267,9 @@ public final class ExperimentRunner {
             if (fleet != null) {
                 quietly(fleet::close, "fleet");
             }
+            if (sitl != null) {
+                quietly(sitl::close, "SITL copters");
+            }
         }
 
         private static void quietly(Runnable r, String what) {
@@ -280,29 +288,40 @@ public final class ExperimentRunner {
         var sim = config.simulation();
         try (Started s = new Started()) {
             machine.moveTo(ExperimentState.STARTING_UAVS);
-            log(count + " UAV(s), protocol " + plan.protocol().name() + ", backend EMBEDDED, speed-up "
-                    + sim.speedup() + ", seed " + sim.seed());
-            try {
-                s.fleet = Fleet.start(new FleetConfig(count, "127.0.0.1", basePort, plan.homes(), sim.physicsRateHz(),
-                        sim.speedup(), false, GPS_LOCK_DELAY_S, sim.seed()));
-            } catch (IOException e) {
-                throw new ExperimentException("cannot start the vehicles: " + e.getMessage());
+            boolean sitl = config.uavs().backend() == Backend.SITL;
+            log(count + " UAV(s), protocol " + plan.protocol().name() + ", backend " + config.uavs().backend()
+                    + ", speed-up " + sim.speedup() + ", seed " + sim.seed());
+            List<Integer> ports = new ArrayList<>(count);
+            if (sitl) {
+                startSitl(s, plan.homes());
+                for (int i = 0; i < count; i++) {
+                    ports.add(s.sitl.port(i));
+                }
+            } else {
+                try {
+                    s.fleet = Fleet.start(new FleetConfig(count, "127.0.0.1", basePort, plan.homes(),
+                            sim.physicsRateHz(), sim.speedup(), false, GPS_LOCK_DELAY_S, sim.seed()));
+                } catch (IOException e) {
+                    throw new ExperimentException("cannot start the vehicles: " + e.getMessage());
+                }
+                ports.addAll(s.fleet.ports());
             }
             s.loop = new NioLoop("ardusim-link");
             var home = config.home();
             for (int i = 0; i < count; i++) {
-                Controller c = new Controller(TcpClientLink.localhost(s.loop, s.fleet.port(i)),
+                Controller c = new Controller(TcpClientLink.localhost(s.loop, ports.get(i)),
                         ControllerConfig.defaults(i).withOrigin(home.latDeg(), home.lonDeg()));
                 s.controllers.add(c);
                 c.start();
             }
-            if (!awaitAll(s.controllers.stream().map(Controller::readyAsync).toList(), "vehicles ready")) {
+            if (!awaitAll(s.controllers.stream().map(sitl ? Controller::linkUpAsync : Controller::readyAsync)
+                    .toList(), "vehicles ready")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
             }
-            // Only after its GPS lock can a UAV arm or fly GUIDED/AUTO. The embedded vehicles lock after
-            // GPS_LOCK_DELAY_S of their own time; their HOME_POSITION cannot tell (they answer a request for it
-            // before the lock), and the fleet publishes no event, so poll its snapshots (cheap, a few ms apart).
-            if (!awaitGpsLock(s.fleet)) {
+            // Only after its GPS lock can a UAV arm or fly GUIDED/AUTO. SITL sends HOME_POSITION only once its
+            // EKF has set the home. The embedded vehicles lock after GPS_LOCK_DELAY_S of their own time, but
+            // answer a request for HOME_POSITION before it, and the fleet publishes no event: poll its snapshots.
+            if (sitl ? !awaitHomes(s.controllers) : !awaitGpsLock(s.fleet)) {
                 return notStarted(startedAt, "interrupted while waiting for GPS lock");
             }
             if (!configureVehicles(s.controllers)) {
@@ -343,8 +362,13 @@ public final class ExperimentRunner {
 
     /** Waits for every future, giving up on a stop; throws when one fails or all take too long. */
     private boolean awaitAll(List<? extends CompletableFuture<?>> futures, String what) throws ExperimentException {
+        return awaitAll(futures, what, CONNECT_TIMEOUT);
+    }
+
+    private boolean awaitAll(List<? extends CompletableFuture<?>> futures, String what, Duration timeout)
+            throws ExperimentException {
         CompletableFuture<Void> all = CompletableFuture.allOf(futures.toArray(CompletableFuture[]::new));
-        long deadline = System.nanoTime() + CONNECT_TIMEOUT.toNanos();
+        long deadline = System.nanoTime() + timeout.toNanos();
         while (true) {
             if (stopRequested.getCount() == 0) {
                 return false;
@@ -356,7 +380,7 @@ public final class ExperimentRunner {
                 if (System.nanoTime() > deadline) {
                     long done = futures.stream().filter(CompletableFuture::isDone).count();
                     throw new ExperimentException(what + ": only " + done + " of " + futures.size()
-                            + " UAVs answered within " + CONNECT_TIMEOUT.toSeconds() + " s");
+                            + " UAVs answered within " + timeout.toSeconds() + " s");
                 }
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
@@ -365,6 +389,38 @@ public final class ExperimentRunner {
                 throw new ExperimentException(what + ": " + e.getCause().getMessage());
             }
         }
+    }
+
+    private void startSitl(Started s, List<Home> homes) throws ExperimentException {
+        var sim = config.simulation();
+        try {
+            Path binary = SitlBinary.locate(null, config.uavs().sitlBinary(), System.getenv(), Path.of(""));
+            List<SitlHome> sitlHomes = homes.stream()
+                    .map(h -> new SitlHome(h.latDeg(), h.lonDeg(), h.altM(), h.headingDeg())).toList();
+            SitlOptions o = SitlOptions.of(binary, homes.size())
+                    .withBasePort(basePort == 0 ? SitlOptions.SITL_BASE_PORT : basePort)
+                    .withHomes(sitlHomes).withSpeedup(sim.speedup())
+                    .withWind(config.wind().speedMps(), config.wind().directionDeg());
+            s.sitl = SitlLauncher.start(o);
+        } catch (SitlException | IllegalArgumentException e) {
+            throw new ExperimentException("SITL: " + e.getMessage());
+        }
+    }
+
+    private boolean awaitHomes(List<Controller> controllers) throws ExperimentException {
+        Duration wait = Duration.ofSeconds(120);
+        List<CompletableFuture<CommandResult>> homes = controllers.stream()
+                .map(c -> c.waitUntilAsync(Telemetry::hasHome, wait, "home set (EKF ready)")).toList();
+        if (!awaitAll(homes, "SITL home position", wait.plusSeconds(5))) {
+            return false;
+        }
+        for (int i = 0; i < homes.size(); i++) {
+            CommandResult r = homes.get(i).join();
+            if (!r.ok()) {
+                throw new ExperimentException("UAV " + i + ": SITL set no home (EKF not ready): " + r);
+            }
+        }
+        return true;
     }
 
     private boolean awaitGpsLock(Fleet fleet) throws ExperimentException {
@@ -394,7 +450,7 @@ public final class ExperimentRunner {
         Map<String, Double> params = new LinkedHashMap<>();
         params.put("WPNAV_SPEED", config.uavs().flightSpeedMps() * 100);
         var wind = config.wind();
-        if (wind.speedMps() > 0) {
+        if (wind.speedMps() > 0 && config.uavs().backend() == Backend.EMBEDDED) {   // SITL got it at launch
             params.put("SIM_WIND_SPD", wind.speedMps());
             params.put("SIM_WIND_DIR", wind.directionDeg());
         }

@@ -105,6 +105,16 @@ class RunCommandTest {
     }
 
     @Test
+    void missingSitlBinaryIsOneLineSayingWhereToGetIt() {
+        Outcome o = run("run", "--backend", "sitl", "--sitl", dir.resolve("arducopter").toString(), "--missions",
+                "missions/single-square.waypoints", "--output", dir.toString());
+        assertThat(o.code()).isEqualTo(RunCommand.EXIT_FAILED);
+        assertThat(o.lastErrLine()).startsWith("ardusim run: SITL: ").contains("--sitl PATH")
+                .contains("ARDUSIM_SITL");
+        noStackTrace(o);
+    }
+
+    @Test
     @Timeout(120)
     void aGoodRunExitsZeroAndPrintsItsResultsFolder() throws Exception {
         Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--speedup", "10", "--base-port",

@@ -41,10 +41,14 @@ class UserProtocolTest {
                 "simulation.speedup", "10",
                 "simulation.timeLimitS", "300",
                 "output.folder", out.toString()));
+        java.util.Set<Thread> before = runThreads();
         ExperimentRunner runner = new ExperimentRunner(config).basePort(0);
         RunResult r = runner.run();
 
         assertThat(r.outcome()).as(r.reason()).isEqualTo(Outcome.COMPLETED);
+        java.util.Set<Thread> after = runThreads();
+        after.removeAll(before);
+        assertThat(after).as("every thread of the run is stopped when run() returns").isEmpty();
         assertThat(runner.machine().history()).containsSubsequence(ExperimentState.UAVS_CONFIGURED,
                 ExperimentState.SETUP_IN_PROGRESS, ExperimentState.READY_FOR_TEST, ExperimentState.TEST_IN_PROGRESS,
                 ExperimentState.TEST_FINISHED, ExperimentState.SHUTTING_DOWN);
@@ -53,6 +57,16 @@ class UserProtocolTest {
         assertThat(r.summary().orElseThrow().protocolResult()).isEqualTo("heard 6 pairs");
         assertThat(r.summary().orElseThrow().radio().total().get("sent")).isGreaterThanOrEqualTo(3L);
         assertThat(Files.exists(folder.resolve("missions.kml"))).as("no missions, no missions.kml").isFalse();
+    }
+
+    private static final java.util.Set<String> RUN_THREADS = java.util.Set.of("ardusim-physics",
+            "ardusim-vehicle-net", "ardusim-link", "radio-medium-delivery");
+
+    /** Threads an experiment starts: protocol threads (uavN-...), the physics, vehicle network, link loop, radio. */
+    static java.util.Set<Thread> runThreads() {
+        return Thread.getAllStackTraces().keySet().stream().filter(Thread::isAlive)
+                .filter(t -> t.getName().matches("uav\\d+-.*") || RUN_THREADS.contains(t.getName()))
+                .collect(java.util.stream.Collectors.toCollection(java.util.HashSet::new));
     }
 
     @Test

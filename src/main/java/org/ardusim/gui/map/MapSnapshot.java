@@ -35,6 +35,11 @@ public record MapSnapshot(long version, GeoPoint origin, List<UavSnapshot> uavs,
         drawings = List.copyOf(drawings);
     }
 
+    /** The same contents under another version number. */
+    public MapSnapshot withVersion(long newVersion) {
+        return new MapSnapshot(newVersion, origin, uavs, planned, flown, wind, collisionRadiusM, drawings);
+    }
+
     /** Nothing to draw yet, around an origin. */
     public static MapSnapshot empty(GeoPoint origin) {
         return new MapSnapshot(0, origin, List.of(), List.of(), Map.of(), Wind.CALM, 0, List.of());

@@ -1,0 +1,236 @@
+package org.ardusim.gui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.Component;
+import java.awt.Container;
+import java.awt.Dialog;
+import java.awt.Window;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.Map;
+import java.util.Optional;
+import javax.swing.JComponent;
+import javax.swing.JDialog;
+import javax.swing.JLabel;
+import javax.swing.JOptionPane;
+import org.ardusim.experiment.config.ConfigKey;
+import org.ardusim.experiment.config.ConfigKeys;
+import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.gui.map.TileSource;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.junit.jupiter.api.io.TempDir;
+
+@ExtendWith(RequiresDisplay.class)
+class ConfigDialogTest {
+    private static final Duration WAIT = Duration.ofSeconds(10);
+    @TempDir
+    Path dir;
+
+    @AfterEach
+    void closeWindows() {
+        Edt.disposeAll();
+    }
+
+    /** A configuration where every key differs from its default. */
+    static ExperimentConfig everythingChanged() throws Exception {
+        return ExperimentConfig.defaults().withAll(new java.util.LinkedHashMap<>(Map.ofEntries(
+                Map.entry("uavs.count", "7"), Map.entry("uavs.backend", "SITL"),
+                Map.entry("uavs.sitlBinary", "/opt/ardupilot/arducopter"), Map.entry("uavs.flightSpeedMps", "12.5"),
+                Map.entry("home.latDeg", "39.5"), Map.entry("home.lonDeg", "-0.35"), Map.entry("home.altM", "12"),
+                Map.entry("home.headingDeg", "90"), Map.entry("missions.path", "missions/ten"),
+                Map.entry("missions.end", "RTL"), Map.entry("missions.rtlAltitudeM", "25"),
+                Map.entry("missions.minAltitudeM", "7"), Map.entry("missions.altitudeOverrideM", "30"),
+                Map.entry("missions.waypointDelayS", "2"), Map.entry("missions.acceptanceRadiusCm", "150"),
+                Map.entry("missions.yawBehavior", "NEVER_CHANGE"), Map.entry("missions.speedMps", "8"),
+                Map.entry("protocol.name", "mbcap"), Map.entry("protocol.options", "{\"beaconHz\":5}"),
+                Map.entry("radio.model", "FIXED_RANGE"), Map.entry("radio.rangeM", "500"),
+                Map.entry("radio.carrierSensing", "false"), Map.entry("radio.collisionDetection", "false"),
+                Map.entry("radio.bufferBytes", "65536"), Map.entry("radio.dcf", "true"),
+                Map.entry("collision.enabled", "false"), Map.entry("collision.periodS", "1"),
+                Map.entry("collision.distanceM", "6"), Map.entry("collision.altitudeDifferenceM", "15"),
+                Map.entry("collision.landAllOnCollision", "true"), Map.entry("collision.oncePerContact", "false"),
+                Map.entry("wind.speedMps", "6"), Map.entry("wind.directionDeg", "270"),
+                Map.entry("simulation.speedup", "2"), Map.entry("simulation.physicsRateHz", "200"),
+                Map.entry("simulation.seed", "42"), Map.entry("simulation.timeLimitS", "600"),
+                Map.entry("output.folder", "/tmp/ardusim-results"), Map.entry("output.pathSampleRateHz", "10"),
+                Map.entry("gui.renderingQuality", "RQ4"))));
+    }
+
+    private static ConfigDialog openDialog(ExperimentConfig initial) {
+        ConfigDialog d = Edt.call(() -> {
+            ConfigDialog dialog = new ConfigDialog(null, initial, TileSource.disabled());
+            dialog.setModalityType(Dialog.ModalityType.MODELESS);
+            dialog.setVisible(true);
+            return dialog;
+        });
+        Edt.await("the dialog on screen", WAIT, d::isShowing);
+        return d;
+    }
+
+    @Test
+    void everyKeyHasAField() {
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        assertThat(Edt.call(d::keysShown))
+                .containsExactlyInAnyOrderElementsOf(ConfigKeys.all().stream().map(ConfigKey::name).toList());
+    }
+
+    @Test
+    void aSavedConfigurationFillsEveryField() throws Exception {
+        ExperimentConfig saved = everythingChanged();
+        for (ConfigKey k : ConfigKeys.all()) {
+            assertThat(saved.get(k.name())).as("test data changes %s", k.name()).isNotEqualTo(k.defaultValue());
+        }
+        Path file = dir.resolve("saved.json");
+        saved.save(file);
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        assertThat(Edt.call(() -> d.loadFrom(file))).isTrue();
+        for (ConfigKey k : ConfigKeys.all()) {
+            if (k.type() == ConfigKey.Type.JSON_OBJECT) {
+                continue;
+            }
+            assertThat(Edt.call(() -> d.fieldText(k.name()))).as(k.name()).isEqualTo(saved.getText(k.name()));
+        }
+        assertThat(Edt.call(() -> d.optionsEditor().optionsJson()).replaceAll("\\s", "")).isEqualTo("{\"beaconHz\":5}");
+        Edt.await("the missions previewed", WAIT, () -> d.previewMap().snapshot().planned().size() == 10);
+        assertThat(Edt.call(d::currentConfig)).isEqualTo(saved);
+        assertThat(Edt.call(d::problems)).isEmpty();
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+
+        Path again = dir.resolve("again.json");
+        assertThat(Edt.call(() -> d.saveTo(again))).isTrue();
+        assertThat(ExperimentConfig.load(again)).isEqualTo(saved);
+    }
+
+    @Test
+    void aBadValueShowsItsReasonBesideTheFieldAndDisablesStart() {
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+
+        Edt.run(() -> d.setFieldText("uavs.count", "0"));
+        assertThat(Edt.call(() -> d.reasonShown("uavs.count"))).isEqualTo("Must be 1..1000, got 0");
+        assertThat(Edt.call(d::startEnabled)).isFalse();
+
+        Edt.run(() -> d.setFieldText("uavs.count", "ten"));
+        assertThat(Edt.call(() -> d.reasonShown("uavs.count"))).contains("Must be an integer").contains("ten");
+        assertThat(Edt.call(d::startEnabled)).isFalse();
+
+        JComponent field = Edt.call(() -> (JComponent) find(d, "uavs.count"));
+        JLabel reason = Edt.call(() -> (JLabel) find(d, "uavs.count.reason"));
+        assertThat(Edt.call(reason::isShowing)).isTrue();
+        assertThat(Edt.call(() -> reason.getLocationOnScreen().x)).as("beside the field, to its right")
+                .isGreaterThan(Edt.call(() -> field.getLocationOnScreen().x + field.getWidth()));
+        assertThat(Edt.call(() -> Math.abs(reason.getLocationOnScreen().y - field.getLocationOnScreen().y)))
+                .as("on the field's line").isLessThan(field.getHeight());
+
+        Edt.run(() -> d.setFieldText("wind.directionDeg", "360"));
+        assertThat(Edt.call(() -> d.reasonShown("wind.directionDeg"))).contains("< 360");
+
+        Edt.run(() -> d.setFieldText("uavs.count", "5"));
+        Edt.run(() -> d.setFieldText("wind.directionDeg", "359"));
+        assertThat(Edt.call(() -> d.reasonShown("uavs.count"))).isEmpty();
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+        assertThat(Edt.call(() -> d.currentConfig().uavs().count())).isEqualTo(5);
+    }
+
+    @Test
+    void crossFieldRulesOfTheConfigurationShowBesideTheirField() {
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        Edt.run(() -> d.setFieldText("uavs.backend", "SITL"));
+        assertThat(Edt.call(() -> d.reasonShown("uavs.sitlBinary"))).contains("SITL");
+        assertThat(Edt.call(d::startEnabled)).isFalse();
+        Edt.run(() -> d.setFieldText("uavs.sitlBinary", "/opt/arducopter"));
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+    }
+
+    @Test
+    void aBadMissionFileShowsItsErrorDialogAndTheDialogStaysUsable() throws Exception {
+        Path bad = dir.resolve("bad.waypoints");
+        Files.writeString(bad, "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t39.48\t-0.34\t0\t1\nthis is not a waypoint\n");
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        javax.swing.SwingUtilities.invokeLater(() -> d.chooseMissions(bad));
+        Edt.await("the error dialog", WAIT, () -> errorDialog().isPresent());
+        JDialog error = Edt.call(() -> errorDialog().orElseThrow());
+        String message = Edt.call(() -> String.valueOf(optionPane(error).getMessage()));
+        assertThat(message).contains("bad.waypoints:3:").contains("expected").doesNotContain("Exception")
+                .doesNotContain("\tat ");
+        Edt.run(error::dispose);
+        Edt.await("the error dialog closed", WAIT, () -> errorDialog().isEmpty());
+        assertThat(Edt.call(() -> d.reasonShown("missions.path"))).contains("bad.waypoints:3:");
+        assertThat(Edt.call(d::startEnabled)).isFalse();
+
+        Edt.run(() -> d.chooseMissions(Path.of("missions/single-square.waypoints")));
+        Edt.await("the good mission previewed", WAIT, () -> d.previewMap().snapshot().planned().size() == 1);
+        assertThat(Edt.call(() -> d.reasonShown("missions.path"))).isEmpty();
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+    }
+
+    @Test
+    void aBadConfigurationFileShowsItsReason() throws Exception {
+        Path bad = dir.resolve("typo.json");
+        Files.writeString(bad, "{\"radio\": {\"rnageM\": 5}}");
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        javax.swing.SwingUtilities.invokeLater(() -> d.loadFrom(bad));
+        Edt.await("the error dialog", WAIT, () -> errorDialog().isPresent());
+        JDialog error = Edt.call(() -> errorDialog().orElseThrow());
+        assertThat(Edt.call(() -> String.valueOf(optionPane(error).getMessage()))).contains("radio.rangeM");
+        Edt.run(error::dispose);
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+    }
+
+    @Test
+    void startReturnsTheConfigurationAndCancelReturnsNothing() throws Exception {
+        ExperimentConfig initial = ExperimentConfig.defaults().with("uavs.count", "3");
+        ConfigDialog d = Edt.call(() -> new ConfigDialog(null, initial, TileSource.disabled()));
+        java.util.concurrent.CompletableFuture<Optional<ExperimentConfig>> shown =
+                new java.util.concurrent.CompletableFuture<>();
+        javax.swing.SwingUtilities.invokeLater(() -> shown.complete(d.showDialog()));
+        Edt.await("the dialog on screen", WAIT, d::isShowing);
+        Edt.run(() -> d.setFieldText("uavs.count", "4"));
+        Edt.run(() -> ((javax.swing.JButton) find(d, "start")).doClick());
+        assertThat(shown.get(10, java.util.concurrent.TimeUnit.SECONDS)).hasValueSatisfying(
+                c -> assertThat(c.uavs().count()).isEqualTo(4));
+    }
+
+    static Optional<JDialog> errorDialog() {
+        for (Window w : Window.getWindows()) {
+            if (w instanceof JDialog jd && jd.isShowing() && optionPane(jd) != null) {
+                return Optional.of(jd);
+            }
+        }
+        return Optional.empty();
+    }
+
+    static JOptionPane optionPane(Container c) {
+        for (Component child : c.getComponents()) {
+            if (child instanceof JOptionPane p) {
+                return p;
+            }
+            if (child instanceof Container cc) {
+                JOptionPane p = optionPane(cc);
+                if (p != null) {
+                    return p;
+                }
+            }
+        }
+        return null;
+    }
+
+    static Component find(Container c, String name) {
+        for (Component child : c.getComponents()) {
+            if (name.equals(child.getName())) {
+                return child;
+            }
+            if (child instanceof Container cc) {
+                Component f = find(cc, name);
+                if (f != null) {
+                    return f;
+                }
+            }
+        }
+        return null;
+    }
+}

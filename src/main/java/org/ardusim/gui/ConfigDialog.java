@@ -153,13 +153,14 @@ public final class ConfigDialog extends JDialog {
         this.candidate = initial;
         this.previewSource = LatestSnapshot.around(initial.home().point());
         this.preview = new MapView(previewSource, tileSource);
-        preview.setPreferredSize(new Dimension(420, 300));
+        preview.setPreferredSize(new Dimension(420, 230));
+        preview.setMinimumSize(new Dimension(300, 230));
         preview.setName("missions.preview");
         setDefaultCloseOperation(DISPOSE_ON_CLOSE);
         buildUi();
         show(initial);
         pack();
-        setMinimumSize(new Dimension(900, 620));
+        setMinimumSize(new Dimension(980, 640));
         setLocationRelativeTo(owner);
     }
 
@@ -201,7 +202,10 @@ public final class ConfigDialog extends JDialog {
     /** The reason shown beside a key's field, empty when none. */
     public String reasonShown(String key) {
         JLabel l = reasons.get(key);
-        return l == null || l.getText().isBlank() ? "" : l.getText();
+        if (l == null || l.getText().isBlank()) {
+            return "";
+        }
+        return unescape(l.getText().replaceAll("<[^>]*>", ""));
     }
 
     /** Shows every value of {@code config} in the fields. */
@@ -268,6 +272,7 @@ public final class ConfigDialog extends JDialog {
     private void buildUi() {
         JTabbedPane tabs = new JTabbedPane(JTabbedPane.LEFT);
         tabs.putClientProperty("JTabbedPane.tabAreaAlignment", "leading");
+        tabs.putClientProperty("JTabbedPane.tabAlignment", "leading");
         tabs.putClientProperty("JTabbedPane.minimumTabWidth", 190);
         tabs.setName("pages");
         for (Page page : PAGES) {
@@ -309,13 +314,13 @@ public final class ConfigDialog extends JDialog {
     }
 
     private JComponent page(Page page) {
-        JPanel p = new JPanel(new GridBagLayout());
+        JPanel p = new PagePanel();
         p.setBorder(BorderFactory.createEmptyBorder(16, 18, 16, 18));
         int row = 0;
         JLabel title = new JLabel(page.title());
         title.putClientProperty("FlatLaf.styleClass", "h2");
         GridBagConstraints tc = gbc(0, row++);
-        tc.gridwidth = 4;
+        tc.gridwidth = 3;
         tc.insets = new Insets(0, 0, 12, 0);
         p.add(title, tc);
         for (ConfigKey k : ConfigKeys.all()) {
@@ -335,7 +340,8 @@ public final class ConfigDialog extends JDialog {
             lc.anchor = GridBagConstraints.LINE_START;
             p.add(label, lc);
             GridBagConstraints fc = gbc(1, row);
-            fc.fill = GridBagConstraints.HORIZONTAL;
+            boolean wide = k.type() == ConfigKey.Type.STRING;
+            fc.fill = wide ? GridBagConstraints.HORIZONTAL : GridBagConstraints.NONE;
             fc.weightx = 0;
             JComponent editor = f.component();
             editor.setToolTipText("<html><b>" + k.name() + "</b><br>" + k.doc() + "<br>Allowed: "
@@ -343,39 +349,45 @@ public final class ConfigDialog extends JDialog {
             if (k.name().equals(ConfigKeys.MISSIONS_PATH.name())) {
                 editor = withBrowse(f);
             }
-            p.add(editor, fc);
-            JLabel unit = new JLabel(k.unit());
-            unit.putClientProperty("FlatLaf.styleClass", "small");
-            p.add(unit, gbc(2, row));
+            JPanel cell = new JPanel(new BorderLayout(6, 0));
+            cell.add(editor, wide ? BorderLayout.CENTER : BorderLayout.WEST);
+            if (!k.unit().isEmpty()) {
+                JLabel unit = new JLabel(k.unit());
+                unit.putClientProperty("FlatLaf.styleClass", "small");
+                cell.add(unit, wide ? BorderLayout.EAST : BorderLayout.CENTER);
+            }
+            cell.setMinimumSize(cell.getPreferredSize());
+            fc.fill = GridBagConstraints.HORIZONTAL;
+            p.add(cell, fc);
             JLabel reason = new JLabel(" ");
             reason.setName(k.name() + ".reason");
             reason.setForeground(errorColor());
             reasons.put(k.name(), reason);
-            GridBagConstraints rc = gbc(3, row);
+            GridBagConstraints rc = gbc(2, row);
             rc.weightx = 1;
             rc.fill = GridBagConstraints.HORIZONTAL;
+            rc.insets = new Insets(2, 10, 0, 4);
             p.add(reason, rc);
             row++;
-            JLabel doc = new JLabel(k.doc());
+            JLabel doc = new JLabel("<html><div style='width:290px'>" + escape(k.doc()) + "</div></html>");
             doc.putClientProperty("FlatLaf.styleClass", "small");
             doc.setForeground(UIManager.getColor("Label.disabledForeground"));
             GridBagConstraints dc = gbc(1, row++);
-            dc.gridwidth = 3;
             dc.insets = new Insets(0, 4, 8, 4);
             p.add(doc, dc);
+            if (k.name().equals(ConfigKeys.MISSIONS_PATH.name())) {
+                GridBagConstraints pc = gbc(1, row++);
+                pc.gridwidth = 2;
+                pc.fill = GridBagConstraints.HORIZONTAL;
+                pc.insets = new Insets(0, 4, 12, 4);
+                JPanel box = new JPanel(new BorderLayout(0, 4));
+                box.add(previewCaption, BorderLayout.NORTH);
+                previewCaption.setName("missions.caption");
+                box.add(preview, BorderLayout.CENTER);
+                p.add(box, pc);
+            }
         }
-        if (page.title().equals("Missions")) {
-            GridBagConstraints pc = gbc(0, row++);
-            pc.gridwidth = 4;
-            pc.fill = GridBagConstraints.BOTH;
-            pc.weighty = 1;
-            pc.insets = new Insets(8, 0, 0, 0);
-            JPanel box = new JPanel(new BorderLayout(0, 4));
-            box.add(previewCaption, BorderLayout.NORTH);
-            previewCaption.setName("missions.caption");
-            box.add(preview, BorderLayout.CENTER);
-            p.add(box, pc);
-        } else if (page.title().equals("Wind")) {
+        if (page.title().equals("Wind")) {
             GridBagConstraints pc = gbc(1, row++);
             pc.anchor = GridBagConstraints.LINE_START;
             pc.insets = new Insets(8, 4, 0, 4);
@@ -395,15 +407,15 @@ public final class ConfigDialog extends JDialog {
         lc.anchor = GridBagConstraints.FIRST_LINE_START;
         p.add(new JLabel(LABELS.get(k.name())), lc);
         GridBagConstraints oc = gbc(1, row);
-        oc.gridwidth = 2;
         oc.fill = GridBagConstraints.BOTH;
         p.add(protocolOptionsHolder, oc);
         JLabel reason = new JLabel(" ");
         reason.setName(k.name() + ".reason");
         reason.setForeground(errorColor());
         reasons.put(k.name(), reason);
-        GridBagConstraints rc = gbc(3, row);
+        GridBagConstraints rc = gbc(2, row);
         rc.weightx = 1;
+        rc.insets = new Insets(2, 10, 0, 4);
         rc.anchor = GridBagConstraints.FIRST_LINE_START;
         p.add(reason, rc);
         return row + 1;
@@ -432,7 +444,7 @@ public final class ConfigDialog extends JDialog {
             case BOOLEAN -> new CheckField(k);
             case ENUM -> new ChoiceField(k, k.enumConstants().toArray(String[]::new), false);
             case STRING -> k.name().equals(ConfigKeys.PROTOCOL_NAME.name()) ? new ChoiceField(k, PROTOCOLS, true)
-                    : new TextField(k, 24);
+                    : new TextField(k, 15);
             default -> new TextField(k, 10);
         };
         f.component().setName(k.name());
@@ -475,7 +487,8 @@ public final class ConfigDialog extends JDialog {
         problems = Map.copyOf(found);
         for (var e : reasons.entrySet()) {
             String reason = found.get(e.getKey());
-            e.getValue().setText(reason == null ? " " : shorten(reason, e.getKey()));
+            e.getValue().setText(reason == null ? " " : "<html><div style='width:200px'>"
+                    + escape(shorten(reason, e.getKey())) + "</div></html>");
             e.getValue().setToolTipText(reason);
         }
         String general = found.get("");
@@ -647,6 +660,46 @@ public final class ConfigDialog extends JDialog {
             throw new IllegalArgumentException("no field for " + key);
         }
         return f;
+    }
+
+    private static String escape(String s) {
+        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+    }
+
+    private static String unescape(String s) {
+        return s.replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&");
+    }
+
+    /** A page that follows the dialog's width (wrapping its texts) and scrolls only vertically. */
+    private static final class PagePanel extends JPanel implements javax.swing.Scrollable {
+        PagePanel() {
+            super(new GridBagLayout());
+        }
+
+        @Override
+        public Dimension getPreferredScrollableViewportSize() {
+            return getPreferredSize();
+        }
+
+        @Override
+        public int getScrollableUnitIncrement(java.awt.Rectangle visible, int orientation, int direction) {
+            return 16;
+        }
+
+        @Override
+        public int getScrollableBlockIncrement(java.awt.Rectangle visible, int orientation, int direction) {
+            return visible.height - 32;
+        }
+
+        @Override
+        public boolean getScrollableTracksViewportWidth() {
+            return true;
+        }
+
+        @Override
+        public boolean getScrollableTracksViewportHeight() {
+            return getParent() != null && getParent().getHeight() > getPreferredSize().height;
+        }
     }
 
     private static String allowed(ConfigKey k) {

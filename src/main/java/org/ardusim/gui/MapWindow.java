@@ -4,7 +4,6 @@ import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.util.List;
 import java.util.Objects;
-import javax.swing.JButton;
 import javax.swing.JComboBox;
 import javax.swing.JFrame;
 import javax.swing.JLabel;
@@ -55,8 +54,6 @@ public final class MapWindow extends JFrame {
 
         JToolBar bar = new JToolBar();
         bar.setFloatable(false);
-        bar.add(new JButton(map.fitAllAction()));
-        bar.addSeparator();
         bar.add(new JLabel("Rendering quality "));
         quality.setSelectedItem(config.gui().renderingQuality());
         quality.setMaximumSize(new Dimension(90, 30));
@@ -68,11 +65,12 @@ public final class MapWindow extends JFrame {
         side.addTab("UAVs", status);
         side.addTab("Log", log);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, map, side);
-        split.setResizeWeight(0.7);
+        split.setResizeWeight(1.0);
         getContentPane().add(bar, BorderLayout.NORTH);
         getContentPane().add(split, BorderLayout.CENTER);
         setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-        setSize(1280, 800);
+        setSize(1400, 820);
+        split.setDividerLocation(1400 - 690);
         setLocationByPlatform(true);
         loadPlanned(config);
     }

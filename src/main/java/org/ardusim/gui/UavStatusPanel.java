@@ -42,12 +42,16 @@ public final class UavStatusPanel extends JPanel {
         table.setName("uavTable");
         table.setAutoCreateRowSorter(false);
         TableRowSorter<UavTableModel> sorter = new TableRowSorter<>(model);
+        sorter.setSortsOnUpdates(true);
         sorter.setSortKeys(List.of(new RowSorter.SortKey(0, SortOrder.ASCENDING)));
         table.setRowSorter(sorter);
         table.setFillsViewportHeight(true);
         table.setDefaultRenderer(Double.class, new NumberRenderer());
         table.getColumnModel().getColumn(0).setCellRenderer(new IdRenderer());
-        table.getColumnModel().getColumn(0).setPreferredWidth(50);
+        for (int c = 0; c < UavTableModel.WIDTHS.length; c++) {
+            table.getColumnModel().getColumn(c).setPreferredWidth(UavTableModel.WIDTHS[c]);
+        }
+        table.setAutoResizeMode(JTable.AUTO_RESIZE_LAST_COLUMN);
         add(new JScrollPane(table), BorderLayout.CENTER);
         summary.putClientProperty("FlatLaf.styleClass", "small");
         add(summary, BorderLayout.SOUTH);
@@ -96,7 +100,7 @@ public final class UavStatusPanel extends JPanel {
         super.removeNotify();
     }
 
-    /** Numbers right-aligned with sensible decimals: 7 for degrees of latitude/longitude, 1 otherwise. */
+    /** Numbers right-aligned with sensible decimals: 6 (10 cm) for degrees of latitude/longitude, 1 otherwise. */
     private static final class NumberRenderer extends DefaultTableCellRenderer {
         NumberRenderer() {
             setHorizontalAlignment(SwingConstants.RIGHT);
@@ -108,7 +112,7 @@ public final class UavStatusPanel extends JPanel {
             super.getTableCellRendererComponent(t, value, selected, focus, row, column);
             int modelColumn = t.convertColumnIndexToModel(column);
             if (value instanceof Double d) {
-                setText(String.format(Locale.ROOT, modelColumn == 1 || modelColumn == 2 ? "%.7f" : "%.1f", d));
+                setText(String.format(Locale.ROOT, modelColumn == 1 || modelColumn == 2 ? "%.6f" : "%.1f", d));
             } else if (value == null) {
                 setText("–");
             }

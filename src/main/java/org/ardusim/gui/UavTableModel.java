@@ -7,8 +7,10 @@ import org.ardusim.gui.map.UavSnapshot;
 
 /** The rows of the UAV status table: one UAV snapshot each, replaced whole by {@link #update(List)}. */
 public final class UavTableModel extends AbstractTableModel {
-    static final String[] COLUMNS = {"UAV", "Latitude", "Longitude", "Altitude (m)", "Speed (m/s)", "Heading (°)",
+    static final String[] COLUMNS = {"UAV", "Latitude", "Longitude", "Alt (m)", "Speed (m/s)", "Heading (°)",
         "Mode", "Battery (%)", "Protocol state"};
+    /** Preferred column widths, pixels. */
+    static final int[] WIDTHS = {46, 82, 82, 52, 76, 78, 64, 78, 110};
     private static final Class<?>[] TYPES = {Integer.class, Double.class, Double.class, Double.class, Double.class,
         Double.class, String.class, Double.class, String.class};
 

@@ -76,6 +76,12 @@ public class MapView extends JComponent {
     private boolean tilesDrawnLastPaint;
     private long lastPaintNanos;
     private final Set<MapDrawing> failedDrawings = new HashSet<>();
+    private BufferedImage pathLayer;
+    private Viewport layerViewport;
+    private RenderingQuality layerQuality;
+    private java.util.List<PlannedPath> layerPlanned;
+    private final java.util.Map<Integer, PathTrack> layerDrawn = new java.util.HashMap<>();
+    private long fullPathRedraws;
 
     // scratch buffers of the path painter (event thread only)
     private int[] xs = new int[1024];
@@ -269,8 +275,7 @@ public class MapView extends JComponent {
         drawGrid(g, v, width, height);
         tilesDrawnLastPaint = tiles != null && drawTiles(g, v, width, height);
         MapSnapshot s = snapshot;
-        drawPlanned(g, s, v, width, height);
-        drawFlown(g, s, v, width, height);
+        drawPathLayer(g, s, v, width, height);
         drawProtocols(g, s, v, width, height);
         drawCollisionCircles(g, s, v, width, height);
         drawUavs(g, s, v, width, height, base);
@@ -308,21 +313,23 @@ public class MapView extends JComponent {
             g.drawLine(0, y, w, y);
         }
         g.setStroke(old);
-        // labels on the major lines, along the bottom and right edges
+        // labels on the major lines, along the top and right edges (clear of the arrows, button and scale bar)
         Font f = g.getFont().deriveFont(10f);
         g.setFont(f);
         g.setColor(GRID_LABEL);
         for (long i = firstE; i <= lastE; i++) {
             double e = i * step;
-            if (isMultiple(e, major)) {
-                g.drawString(distanceText(e, "E", "W"), (int) v.screenX(e, w) + 3, h - 30);
+            int x = (int) v.screenX(e, w) + 3;
+            if (isMultiple(e, major) && x > 60 && x < w - 170) {
+                g.drawString(distanceText(e, "E", "W"), x, 14);
             }
         }
         for (long i = firstN; i <= lastN; i++) {
             double n = i * step;
-            if (isMultiple(n, major)) {
+            int y = (int) v.screenY(n, h) - 3;
+            if (isMultiple(n, major) && y > 50 && y < h - 24) {
                 String t = distanceText(n, "N", "S");
-                g.drawString(t, w - g.getFontMetrics().stringWidth(t) - 6, (int) v.screenY(n, h) - 3);
+                g.drawString(t, w - g.getFontMetrics().stringWidth(t) - 6, y);
             }
         }
     }
@@ -374,13 +381,87 @@ public class MapView extends JComponent {
         return any;
     }
 
+    /**
+     * Planned and flown paths, drawn into a cached transparent layer: while the view, size and quality stay the
+     * same, only the points appended to each flown path since the last paint are drawn (paths only grow), so the
+     * cost of a steady frame does not depend on the paths' lengths. A zoom, pan, resize or replaced path redraws
+     * the layer whole.
+     */
+    private void drawPathLayer(Graphics2D g, MapSnapshot s, Viewport v, int w, int h) {
+        boolean valid = pathLayer != null && pathLayer.getWidth() == w && pathLayer.getHeight() == h
+                && v.equals(layerViewport) && quality == layerQuality && s.planned().equals(layerPlanned)
+                && layerDrawn.keySet().equals(s.flown().keySet());
+        if (valid) {
+            for (var e : s.flown().entrySet()) {
+                PathTrack before = layerDrawn.get(e.getKey());
+                if (!extends_(e.getValue(), before)) {
+                    valid = false;
+                    break;
+                }
+            }
+        }
+        Graphics2D lg;
+        if (!valid) {
+            if (pathLayer == null || pathLayer.getWidth() != w || pathLayer.getHeight() != h) {
+                pathLayer = new BufferedImage(Math.max(w, 1), Math.max(h, 1), BufferedImage.TYPE_INT_ARGB_PRE);
+            }
+            lg = pathLayer.createGraphics();
+            lg.setComposite(AlphaComposite.Clear);
+            lg.fillRect(0, 0, w, h);
+            lg.setComposite(AlphaComposite.SrcOver);
+            RenderingQualityHints.apply(lg, quality);
+            drawPlanned(lg, s, v, w, h);
+            layerDrawn.clear();
+            layerViewport = v;
+            layerQuality = quality;
+            layerPlanned = s.planned();
+            fullPathRedraws++;
+        } else {
+            lg = pathLayer.createGraphics();
+            RenderingQualityHints.apply(lg, quality);
+        }
+        lg.setStroke(new BasicStroke(3.2f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        for (var e : s.flown().entrySet()) {
+            PathTrack before = layerDrawn.get(e.getKey());
+            int from = before == null ? 0 : Math.max(0, before.size() - 1);
+            if (before == null || e.getValue().size() > before.size()) {
+                lg.setColor(UavPalette.color(e.getKey()));
+                drawTrack(lg, e.getValue(), from, v, w, h);
+            }
+            layerDrawn.put(e.getKey(), e.getValue());
+        }
+        lg.dispose();
+        g.drawImage(pathLayer, 0, 0, null);
+    }
+
+    /** Whether {@code now} is {@code before} with points appended (the same prefix). */
+    private static boolean extends_(PathTrack now, PathTrack before) {
+        if (before == null || now.size() < before.size()) {
+            return false;
+        }
+        if (before.size() == 0) {
+            return true;
+        }
+        if (now.eastArray() == before.eastArray()) {
+            return true;
+        }
+        int last = before.size() - 1;
+        return now.eastArray()[last] == before.eastArray()[last] && now.northArray()[last] == before.northArray()[last]
+                && now.eastArray()[0] == before.eastArray()[0] && now.northArray()[0] == before.northArray()[0];
+    }
+
+    /** How often the path layer was redrawn whole (tests, benchmark). */
+    public long fullPathRedraws() {
+        return fullPathRedraws;
+    }
+
     private void drawPlanned(Graphics2D g, MapSnapshot s, Viewport v, int w, int h) {
         Stroke dashed = new BasicStroke(1.8f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 10f, DASH, 0f);
         g.setStroke(dashed);
         for (PlannedPath p : s.planned()) {
             Color c = UavPalette.color(p.uavId());
             g.setColor(c);
-            drawTrack(g, p.path(), v, w, h);
+            drawTrack(g, p.path(), 0, v, w, h);
             // waypoint dots
             PathTrack t = p.path();
             for (int i = 0; i < t.size(); i++) {
@@ -393,18 +474,10 @@ public class MapView extends JComponent {
         }
     }
 
-    private void drawFlown(Graphics2D g, MapSnapshot s, Viewport v, int w, int h) {
-        g.setStroke(new BasicStroke(3.2f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
-        for (var e : s.flown().entrySet()) {
-            g.setColor(UavPalette.color(e.getKey()));
-            drawTrack(g, e.getValue(), v, w, h);
-        }
-    }
-
     /** Draws a track decimated by screen distance: points closer than 1.5 px to the last drawn are skipped. */
-    private void drawTrack(Graphics2D g, PathTrack t, Viewport v, int w, int h) {
+    private void drawTrack(Graphics2D g, PathTrack t, int from, Viewport v, int w, int h) {
         int n = t.size();
-        if (n < 2) {
+        if (n - from < 2) {
             return;
         }
         double[] e = t.eastArray();
@@ -414,10 +487,10 @@ public class MapView extends JComponent {
         int count = 0;
         double lastX = Double.NaN;
         double lastY = Double.NaN;
-        for (int i = 0; i < n; i++) {
+        for (int i = from; i < n; i++) {
             double x = v.screenX(e[i], w);
             double y = v.screenY(no[i], h);
-            if (i > 0 && i < n - 1 && Math.abs(x - lastX) < DECIMATE_PX && Math.abs(y - lastY) < DECIMATE_PX) {
+            if (i > from && i < n - 1 && Math.abs(x - lastX) < DECIMATE_PX && Math.abs(y - lastY) < DECIMATE_PX) {
                 continue;
             }
             lastX = x;

@@ -82,6 +82,7 @@ public final class TestScenes {
             }
             todo -= step;
         }
-        return new double[] {e, n, (heading + 360) % 360};
+        double h = ((heading % 360) + 360) % 360;
+        return new double[] {e, n, h >= 359.95 ? 0 : h};
     }
 }

@@ -1,0 +1,130 @@
+package org.ardusim.gui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.Dialog;
+import java.awt.Dimension;
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import javax.imageio.ImageIO;
+import javax.swing.JComponent;
+import javax.swing.JFrame;
+import javax.swing.JTabbedPane;
+import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.config.RenderingQuality;
+import org.ardusim.gui.map.LatestSnapshot;
+import org.ardusim.gui.map.MapSnapshot;
+import org.ardusim.gui.map.MapView;
+import org.ardusim.gui.map.TestScenes;
+import org.ardusim.gui.map.TileSource;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.ExtendWith;
+
+/**
+ * Screenshots of real windows: written to {@code target/screenshots/}; the copies in {@code docs/images/} are
+ * refreshed with {@code xvfb-run -a mvn test -Dtest=ScreenshotsTest -Dardusim.screenshots=docs/images}.
+ */
+@ExtendWith(RequiresDisplay.class)
+class ScreenshotsTest {
+    private static final Duration WAIT = Duration.ofSeconds(10);
+
+    @AfterEach
+    void close() {
+        Edt.disposeAll();
+    }
+
+    private static Path out(String name) throws Exception {
+        Path dir = Path.of(System.getProperty("ardusim.screenshots", "target/screenshots"));
+        Files.createDirectories(dir);
+        return dir.resolve(name);
+    }
+
+    private static BufferedImage capture(JComponent c) {
+        return Edt.call(() -> {
+            BufferedImage img = new BufferedImage(c.getWidth(), c.getHeight(), BufferedImage.TYPE_INT_RGB);
+            Graphics2D g = img.createGraphics();
+            c.paint(g);
+            g.dispose();
+            return img;
+        });
+    }
+
+    private static void write(BufferedImage img, String name) throws Exception {
+        Path p = out(name);
+        ImageIO.write(img, "png", p.toFile());
+        assertThat(Files.size(p)).isPositive();
+    }
+
+    @Test
+    void mapWithTenUavsAndTheirPaths() throws Exception {
+        MapSnapshot scene = TestScenes.tenUavsFlying(Path.of("missions/ten"));
+        MapView map = Edt.call(() -> {
+            MapView m = new MapView(new LatestSnapshot(scene), TileSource.disabled());
+            m.setRenderingQuality(RenderingQuality.RQ4);
+            m.setPreferredSize(new Dimension(1100, 720));
+            JFrame f = new JFrame("map");
+            f.getContentPane().add(m);
+            f.pack();
+            f.setVisible(true);
+            return m;
+        });
+        Edt.await("map showing", WAIT, () -> map.isShowing() && map.getWidth() == 1100);
+        Edt.run(map::fitAll);
+        BufferedImage img = capture(map);
+        write(img, "map-10-uavs.png");
+        Edt.run(map::dispose);
+    }
+
+    @Test
+    void mapWindowWithTableAndLog() throws Exception {
+        MapSnapshot scene = TestScenes.tenUavsFlying(Path.of("missions/ten"));
+        ExperimentConfig config = ExperimentConfig.defaults().with("uavs.count", "10");
+        MapWindow w = Edt.call(() -> {
+            MapWindow mw = new MapWindow(config, TileSource.disabled());
+            mw.setSource(new LatestSnapshot(scene));
+            mw.setSize(1400, 800);
+            mw.setVisible(true);
+            return mw;
+        });
+        Edt.await("window showing", WAIT, () -> w.map().isShowing() && w.map().getWidth() > 0);
+        Edt.await("table filled", WAIT, () -> w.status().table().getRowCount() == 10);
+        Edt.run(() -> w.map().fitAll());
+        write(capture(w.getRootPane()), "map-window.png");
+    }
+
+    @Test
+    void configurationDialogPages() throws Exception {
+        ExperimentConfig config = ExperimentConfig.defaults().withAll(java.util.Map.of("uavs.count", "10",
+                "missions.path", "missions/ten", "wind.speedMps", "6", "wind.directionDeg", "250"));
+        ConfigDialog d = Edt.call(() -> {
+            ConfigDialog dialog = new ConfigDialog(null, config, TileSource.disabled());
+            dialog.setModalityType(Dialog.ModalityType.MODELESS);
+            dialog.setSize(1000, 680);
+            dialog.setVisible(true);
+            return dialog;
+        });
+        Edt.await("dialog showing", WAIT, d::isShowing);
+        Edt.await("missions previewed", WAIT, () -> d.previewMap().snapshot().planned().size() == 10);
+        JTabbedPane tabs = Edt.call(() -> (JTabbedPane) ConfigDialogTest.find(d, "pages"));
+        Edt.run(() -> tabs.setSelectedIndex(1));
+        Edt.await("missions page laid out", WAIT, () -> d.previewMap().isShowing() && d.previewMap().getWidth() > 0);
+        Edt.run(() -> d.previewMap().fitAll());
+        write(capture(d.getRootPane()), "config-dialog-missions.png");
+
+        Edt.run(() -> {
+            tabs.setSelectedIndex(0);
+            d.setFieldText("uavs.flightSpeedMps", "80");
+        });
+        write(capture(d.getRootPane()), "config-dialog.png");
+
+        Edt.run(() -> {
+            d.setFieldText("uavs.flightSpeedMps", "10");
+            tabs.setSelectedIndex(5);
+        });
+        write(capture(d.getRootPane()), "config-dialog-wind.png");
+    }
+}

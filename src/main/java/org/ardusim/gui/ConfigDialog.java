@@ -448,6 +448,16 @@ public final class ConfigDialog extends JDialog {
             default -> new TextField(k, 10);
         };
         f.component().setName(k.name());
+        if (k.name().equals(ConfigKeys.MISSIONS_PATH.name()) && f.component() instanceof JTextField t) {
+            // a typed path is previewed when the user presses Enter or leaves the field
+            t.addActionListener(e -> previewIfChanged());
+            t.addFocusListener(new java.awt.event.FocusAdapter() {
+                @Override
+                public void focusLost(java.awt.event.FocusEvent e) {
+                    previewIfChanged();
+                }
+            });
+        }
         f.onChange(() -> {
             if (!loading) {
                 revalidateFields();
@@ -543,6 +553,12 @@ public final class ConfigDialog extends JDialog {
     }
 
     // ---- missions preview ----------------------------------------------------------------------------------
+
+    private void previewIfChanged() {
+        if (!Objects.equals(previewedPath, candidate.missions().path())) {
+            previewMissions(false);
+        }
+    }
 
     private void previewMissions(boolean reportInDialog) {
         String text = candidate.missions().path();

@@ -195,6 +195,18 @@ class ConfigDialogTest {
                 c -> assertThat(c.uavs().count()).isEqualTo(4));
     }
 
+    @Test
+    void aTypedMissionPathIsPreviewedOnEnter() {
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        javax.swing.JTextField path = Edt.call(() -> (javax.swing.JTextField) find(d, "missions.path"));
+        Edt.run(() -> {
+            path.setText("missions/three-uavs.kml");
+            path.postActionEvent();
+        });
+        Edt.await("the KML previewed", WAIT, () -> d.previewMap().snapshot().planned().size() == 3);
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+    }
+
     static Optional<JDialog> errorDialog() {
         for (Window w : Window.getWindows()) {
             if (w instanceof JDialog jd && jd.isShowing() && optionPane(jd) != null) {

@@ -25,8 +25,9 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 
 /**
- * Screenshots of real windows: written to {@code target/screenshots/}; the copies in {@code docs/images/} are
- * refreshed with {@code xvfb-run -a mvn test -Dtest=ScreenshotsTest -Dardusim.screenshots=docs/images}.
+ * Screenshots of real windows, written to {@code target/screenshots/} (or the folder of the system property
+ * {@code ardusim.screenshots}); refresh {@code docs/images/} by running
+ * {@code xvfb-run -a mvn -o test -Dtest=ScreenshotsTest} and copying them there.
  */
 @ExtendWith(RequiresDisplay.class)
 class ScreenshotsTest {

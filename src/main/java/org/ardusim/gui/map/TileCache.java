@@ -30,6 +30,9 @@ import org.slf4j.LoggerFactory;
  * OpenStreetMap tile usage policy asks); when the load ends, the {@code onLoaded} callback runs (on the loading
  * thread: the map just calls {@code repaint()}). {@link #retainOnly(Set)} cancels loads of tiles scrolled away.
  *
+ * <p>Disk cache: one PNG a tile under {@link TileSource#serverCacheDir()}, written atomically; tiles older than
+ * {@value #MAX_AGE_DAYS} days are fetched again when the server is reachable.
+ *
  * <p>When the server cannot be reached, tiles are not asked for again for {@value #OFFLINE_BACKOFF_S} s (the map
  * shows its grid meanwhile); a tile the server refuses is not asked for again in this session. No failure is
  * ever shown as a dialog: it is logged once at INFO.
@@ -38,6 +41,8 @@ import org.slf4j.LoggerFactory;
  */
 public final class TileCache implements AutoCloseable {
     static final int OFFLINE_BACKOFF_S = 30;
+    /** Cached tiles older than this are fetched again (the old one is shown until the new one arrives). */
+    static final int MAX_AGE_DAYS = 30;
     private static final Logger LOG = LoggerFactory.getLogger(TileCache.class);
     private static final int MEMORY_TILES = 768;
     private static final AtomicInteger POOL_NUMBER = new AtomicInteger();
@@ -148,7 +153,10 @@ public final class TileCache implements AutoCloseable {
     private void load(TileKey key) {
         try {
             BufferedImage img = readDisk(key);
-            if (img == null && !offline()) {
+            if (img != null && stale(key) && !offline()) {
+                BufferedImage fresh = fetch(key); // refresh an old tile; keep the old one if that fails
+                img = fresh != null ? fresh : img;
+            } else if (img == null && !offline()) {
                 img = fetch(key);
             }
             if (img != null) {
@@ -161,6 +169,16 @@ public final class TileCache implements AutoCloseable {
             LOG.warn("map tile {} failed: {}", key, e.toString());
         } finally {
             pending.remove(key);
+        }
+    }
+
+    /** Whether the cached file of a tile is older than {@value #MAX_AGE_DAYS} days (then fetched again). */
+    private boolean stale(TileKey key) {
+        try {
+            long age = System.currentTimeMillis() - Files.getLastModifiedTime(file(key)).toMillis();
+            return age > TimeUnit.DAYS.toMillis(MAX_AGE_DAYS);
+        } catch (IOException e) {
+            return false;
         }
     }
 

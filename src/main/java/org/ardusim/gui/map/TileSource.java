@@ -19,7 +19,7 @@ public record TileSource(Optional<String> urlTemplate, String attribution, Strin
     public static final String OSM_TEMPLATE = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
     /** Required by the OpenStreetMap tile usage policy wherever its tiles are shown. */
     public static final String OSM_ATTRIBUTION = "© OpenStreetMap contributors";
-    private static final String USER_AGENT = "ArduSim/0.1 (multi-UAV simulator; https://github.com/ardusim)";
+    private static final String USER_AGENT = "ArduSim/0.1 (multi-UAV simulator)";
 
     public TileSource {
         Objects.requireNonNull(urlTemplate, "urlTemplate");

@@ -105,6 +105,29 @@ class TileCacheTest {
     }
 
     @Test
+    void aStaleCachedTileIsFetchedAgain() throws Exception {
+        TileSource src = TileSource.of(template(server), "test tiles", cacheDir);
+        TileKey key = new TileKey(10, 511, 388);
+        Semaphore loaded = new Semaphore(0);
+        Path file;
+        try (TileCache first = new TileCache(src, loaded::release)) {
+            first.get(key);
+            assertThat(loaded.tryAcquire(10, TimeUnit.SECONDS)).isTrue();
+            file = first.file(key);
+        }
+        Files.setLastModifiedTime(file, java.nio.file.attribute.FileTime.fromMillis(
+                System.currentTimeMillis() - TimeUnit.DAYS.toMillis(TileCache.MAX_AGE_DAYS + 1)));
+        try (TileCache second = new TileCache(src, loaded::release)) {
+            second.get(key);
+            assertThat(loaded.tryAcquire(10, TimeUnit.SECONDS)).isTrue();
+            assertThat(second.networkFetches()).isEqualTo(1);
+        }
+        assertThat(requests).hasSize(2);
+        assertThat(Files.getLastModifiedTime(file).toMillis())
+                .isGreaterThan(System.currentTimeMillis() - TimeUnit.DAYS.toMillis(1));
+    }
+
+    @Test
     void anUnreachableServerMeansOfflineWithoutErrors() throws Exception {
         int closedPort;
         try (ServerSocket s = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {

@@ -473,13 +473,16 @@ public final class ConfigDialog extends JDialog {
         Map<String, String> found = new LinkedHashMap<>();
         ExperimentConfig c = base;
         for (KeyField f : fields.values()) {
+            if (f.text().equals(f.shownText(base))) {
+                continue; // unchanged: keeps whether the key was given (the runner reads that, e.g. uavs.count)
+            }
             try {
                 c = c.with(f.key().name(), f.text());
             } catch (ConfigException e) {
                 found.put(f.key().name(), e.problems().get(0));
             }
         }
-        if (optionsEditor != null) {
+        if (optionsEditor != null && !sameJson(optionsEditor.optionsJson(), base.protocolOptions())) {
             try {
                 c = c.with(ConfigKeys.PROTOCOL_OPTIONS.name(), optionsEditor.optionsJson());
             } catch (ConfigException e) {
@@ -678,6 +681,14 @@ public final class ConfigDialog extends JDialog {
         return f;
     }
 
+    private static boolean sameJson(String text, com.google.gson.JsonObject value) {
+        try {
+            return com.google.gson.JsonParser.parseString(text).equals(value);
+        } catch (com.google.gson.JsonParseException e) {
+            return false;
+        }
+    }
+
     private static String escape(String s) {
         return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
     }
@@ -760,8 +771,13 @@ public final class ConfigDialog extends JDialog {
         abstract void onChange(Runnable r);
 
         void show(ExperimentConfig c) {
+            setText(shownText(c));
+        }
+
+        /** The text this field shows for a configuration's value. */
+        String shownText(ExperimentConfig c) {
             Object v = c.get(key.name());
-            setText(v == null ? "" : c.getText(key.name()));
+            return v == null ? "" : c.getText(key.name());
         }
     }
 

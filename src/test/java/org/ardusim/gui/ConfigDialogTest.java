@@ -196,6 +196,18 @@ class ConfigDialogTest {
     }
 
     @Test
+    void keysLeftAloneStayUnGivenSoTheRunnerCanStillDefaultThem() throws Exception {
+        ExperimentConfig initial = ExperimentConfig.parse("test", "{\"missions\": {\"path\": \"missions/ten\"}}");
+        ConfigDialog d = openDialog(initial);
+        Edt.run(() -> d.setFieldText("wind.speedMps", "3"));
+        ExperimentConfig c = Edt.call(d::currentConfig);
+        assertThat(c.isExplicit("uavs.count")).as("count untouched").isFalse();
+        assertThat(c.isExplicit("protocol.options")).isFalse();
+        assertThat(c.isExplicit("missions.path")).isTrue();
+        assertThat(c.isExplicit("wind.speedMps")).isTrue();
+    }
+
+    @Test
     void aTypedMissionPathIsPreviewedOnEnter() {
         ConfigDialog d = openDialog(ExperimentConfig.defaults());
         javax.swing.JTextField path = Edt.call(() -> (javax.swing.JTextField) find(d, "missions.path"));

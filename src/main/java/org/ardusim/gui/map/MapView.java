@@ -480,6 +480,14 @@ public class MapView extends JComponent {
         if (n - from < 2) {
             return;
         }
+        // a path wholly off screen costs nothing (zoomed in on a few UAVs of many)
+        double margin = 8 / v.pixelsPerMetre();
+        Point2D.Double topLeft = v.toLocal(0, 0, w, h);
+        Point2D.Double bottomRight = v.toLocal(w, h, w, h);
+        if (t.maxEastM() < topLeft.x - margin || t.minEastM() > bottomRight.x + margin
+                || t.maxNorthM() < bottomRight.y - margin || t.minNorthM() > topLeft.y + margin) {
+            return;
+        }
         double[] e = t.eastArray();
         double[] no = t.northArray();
         boolean subPixel = quality.compareTo(RenderingQuality.RQ3) >= 0;
@@ -719,8 +727,9 @@ public class MapView extends JComponent {
     }
 
     private static void extend(double[] box, PathTrack t) {
-        for (int i = 0; i < t.size(); i++) {
-            extend(box, t.eastArray()[i], t.northArray()[i]);
+        if (t.size() > 0) {
+            extend(box, t.minEastM(), t.minNorthM());
+            extend(box, t.maxEastM(), t.maxNorthM());
         }
     }
 

@@ -15,6 +15,8 @@ public final class PathRecorder {
     private double[] east = new double[64];
     private double[] north = new double[64];
     private int size;
+    private final double[] box = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY,
+        Double.NEGATIVE_INFINITY};
 
     /** @param minStepM points closer than this to the previous one are not recorded (0 keeps all) */
     public PathRecorder(double minStepM) {
@@ -40,6 +42,10 @@ public final class PathRecorder {
         east[size] = eastM;
         north[size] = northM;
         size++;
+        box[0] = Math.min(box[0], eastM);
+        box[1] = Math.min(box[1], northM);
+        box[2] = Math.max(box[2], eastM);
+        box[3] = Math.max(box[3], northM);
         return true;
     }
 
@@ -49,6 +55,6 @@ public final class PathRecorder {
 
     /** The points so far, as an immutable view. */
     public PathTrack track() {
-        return new PathTrack(east, north, size);
+        return new PathTrack(east, north, size, box);
     }
 }

@@ -8,16 +8,26 @@ import java.util.Arrays;
  * east/north of the experiment origin.
  */
 public final class PathTrack {
-    private static final PathTrack EMPTY = new PathTrack(new double[0], new double[0], 0);
+    private static final PathTrack EMPTY = new PathTrack(new double[0], new double[0], 0, new double[] {
+        Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY});
 
     private final double[] eastM;
     private final double[] northM;
     private final int size;
+    private final double minEastM;
+    private final double minNorthM;
+    private final double maxEastM;
+    private final double maxNorthM;
 
-    PathTrack(double[] eastM, double[] northM, int size) {
+    /** A view of the first {@code size} points, whose bounding box is {minE, minN, maxE, maxN}. */
+    PathTrack(double[] eastM, double[] northM, int size, double[] box) {
         this.eastM = eastM;
         this.northM = northM;
         this.size = size;
+        this.minEastM = box[0];
+        this.minNorthM = box[1];
+        this.maxEastM = box[2];
+        this.maxNorthM = box[3];
     }
 
     /** The empty path. */
@@ -30,7 +40,32 @@ public final class PathTrack {
         if (eastM.length != northM.length) {
             throw new IllegalArgumentException("east and north differ in length");
         }
-        return new PathTrack(eastM.clone(), northM.clone(), eastM.length);
+        double[] box = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY,
+            Double.NEGATIVE_INFINITY};
+        for (int i = 0; i < eastM.length; i++) {
+            box[0] = Math.min(box[0], eastM[i]);
+            box[1] = Math.min(box[1], northM[i]);
+            box[2] = Math.max(box[2], eastM[i]);
+            box[3] = Math.max(box[3], northM[i]);
+        }
+        return new PathTrack(eastM.clone(), northM.clone(), eastM.length, box);
+    }
+
+    /** West edge of the bounding box (+∞ when empty). */
+    public double minEastM() {
+        return minEastM;
+    }
+
+    public double minNorthM() {
+        return minNorthM;
+    }
+
+    public double maxEastM() {
+        return maxEastM;
+    }
+
+    public double maxNorthM() {
+        return maxNorthM;
     }
 
     public int size() {

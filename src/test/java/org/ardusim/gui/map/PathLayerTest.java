@@ -62,6 +62,9 @@ class PathLayerTest {
         assertThat(before.size()).isEqualTo(2);
         assertThat(before.eastM(1)).isEqualTo(2);
         assertThat(rec.track().size()).isEqualTo(202);
+        assertThat(before.maxEastM()).as("a view's bounding box is its own").isEqualTo(2);
+        assertThat(rec.track().maxEastM()).isEqualTo(202);
+        assertThat(rec.track().minNorthM()).isZero();
     }
 
     @Test

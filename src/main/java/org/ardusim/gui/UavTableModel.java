@@ -1,7 +1,6 @@
 package org.ardusim.gui;
 
 import java.util.List;
-import java.util.Objects;
 import javax.swing.table.AbstractTableModel;
 import org.ardusim.gui.map.UavSnapshot;
 
@@ -78,20 +77,5 @@ public final class UavTableModel extends AbstractTableModel {
             case 8 -> u.protocolState();
             default -> throw new IndexOutOfBoundsException(column);
         };
-    }
-
-    @Override
-    public String toString() {
-        return "UavTableModel[" + rows.size() + " rows]";
-    }
-
-    @Override
-    public boolean equals(Object o) {
-        return this == o;
-    }
-
-    @Override
-    public int hashCode() {
-        return Objects.hashCode(rows.size());
     }
 }

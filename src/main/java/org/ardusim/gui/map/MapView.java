@@ -10,7 +10,6 @@ import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
-import java.awt.Insets;
 import java.awt.Stroke;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
@@ -80,6 +79,7 @@ public class MapView extends JComponent {
     private Viewport layerViewport;
     private RenderingQuality layerQuality;
     private java.util.List<PlannedPath> layerPlanned;
+    private GeoPoint layerOrigin;
     private final java.util.Map<Integer, PathTrack> layerDrawn = new java.util.HashMap<>();
     private long fullPathRedraws;
 
@@ -390,6 +390,7 @@ public class MapView extends JComponent {
     private void drawPathLayer(Graphics2D g, MapSnapshot s, Viewport v, int w, int h) {
         boolean valid = pathLayer != null && pathLayer.getWidth() == w && pathLayer.getHeight() == h
                 && v.equals(layerViewport) && quality == layerQuality && s.planned().equals(layerPlanned)
+                && s.origin().equals(layerOrigin)
                 && layerDrawn.keySet().equals(s.flown().keySet());
         if (valid) {
             for (var e : s.flown().entrySet()) {
@@ -415,6 +416,7 @@ public class MapView extends JComponent {
             layerViewport = v;
             layerQuality = quality;
             layerPlanned = s.planned();
+            layerOrigin = s.origin();
             fullPathRedraws++;
         } else {
             lg = pathLayer.createGraphics();
@@ -603,8 +605,7 @@ public class MapView extends JComponent {
                 g.setColor(HALO);
                 g.fill(new RoundRectangle2D.Float(lx - 3, ly - fm.getAscent(), tw + 6, fm.getHeight(), 6, 6));
                 g.setColor(INK);
-                g.drawString(text, lx, ly - fm.getAscent() + fm.getAscent() + (fm.getHeight() - fm.getAscent()) / 2f
-                        - 1);
+                g.drawString(text, lx, ly - fm.getAscent() + fm.getLeading() / 2f + fm.getAscent());
             }
         }
         g.setFont(base);
@@ -896,10 +897,5 @@ public class MapView extends JComponent {
         public double metresPerPixel() {
             return 1 / v.pixelsPerMetre();
         }
-    }
-
-    @Override
-    public Insets getInsets() {
-        return new Insets(0, 0, 0, 0);
     }
 }

@@ -208,6 +208,18 @@ class ConfigDialogTest {
     }
 
     @Test
+    void protocolOptionsThatAreNotAJsonObjectAreRefusedBesideTheEditor() {
+        ConfigDialog d = openDialog(ExperimentConfig.defaults());
+        javax.swing.JTextArea options = Edt.call(() -> (javax.swing.JTextArea) find(d, "protocol.options"));
+        Edt.run(() -> options.setText("{\"beaconHz\": "));
+        assertThat(Edt.call(() -> d.reasonShown("protocol.options"))).contains("JSON object");
+        assertThat(Edt.call(d::startEnabled)).isFalse();
+        Edt.run(() -> options.setText("{\"beaconHz\": 4}"));
+        assertThat(Edt.call(d::startEnabled)).isTrue();
+        assertThat(Edt.call(() -> d.currentConfig().protocolOptions().get("beaconHz").getAsInt())).isEqualTo(4);
+    }
+
+    @Test
     void aTypedMissionPathIsPreviewedOnEnter() {
         ConfigDialog d = openDialog(ExperimentConfig.defaults());
         javax.swing.JTextField path = Edt.call(() -> (javax.swing.JTextField) find(d, "missions.path"));

@@ -127,5 +127,8 @@ class ScreenshotsTest {
             tabs.setSelectedIndex(5);
         });
         write(capture(d.getRootPane()), "config-dialog-wind.png");
+
+        Edt.run(() -> tabs.setSelectedIndex(2));
+        write(capture(d.getRootPane()), "config-dialog-protocol.png");
     }
 }

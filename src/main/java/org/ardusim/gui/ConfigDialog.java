@@ -262,6 +262,13 @@ public final class ConfigDialog extends JDialog {
         previewMissions(true);
     }
 
+    /** Closes the dialog and stops the preview map's tile loaders. */
+    @Override
+    public void dispose() {
+        preview.dispose();
+        super.dispose();
+    }
+
     /** The mission preview map (tests, screenshots). */
     public MapView previewMap() {
         return preview;

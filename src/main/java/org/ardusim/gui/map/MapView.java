@@ -493,7 +493,7 @@ public class MapView extends JComponent {
         double[] e = t.eastArray();
         double[] no = t.northArray();
         boolean subPixel = quality.compareTo(RenderingQuality.RQ3) >= 0;
-        Path2D.Float path = subPixel ? new Path2D.Float(Path2D.WIND_NON_ZERO, Math.min(n, 4096)) : null;
+        Path2D.Float path = subPixel ? new Path2D.Float(Path2D.WIND_NON_ZERO, Math.min(n - from, 1024)) : null;
         int count = 0;
         double lastX = Double.NaN;
         double lastY = Double.NaN;

@@ -66,7 +66,8 @@ class LayeringTest {
     @Test
     void protocolCodeSeesNoSitlSocketsOrSwing() {
         forbid("org.ardusim.protocol", "org.ardusim.vehicle..", "org.ardusim.sitl..", "org.ardusim.link..",
-                "org.ardusim.experiment..", "org.ardusim.gui..", "org.ardusim.cli..", "javax.swing..", "java.net..");
+                "org.ardusim.experiment..", "org.ardusim.gui..", "org.ardusim.cli..", "javax.swing..", "java.awt..",
+                "java.net..");
     }
 
     @Test

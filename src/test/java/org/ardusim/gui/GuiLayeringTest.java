@@ -7,7 +7,7 @@ import com.tngtech.archunit.core.importer.ClassFileImporter;
 import com.tngtech.archunit.core.importer.ImportOption;
 import org.junit.jupiter.api.Test;
 
-/** The GUI sees the experiment only through snapshots; the protocol drawing seam stays free of AWT. */
+/** The GUI sees the experiment only through snapshots (protocol drawings come through the SPI's MapDrawing). */
 class GuiLayeringTest {
     private static final JavaClasses GUI = new ClassFileImporter()
             .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS).importPackages("org.ardusim.gui");
@@ -17,11 +17,5 @@ class GuiLayeringTest {
         noClasses().should().dependOnClassesThat().resideInAnyPackage("org.ardusim.vehicle..", "org.ardusim.copter..",
                 "org.ardusim.link..", "org.ardusim.radio..", "org.ardusim.mavlink..", "org.ardusim.sitl..")
                 .allowEmptyShould(true).check(GUI);
-    }
-
-    @Test
-    void theProtocolDrawingSeamUsesNoAwtOrSwingSoTheSpiCanExposeIt() {
-        noClasses().that().haveSimpleName("MapPen").or().haveSimpleName("MapDrawing")
-                .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.swing..").check(GUI);
     }
 }

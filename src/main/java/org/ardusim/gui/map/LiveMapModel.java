@@ -1,5 +1,6 @@
 package org.ardusim.gui.map;
 
+import org.ardusim.protocol.MapDrawing;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;

@@ -1,5 +1,6 @@
 package org.ardusim.gui.map;
 
+import org.ardusim.protocol.MapDrawing;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;

@@ -31,8 +31,10 @@ import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import org.ardusim.experiment.config.RenderingQuality;
+import org.ardusim.mission.geo.EnuPoint;
 import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.geo.LocalFrame;
+import org.ardusim.protocol.MapDrawing;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -532,7 +534,7 @@ public class MapView extends JComponent {
         if (s.drawings().isEmpty()) {
             return;
         }
-        Pen pen = new Pen(g, v, w, h);
+        Pen pen = new Pen(g, v, w, h, frame);
         for (MapDrawing d : s.drawings()) {
             Graphics2D gd = (Graphics2D) g.create();
             try {
@@ -825,77 +827,50 @@ public class MapView extends JComponent {
         }
     }
 
-    /** The {@link MapPen} handed to protocol drawings. */
-    private static final class Pen implements MapPen {
+    /** The canvas handed to protocol drawings: WGS84 degrees projected through the map's local frame. */
+    private static final class Pen implements MapDrawing.MapCanvas {
         Graphics2D g;
         private final Viewport v;
         private final int w;
         private final int h;
+        private final LocalFrame frame;
 
-        Pen(Graphics2D g, Viewport v, int w, int h) {
+        Pen(Graphics2D g, Viewport v, int w, int h, LocalFrame frame) {
             this.g = g;
             this.v = v;
             this.w = w;
             this.h = h;
+            this.frame = frame;
         }
 
-        private void style(int argb, float widthPx, boolean dashed) {
-            g.setColor(new Color(argb, true));
-            g.setStroke(dashed
-                    ? new BasicStroke(widthPx, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 10f, DASH, 0f)
-                    : new BasicStroke(widthPx, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
-        }
-
-        @Override
-        public void line(double e1, double n1, double e2, double n2, int argb, float widthPx, boolean dashed) {
-            style(argb, widthPx, dashed);
-            g.draw(new java.awt.geom.Line2D.Double(v.screenX(e1, w), v.screenY(n1, h), v.screenX(e2, w),
-                    v.screenY(n2, h)));
+        private EnuPoint local(double latDeg, double lonDeg) {
+            return frame.toEnu(new GeoPoint(latDeg, lonDeg, 0));
         }
 
         @Override
-        public void polyline(double[] eastM, double[] northM, int count, int argb, float widthPx, boolean dashed) {
-            if (count < 2) {
-                return;
-            }
-            style(argb, widthPx, dashed);
-            Path2D.Double p = new Path2D.Double();
-            p.moveTo(v.screenX(eastM[0], w), v.screenY(northM[0], h));
-            for (int i = 1; i < count; i++) {
-                p.lineTo(v.screenX(eastM[i], w), v.screenY(northM[i], h));
-            }
-            g.draw(p);
+        public void line(double lat1Deg, double lon1Deg, double lat2Deg, double lon2Deg, int rgb, float widthPx) {
+            EnuPoint a = local(lat1Deg, lon1Deg);
+            EnuPoint b = local(lat2Deg, lon2Deg);
+            g.setColor(new Color(rgb));
+            g.setStroke(new BasicStroke(widthPx, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+            g.draw(new java.awt.geom.Line2D.Double(v.screenX(a.eastM(), w), v.screenY(a.northM(), h),
+                    v.screenX(b.eastM(), w), v.screenY(b.northM(), h)));
         }
 
         @Override
-        public void circle(double eastM, double northM, double radiusM, int argb, boolean filled) {
-            style(argb, 1.5f, false);
+        public void circle(double latDeg, double lonDeg, double radiusM, int rgb) {
+            EnuPoint c = local(latDeg, lonDeg);
+            g.setColor(new Color(rgb));
+            g.setStroke(new BasicStroke(1.5f));
             double r = radiusM * v.pixelsPerMetre();
-            Ellipse2D.Double c = new Ellipse2D.Double(v.screenX(eastM, w) - r, v.screenY(northM, h) - r, 2 * r,
-                    2 * r);
-            if (filled) {
-                g.fill(c);
-            } else {
-                g.draw(c);
-            }
+            g.draw(new Ellipse2D.Double(v.screenX(c.eastM(), w) - r, v.screenY(c.northM(), h) - r, 2 * r, 2 * r));
         }
 
         @Override
-        public void dot(double eastM, double northM, float diameterPx, int argb) {
-            g.setColor(new Color(argb, true));
-            double r = diameterPx / 2.0;
-            g.fill(new Ellipse2D.Double(v.screenX(eastM, w) - r, v.screenY(northM, h) - r, 2 * r, 2 * r));
-        }
-
-        @Override
-        public void text(double eastM, double northM, String text, int argb) {
-            g.setColor(new Color(argb, true));
-            g.drawString(text, (float) v.screenX(eastM, w) + 4, (float) v.screenY(northM, h) + 4);
-        }
-
-        @Override
-        public double metresPerPixel() {
-            return 1 / v.pixelsPerMetre();
+        public void text(double latDeg, double lonDeg, String text, int rgb) {
+            EnuPoint p = local(latDeg, lonDeg);
+            g.setColor(new Color(rgb));
+            g.drawString(text, (float) v.screenX(p.eastM(), w) + 4, (float) v.screenY(p.northM(), h) + 4);
         }
     }
 }

@@ -1,5 +1,6 @@
 package org.ardusim.gui.map;
 
+import org.ardusim.protocol.MapDrawing;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
@@ -181,21 +182,24 @@ class MapViewTest {
     }
 
     @Test
-    void protocolDrawingsPaintInLocalMetresAndAFailingOneIsSkipped() {
+    void protocolDrawingsPaintWhereTheirCoordinatesAreAndAFailingOneIsSkipped() {
         MapSnapshot s = source.latest();
-        MapDrawing failing = pen -> {
+        org.ardusim.mission.geo.LocalFrame f = new org.ardusim.mission.geo.LocalFrame(s.origin());
+        org.ardusim.mission.geo.GeoPoint a = f.toGeo(0, 0, 0);
+        org.ardusim.mission.geo.GeoPoint b = f.toGeo(0, 50, 0);
+        MapDrawing failing = canvas -> {
             throw new IllegalStateException("boom");
         };
-        MapDrawing square = pen -> {
-            pen.polyline(new double[] {0, 50, 50, 0, 0}, new double[] {0, 0, 50, 50, 0}, 5, 0xFFFF00FF, 4f, false);
-            pen.text(0, 0, "slot 1", 0xFF000000);
+        MapDrawing edge = canvas -> {
+            canvas.line(a.latDeg(), a.lonDeg(), b.latDeg(), b.lonDeg(), 0xFF00FF, 4f);
+            canvas.text(a.latDeg(), a.lonDeg(), "slot 1", 0x000000);
         };
         source.publish(new MapSnapshot(s.version() + 5, s.origin(), List.of(), List.of(), Map.of(), s.wind(), 0,
-                List.of(failing, square)));
+                List.of(failing, edge)));
         Edt.await("the drawings", WAIT, () -> map.snapshot().drawings().size() == 2);
         Edt.run(() -> map.setViewport(new Viewport(25, 25, 4)));
         BufferedImage img = Edt.call(() -> render(map, 400, 400, RenderingQuality.RQ1));
-        // the square's left edge runs through local east 0 = screen x 100 at 4 px/m around (25, 25)
+        // the line from local (0, 0) to (0, 50) runs through screen x 100 at 4 px/m around (25, 25)
         assertThat(img.getRGB(100, 200) & 0xFFFFFF).isEqualTo(0xFF00FF);
     }
 

@@ -26,6 +26,7 @@ import org.ardusim.link.LinkHandler;
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mavlink.MavAutopilot;
 import org.ardusim.mavlink.MavCmd;
+import org.ardusim.mavlink.MavDataStream;
 import org.ardusim.mavlink.MavFrame;
 import org.ardusim.mavlink.MavLandedState;
 import org.ardusim.mavlink.MavMissionResult;
@@ -64,7 +65,7 @@ import org.ardusim.mavlink.messages.SetPositionTargetGlobalInt;
 import org.ardusim.mavlink.messages.SetPositionTargetLocalNed;
 import org.ardusim.mavlink.messages.Statustext;
 import org.ardusim.mavlink.messages.SysStatus;
-import org.ardusim.mavlink.MavDataStream;
+import org.ardusim.mission.MissionItem;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -826,13 +827,13 @@ public final class Controller implements Copter, AutoCloseable {
         int cur = seq == 0 ? 1 : 0;
         if (r.legacyItems) {
             send(new org.ardusim.mavlink.messages.MissionItem(targetSys, targetComp, seq, it.frame(), it.command(),
-                    cur, it.autocontinue() ? 1 : 0, it.param1(), it.param2(), it.param3(), it.param4(),
-                    (float) it.latitudeDeg(), (float) it.longitudeDeg(), it.altitudeM(), MISSION_TYPE_MISSION));
+                    cur, it.autoContinue() ? 1 : 0, (float) it.param1(), (float) it.param2(), (float) it.param3(),
+                    (float) it.param4(), (float) it.latDeg(), (float) it.lonDeg(), (float) it.altM(),
+                    MISSION_TYPE_MISSION));
         } else {
             send(new MissionItemInt(targetSys, targetComp, seq, intFrame(it.frame()), it.command(), cur,
-                    it.autocontinue() ? 1 : 0, it.param1(), it.param2(), it.param3(), it.param4(),
-                    (int) Math.round(it.latitudeDeg() * 1e7), (int) Math.round(it.longitudeDeg() * 1e7),
-                    it.altitudeM(), MISSION_TYPE_MISSION));
+                    it.autoContinue() ? 1 : 0, (float) it.param1(), (float) it.param2(), (float) it.param3(),
+                    (float) it.param4(), it.latE7(), it.lonE7(), (float) it.altM(), MISSION_TYPE_MISSION));
         }
     }
 

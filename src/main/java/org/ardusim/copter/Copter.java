@@ -6,6 +6,7 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
 import java.util.function.Predicate;
 import org.ardusim.mavlink.CopterMode;
+import org.ardusim.mission.MissionItem;
 
 /**
  * The command API of one UAV (the paper's Table 1 and what ArduSim users also rely on), for protocol code.

@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.function.IntConsumer;
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mavlink.MavCmd;
+import org.ardusim.mission.MissionItem;
 
 /**
  * The usual mission sequence on one UAV, for protocol code (blocking calls, on a protocol thread):
@@ -57,7 +58,7 @@ public final class MissionHelper {
                     + got.items().size() + " items, " + all.size() + " sent");
         }
         for (int i = 1; i < all.size(); i++) {
-            if (!all.get(i).sameAs(got.items().get(i))) {
+            if (!sameOnTheWire(all.get(i), got.items().get(i))) {
                 return CommandResult.of(CommandResult.Status.FAILED, "load: verify: item " + i + " differs: sent "
                         + all.get(i) + ", vehicle holds " + got.items().get(i));
             }
@@ -111,8 +112,8 @@ public final class MissionHelper {
         }
         MissionItem lastItem = items.get(last - 1);
         return t.currentWaypoint() == last && lastItem.hasPosition()
-                && Geo.distanceM(t.latitudeDeg(), t.longitudeDeg(), lastItem.latitudeDeg(),
-                lastItem.longitudeDeg()) < distanceM;
+                && Geo.distanceM(t.latitudeDeg(), t.longitudeDeg(), lastItem.latDeg(),
+                lastItem.lonDeg()) < distanceM;
     }
 
     /** Lands when the mission has ended ({@link #isEnded}); true when the LAND command was accepted. */
@@ -130,5 +131,24 @@ public final class MissionHelper {
         };
         copter.addListener(l);
         return l;
+    }
+
+    /**
+     * Whether an item read back from the vehicle is the one sent: same command, frame and autocontinue, params
+     * and altitude equal after the float transport (NaN and 0 both mean "default"), position within the 1e-7
+     * degree rounding of MISSION_ITEM_INT.
+     */
+    static boolean sameOnTheWire(MissionItem a, MissionItem b) {
+        return a.command() == b.command() && a.frame() == b.frame() && a.autoContinue() == b.autoContinue()
+                && close(a.param1(), b.param1()) && close(a.param2(), b.param2()) && close(a.param3(), b.param3())
+                && close(a.param4(), b.param4()) && Math.abs(a.latDeg() - b.latDeg()) < 2e-7
+                && Math.abs(a.lonDeg() - b.lonDeg()) < 2e-7 && close(a.altM(), b.altM());
+    }
+
+    private static boolean close(double a, double b) {
+        if (Double.isNaN(a) || Double.isNaN(b)) {
+            return Double.isNaN(a) == Double.isNaN(b) || a == 0 || b == 0;
+        }
+        return Math.abs(a - b) <= 1e-3 * Math.max(1, Math.abs(a));
     }
 }

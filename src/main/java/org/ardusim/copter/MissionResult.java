@@ -1,6 +1,7 @@
 package org.ardusim.copter;
 
 import java.util.List;
+import org.ardusim.mission.MissionItem;
 
 /** The answer to a mission download: the outcome, and the items (seq order, item 0 is ArduPilot's home). */
 public record MissionResult(CommandResult result, List<MissionItem> items) {

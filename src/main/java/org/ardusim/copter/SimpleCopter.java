@@ -2,6 +2,7 @@ package org.ardusim.copter;
 
 import java.util.List;
 import org.ardusim.mavlink.CopterMode;
+import org.ardusim.mission.MissionItem;
 
 /**
  * The paper's Table 1 with its boolean returns, for protocol code ported from the original ArduSim: each

@@ -24,6 +24,7 @@ import org.ardusim.mavlink.messages.MissionRequestInt;
 import org.ardusim.mavlink.messages.RcChannelsOverride;
 import org.ardusim.mavlink.messages.SetPositionTargetGlobalInt;
 import org.ardusim.mavlink.messages.SetPositionTargetLocalNed;
+import org.ardusim.mission.MissionItem;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -516,7 +517,7 @@ class ControllerTest {
         assertThat(r.ok()).isTrue();
         assertThat(r.items()).hasSize(5);
         for (int i = 0; i < 5; i++) {
-            assertThat(r.items().get(i).sameAs(square().get(i))).as("item %d", i).isTrue();
+            assertThat(MissionHelper.sameOnTheWire(r.items().get(i), square().get(i))).as("item %d", i).isTrue();
         }
         assertThat(v.got(MissionRequestInt.class)).extracting(MissionRequestInt::seq).containsExactly(0, 1, 2, 3, 4);
         assertThat(v.got(org.ardusim.mavlink.messages.MissionAck.class)).last()

@@ -11,6 +11,7 @@ import org.ardusim.copter.CommandResult.Status;
 import org.ardusim.link.NioLoop;
 import org.ardusim.link.TcpClientLink;
 import org.ardusim.mavlink.CopterMode;
+import org.ardusim.mission.MissionItem;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.junit.jupiter.api.AfterAll;
@@ -170,7 +171,7 @@ class FleetIntegrationTest {
             List<Integer> reached = new CopyOnWriteArrayList<>();
             m.onWaypointReached(reached::add);
             List<MissionItem> items = List.of(MissionItem.takeoff(10), MissionItem.waypoint(north(lat, 25), lon, 10),
-                    MissionItem.waypoint(north(lat, 25), lon + 0.0003, 10), MissionItem.land());
+                    MissionItem.waypoint(north(lat, 25), lon + 0.0003, 10), MissionItem.land(0, 0));
             CommandResult loaded = m.load(items);
             assertThat(loaded.ok()).as("%s", loaded).isTrue();
 

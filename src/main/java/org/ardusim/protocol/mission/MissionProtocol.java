@@ -9,8 +9,8 @@ import java.util.concurrent.atomic.AtomicReferenceArray;
 import org.ardusim.copter.CommandResult;
 import org.ardusim.copter.Copter;
 import org.ardusim.copter.MissionHelper;
-import org.ardusim.copter.MissionItem;
 import org.ardusim.mission.Mission;
+import org.ardusim.mission.MissionItem;
 import org.ardusim.mission.MissionOptions;
 import org.ardusim.mission.MissionPlanner;
 import org.ardusim.protocol.ExperimentInfo;
@@ -84,7 +84,7 @@ public final class MissionProtocol implements Protocol {
         int id = uav.uavId();
         Copter copter = uav.copter();
         status.set(id, new Status(UavPhase.LOADING, ""));
-        List<org.ardusim.mission.MissionItem> planned = MissionPlanner.vehicleItems(missions.get(id), options);
+        List<MissionItem> planned = MissionPlanner.vehicleItems(missions.get(id), options);
         List<MissionItem> items = CopterMissionItems.withoutHome(planned);
         for (Map.Entry<String, Double> p : options.vehicleParameters().entrySet()) {
             CommandResult r = copter.setParam(p.getKey(), p.getValue());

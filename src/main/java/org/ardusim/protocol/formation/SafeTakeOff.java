@@ -56,14 +56,38 @@ public final class SafeTakeOff {
 
     /** Plans the take-off of {@code ground.size()} UAVs to as many or more {@code targets}. */
     public static Plan plan(List<Point> ground, List<Point> targets, double separationM) {
+        int[] none = new int[ground.size()];
+        java.util.Arrays.fill(none, -1);
+        return plan(ground, targets, separationM, none);
+    }
+
+    /**
+     * As {@link #plan(List, List, double)}, with some UAVs pinned to a target: {@code pinned[uav]} is its target
+     * index, or -1 to let the assignment choose (e.g. the master keeps slot 0).
+     */
+    public static Plan plan(List<Point> ground, List<Point> targets, double separationM, int[] pinned) {
         int n = ground.size();
         if (targets.size() < n) {
             throw new IllegalArgumentException(n + " UAVs but only " + targets.size() + " slots");
         }
+        boolean[] pinnedTarget = new boolean[targets.size()];
+        for (int p : pinned) {
+            if (p >= 0) {
+                pinnedTarget[p] = true;
+            }
+        }
+        double span = 1;
+        for (Point g : ground) {
+            for (Point t : targets) {
+                span = Math.max(span, g.distanceM(t));
+            }
+        }
+        double forbidden = span * (n + 1) * 10;   // more than any assignment without it can cost
         double[][] cost = new double[n][targets.size()];
         for (int i = 0; i < n; i++) {
             for (int j = 0; j < targets.size(); j++) {
-                cost[i][j] = ground.get(i).distanceM(targets.get(j));
+                boolean allowed = pinned[i] >= 0 ? pinned[i] == j : !pinnedTarget[j];
+                cost[i][j] = allowed ? ground.get(i).distanceM(targets.get(j)) : forbidden;
             }
         }
         int[] target = Hungarian.assign(cost);

@@ -283,7 +283,9 @@ public final class LoadTestProtocol implements Protocol {
             fail(uav, "take-off: " + r);
             return null;
         }
-        MarkTracker t = new MarkTracker(marksM, uav.clock().nanoTime());
+        Telemetry at = c.telemetry();   // distances from where this UAV starts (UAV 0 lands back near, not on, it)
+        MarkTracker t = new MarkTracker(marksM, uav.clock().nanoTime(),
+                at.hasPosition() ? alongM(id, at.latitudeDeg(), at.longitudeDeg()) : 0);
         if (asReference) {
             referenceTracker = t;
         } else {

@@ -18,7 +18,11 @@ final class MarkTracker {
     private long lastNanos;
     private long lastPositionNanos;
 
-    MarkTracker(double[] marksM, long startNanos) {
+    private final double zeroM;
+
+    /** {@code zeroM}: the distance along the path of the UAV's start, subtracted from every sample. */
+    MarkTracker(double[] marksM, long startNanos, double zeroM) {
+        this.zeroM = zeroM;
         this.marksM = marksM;
         this.startNanos = startNanos;
         this.timesS = new double[marksM.length];
@@ -34,6 +38,7 @@ final class MarkTracker {
             return;
         }
         lastPositionNanos = positionNanos;
+        alongM -= zeroM;
         if (!Double.isNaN(lastAlongM)) {
             while (next < marksM.length && alongM >= marksM[next] && alongM > lastAlongM) {
                 double f = (marksM[next] - lastAlongM) / (alongM - lastAlongM);

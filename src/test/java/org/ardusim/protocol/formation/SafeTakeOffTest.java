@@ -57,4 +57,12 @@ class SafeTakeOffTest {
         assertThat(SafeTakeOff.segmentDistanceM(new Point(0, 0), new Point(10, 0), new Point(0, 3), new Point(10, 3)))
                 .isEqualTo(3);
     }
+
+    @Test
+    void aPinnedUavKeepsItsSlotEvenWhenAnotherIsNearer() {
+        List<Point> ground = List.of(new Point(0, 0), new Point(50, 0));
+        List<Point> slots = List.of(new Point(50, 1), new Point(0, 1));
+        assertThat(SafeTakeOff.plan(ground, slots, 5, new int[] {0, -1}).targetOfUav()).containsExactly(0, 1);
+        assertThat(SafeTakeOff.plan(ground, slots, 5).targetOfUav()).containsExactly(1, 0);
+    }
 }

@@ -15,7 +15,7 @@ class LoadTestUnitTest {
 
     @Test
     void marksAreInterpolatedBetweenSamplesFromTheUavsOwnStart() {
-        MarkTracker t = new MarkTracker(new double[] {5, 10, 15}, 1_000_000_000L);
+        MarkTracker t = new MarkTracker(new double[] {5, 10, 15}, 1_000_000_000L, 0);
         t.sample(1, 0, 1_000_000_000L);
         t.sample(1, 3, 1_200_000_000L);   // same sample id: ignored
         t.sample(2, 4, 1_400_000_000L);

@@ -1,0 +1,63 @@
+package org.ardusim.protocol.mbcap;
+
+import com.google.gson.JsonElement;
+import com.google.gson.JsonObject;
+import java.util.Set;
+
+/** Reads a protocol's JSON options with one-line messages naming the option. */
+final class Options {
+    private final JsonObject o;
+
+    Options(JsonObject o, Set<String> known) {
+        this.o = o == null ? new JsonObject() : o;
+        for (String k : this.o.keySet()) {
+            if (!known.contains(k)) {
+                throw new IllegalArgumentException("unknown option " + k + " (known: "
+                        + String.join(", ", new java.util.TreeSet<>(known)) + ")");
+            }
+        }
+    }
+
+    double number(String name, double dflt, double min, double max) {
+        if (!o.has(name)) {
+            return dflt;
+        }
+        JsonElement e = o.get(name);
+        double v;
+        try {
+            v = e.getAsDouble();
+        } catch (RuntimeException ex) {
+            throw new IllegalArgumentException(name + " must be a number, got " + e);
+        }
+        if (!(v >= min && v <= max)) {
+            throw new IllegalArgumentException(name + " must be " + fmt(min) + ".." + fmt(max) + ", got " + fmt(v));
+        }
+        return v;
+    }
+
+    String string(String name, String dflt) {
+        if (!o.has(name)) {
+            return dflt;
+        }
+        JsonElement e = o.get(name);
+        if (!e.isJsonPrimitive()) {
+            throw new IllegalArgumentException(name + " must be a string, got " + e);
+        }
+        return e.getAsString();
+    }
+
+    boolean bool(String name, boolean dflt) {
+        if (!o.has(name)) {
+            return dflt;
+        }
+        String s = o.get(name).getAsString();
+        if (!s.equals("true") && !s.equals("false")) {
+            throw new IllegalArgumentException(name + " must be true or false, got " + o.get(name));
+        }
+        return Boolean.parseBoolean(s);
+    }
+
+    private static String fmt(double v) {
+        return v == Math.rint(v) && Math.abs(v) < 1e15 ? String.valueOf((long) v) : String.valueOf(v);
+    }
+}

@@ -1,0 +1,78 @@
+package org.ardusim.protocol.mbcap;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.ardusim.experiment.ExperimentRunner;
+import org.ardusim.experiment.RunResult;
+import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.results.Outcome;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Two UAVs on crossing missions: they collide without a protocol, MBCAP keeps them apart. */
+class MbcapRunTest {
+    @TempDir
+    Path dir;
+
+    private static final double LAT = 39.482;
+    private static final double LON = -0.346;
+    private static final double M_LAT = 1 / 111_000.0;
+    private static final double M_LON = M_LAT / Math.cos(Math.toRadians(LAT));
+
+    private static String mission(double e0, double n0, double e1, double n1) {
+        return String.format(Locale.ROOT, "QGC WPL 110%n"
+                + "0\t1\t0\t16\t0\t0\t0\t0\t%.8f\t%.8f\t0\t1%n"
+                + "1\t0\t3\t22\t0\t0\t0\t0\t0\t0\t10\t1%n"
+                + "2\t0\t3\t16\t0\t0\t0\t0\t%.8f\t%.8f\t10\t1%n"
+                + "3\t0\t3\t21\t0\t0\t0\t0\t%.8f\t%.8f\t0\t1%n",
+                LAT + n0 * M_LAT, LON + e0 * M_LON, LAT + n1 * M_LAT, LON + e1 * M_LON, LAT + n1 * M_LAT,
+                LON + e1 * M_LON);
+    }
+
+    private RunResult run(boolean avoid, String out) throws Exception {
+        Path missions = Files.createDirectories(dir.resolve("crossing"));
+        Files.writeString(missions.resolve("a.waypoints"), mission(-70, 0, 70, 0));   // eastward
+        Files.writeString(missions.resolve("b.waypoints"), mission(0, -70, 0, 70));   // northward
+        Map<String, String> c = new HashMap<>(Map.of(
+                "protocol.name", MbcapProtocol.NAME,
+                "protocol.options.avoid", String.valueOf(avoid),
+                "missions.path", missions.toString(),
+                "simulation.speedup", "10",
+                "simulation.timeLimitS", "400",
+                "collision.periodS", "0.1",
+                "output.folder", dir.resolve(out).toString()));
+        RunResult r = new ExperimentRunner(ExperimentConfig.defaults().withAll(c)).basePort(0).run();
+        assertThat(r.outcome()).as(r.reason()).isEqualTo(Outcome.COMPLETED);
+        return r;
+    }
+
+    @Test
+    @Timeout(150)
+    void crossingMissionsCollideWithoutAvoidance() throws Exception {
+        RunResult r = run(false, "plain");
+        assertThat(r.summary().orElseThrow().collisions()).as("the detector fires: "
+                + r.summary().orElseThrow().protocolResult()).isNotEmpty();
+    }
+
+    @Test
+    @Timeout(150)
+    void mbcapKeepsCrossingUavsApart() throws Exception {
+        RunResult r = run(true, "mbcap");
+        String text = r.summary().orElseThrow().protocolResult();
+        assertThat(r.summary().orElseThrow().collisions()).as(text).isEmpty();
+        assertThat(text).contains("2 of 2 UAVs ended their missions").contains("conflicts detected 1, resolved 1")
+                .contains("emergency landings 0");
+        double sep = Double.parseDouble(text.replaceAll("(?s).*minimum separation ([0-9.]+) m.*", "$1"));
+        assertThat(sep).as(text).isGreaterThan(5);
+        List<String> states = Files.readAllLines(r.folder().orElseThrow().resolve("mbcap.csv"));
+        assertThat(String.join("\n", states)).contains("NORMAL,STAND_STILL").contains("STAND_STILL,GO_ON_PLEASE")
+                .contains("STAND_STILL,OVERTAKING").contains("OVERTAKING,NORMAL");
+    }
+}

@@ -111,6 +111,10 @@ public final class Vehicle implements LinkListener {
     private List<MissionItem> mission = new ArrayList<>();
     final GcsProtocol gcs;
     final ConcurrentLinkedQueue<Object[]> inbox = new ConcurrentLinkedQueue<>();
+    /** Messages waiting in the inbox; beyond {@link #INBOX_LIMIT} further messages are dropped (a flooding GCS). */
+    private final java.util.concurrent.atomic.AtomicInteger inboxSize = new java.util.concurrent.atomic.AtomicInteger();
+    static final int INBOX_LIMIT = 20_000;
+    private final java.util.concurrent.atomic.AtomicLong inboxDropped = new java.util.concurrent.atomic.AtomicLong();
     final List<Connection> links = new ArrayList<>();
 
     private long tick;
@@ -207,6 +211,7 @@ public final class Vehicle implements LinkListener {
     private void drainInbox() {
         Object[] e;
         while ((e = inbox.poll()) != null) {
+            inboxSize.decrementAndGet();
             Connection c = (Connection) e[0];
             if (e[1] == null) {
                 if (c.closed()) {
@@ -621,11 +626,16 @@ public final class Vehicle implements LinkListener {
 
     /** LAND descent rate at a height (m/s). */
     public double landDescentSpeed(double heightM) {
-        if (heightM > param(P_LAND_ALT_LOW) / 100.0) {
-            double high = param(P_LAND_SPEED_HIGH);
-            return high > 0 ? high / 100.0 : descentSpeed();
+        double slow = param(P_LAND_SPEED) / 100.0;
+        double low = Math.max(1, param(P_LAND_ALT_LOW) / 100.0);
+        if (heightM <= low) {
+            return slow;
         }
-        return param(P_LAND_SPEED) / 100.0;
+        // as ArduCopter: approach LAND_ALT_LOW with a square-root profile, between LAND_SPEED and the high speed
+        double high = param(P_LAND_SPEED_HIGH) > 0 ? param(P_LAND_SPEED_HIGH) / 100.0 : descentSpeed();
+        high = Math.max(high, slow);
+        double v = org.ardusim.vehicle.dynamics.Shaping.sqrtController(heightM - low, param(P_PSC_POSZ_P), accelZ());
+        return Math.max(slow, Math.min(high, v));
     }
 
     public MissionRunner missionRunner() {
@@ -754,9 +764,9 @@ public final class Vehicle implements LinkListener {
             m.add(items.get(i).withSeq(i));
         }
         mission = m;
-        int cur = runner.current();
+        int cur = runner.reported();
         runner.load(mission);
-        if (cur < mission.size()) {
+        if (cur > 0 && cur < mission.size()) {
             runner.setCurrent(cur);
         }
         if (modes.current() instanceof ModeAuto) {
@@ -839,7 +849,7 @@ public final class Vehicle implements LinkListener {
         Mode m = modes.current();
         snapshot = new VehicleSnapshot(index, sysId, m.id(), m.state(), armed, landed, latDeg(body.x), lonDeg(body.y),
                 body.z - homeZ, body.x, body.y, body.z, body.vx, body.vy, body.vz, body.yawDeg,
-                battery.remainingPercent(capacityMah()), battery.voltageV(), runner.current(), timeS(), links.size());
+                battery.remainingPercent(capacityMah()), battery.voltageV(), runner.reported(), timeS(), links.size());
     }
 
     /** The latest published state (every 10 steps), readable from any thread. */
@@ -851,17 +861,29 @@ public final class Vehicle implements LinkListener {
 
     @Override
     public void connected(Connection c) {
+        inboxSize.incrementAndGet();
         inbox.add(new Object[] {c, null});
     }
 
     @Override
     public void received(Connection c, MavlinkMessage m) {
+        if (inboxSize.get() >= INBOX_LIMIT) {
+            inboxDropped.incrementAndGet();
+            return;
+        }
+        inboxSize.incrementAndGet();
         inbox.add(new Object[] {c, m});
     }
 
     @Override
     public void disconnected(Connection c) {
+        inboxSize.incrementAndGet();
         inbox.add(new Object[] {c, null});
+    }
+
+    /** Incoming messages dropped because the inbox was full. */
+    public long inboxDropped() {
+        return inboxDropped.get();
     }
 
     @Override

@@ -148,6 +148,9 @@ class VehicleTcpTest {
         TestGcs g = h.gcs(0);
         assertThat(g.commandAck(31_337)).isEqualTo(MavResult.UNSUPPORTED);
         assertThat(g.commandAck(MavCmd.PREFLIGHT_REBOOT_SHUTDOWN, 1)).isEqualTo(MavResult.UNSUPPORTED);
+        CommandAck a = g.all(CommandAck.class).get(0);
+        assertThat(a.targetSystem()).as("ACK addressed to the asker").isEqualTo(255);
+        assertThat(a.targetComponent()).isEqualTo(190);
     }
 
     @Test
@@ -393,6 +396,58 @@ class VehicleTcpTest {
         takeoff(g, 10);
         g.awaitText("Battery 1 is low", Duration.ofSeconds(60));
         g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
+    }
+
+    @Test
+    void doRepositionAndGuidedMissionItemFlyToTheGivenPoint() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.mark();
+        g.send(new org.ardusim.mavlink.messages.CommandInt(1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.DO_REPOSITION,
+                0, 0, -1, 0, 0, Float.NaN, latE7(-25), lonE7(10), 12));
+        assertThat(g.next(CommandAck.class, a -> a.command() == MavCmd.DO_REPOSITION, T).result())
+                .isEqualTo(MavResult.ACCEPTED);
+        g.awaitPosition(q -> Math.hypot(northOf(q) + 25, eastOf(q) - 10) < 0.5 && Math.abs(q.relativeAlt() - 12000) < 300, T);
+        g.mark();
+        g.send(new MissionItemInt(1, 1, 0, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.NAV_WAYPOINT, 2, 1, 0, 0, 0, 0,
+                latE7(5), lonE7(5), 8, 0));
+        assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.ACCEPTED);
+        g.awaitPosition(q -> Math.hypot(northOf(q) - 5, eastOf(q) - 5) < 0.5 && Math.abs(q.relativeAlt() - 8000) < 300, T);
+        // outside GUIDED, DO_REPOSITION without the change-mode flag is denied
+        setMode(g, CopterMode.LOITER);
+        g.mark();
+        g.send(new org.ardusim.mavlink.messages.CommandInt(1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.DO_REPOSITION,
+                0, 0, -1, 0, 0, Float.NaN, latE7(0), lonE7(0), 10));
+        assertThat(g.next(CommandAck.class, a -> a.command() == MavCmd.DO_REPOSITION, T).result())
+                .isEqualTo(MavResult.DENIED);
+    }
+
+    @Test
+    void radioLossTriggersRtlWhenFsThrEnableIsSet() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new ParamSet(1, 1, "SIM_RC_FAIL", 1, 2));
+        g.awaitText("Radio Failsafe", T);
+        Heartbeat hb = g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
+        assertThat(hb.systemStatus()).isEqualTo(org.ardusim.mavlink.MavState.CRITICAL);
+        g.send(new ParamSet(1, 1, "SIM_RC_FAIL", 0, 2));
+        g.awaitText("Radio Failsafe Cleared", T);
+    }
+
+    @Test
+    void guidedVelocityTargetStopsAfterGuidTimeout() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        takeoff(g, 10);
+        g.send(new org.ardusim.mavlink.messages.SetPositionTargetLocalNed(0, 1, 1, MavFrame.LOCAL_NED, 0b110111000111,
+                0, 0, 0, 3, 0, 0, 0, 0, 0, 0, 0));
+        GlobalPositionInt moving = g.awaitPosition(q -> q.vx() > 280, T);
+        // no further updates: after GUID_TIMEOUT (3 s) the vehicle stops, having covered roughly 3 s × 3 m/s
+        GlobalPositionInt stopped = g.awaitPosition(q -> q.timeBootMs() > moving.timeBootMs() + 3000
+                && Math.abs(q.vx()) < 10 && Math.abs(q.vy()) < 10, T);
+        assertThat(northOf(stopped)).isBetween(8.0, 20.0);
     }
 
     @Test

@@ -45,7 +45,7 @@ import org.ardusim.protocol.formation.Slot;
 public final class FollowMeProtocol implements Protocol {
     public static final String NAME = "followme";
     private static final Set<String> KNOWN = Set.of("formation", "spacingM", "altitudeM", "broadcastHz",
-            "masterTimeoutS", "holdS", "squareM", "path", "speedMps", "seed");
+            "masterTimeoutS", "holdS", "squareM", "path", "speedMps", "seed", "masterSilentAfterS");
     private static final double GAIN_PER_S = 0.8;
     private static final double MAX_SPEED_MPS = 20;
 
@@ -63,6 +63,8 @@ public final class FollowMeProtocol implements Protocol {
     private String csvPath = "";
     private long seed = 0;
     private boolean seedSet;
+    private double masterSilentAfterS = 0;
+    private final java.util.concurrent.atomic.AtomicInteger silenceLandings = new java.util.concurrent.atomic.AtomicInteger();
 
     private int uavCount;
     private LocalFrame frame;
@@ -94,6 +96,7 @@ public final class FollowMeProtocol implements Protocol {
         squareM = o.number("squareM", 100, 10, 100_000);
         speedMps = o.number("speedMps", 5, 0.5, 15);
         csvPath = o.string("path", "");
+        masterSilentAfterS = o.number("masterSilentAfterS", 0, 0, 1e6);
         if (options != null && options.has("seed")) {
             seed = (long) o.number("seed", 0, Long.MIN_VALUE, Long.MAX_VALUE);
             seedSet = true;
@@ -286,6 +289,7 @@ public final class FollowMeProtocol implements Protocol {
         Copter c = uav.copter();
         Clock clock = uav.clock();
         long periodNanos = (long) (1e9 / broadcastHz);
+        long talkStart = clock.nanoTime();
         Thread talker = uav.startThread("master-talker", () -> {
             int seq = 0;
             long next = clock.nanoTime();
@@ -294,7 +298,8 @@ public final class FollowMeProtocol implements Protocol {
                     Telemetry t = c.telemetry();
                     MasterMessage.Type type = phase.get(0) == Phase.LANDING || phase.get(0) == Phase.DONE
                             ? MasterMessage.Type.LAND : MasterMessage.Type.POSITION;
-                    if (t.hasPosition()) {
+                    boolean silenced = masterSilentAfterS > 0 && clock.nanoTime() - talkStart > masterSilentAfterS * 1e9;
+                    if (t.hasPosition() && !silenced) {
                         uav.radio().send(new MasterMessage(type, seq++, t.latitudeDeg(), t.longitudeDeg(),
                                 t.altitudeRelM(), t.headingDeg(), t.velocityNorthMps(), t.velocityEastMps())
                                 .encode());
@@ -395,6 +400,7 @@ public final class FollowMeProtocol implements Protocol {
                     }
                     if (silentS > masterTimeoutS + holdS) {
                         uav.log().warn("UAV {}: the master is still silent: landing", id);
+                        silenceLandings.incrementAndGet();
                         break;
                     }
                 } else {
@@ -475,6 +481,9 @@ public final class FollowMeProtocol implements Protocol {
                 "followme: %s formation, spacing %.1f m, %d followers, master route of %d points, %.1f Hz broadcast",
                 formation.name().toLowerCase(Locale.ROOT), spacingM, uavCount - 1, route.size(), broadcastHz));
         b.append('\n').append(errors.text());
+        if (silenceLandings.get() > 0) {
+            b.append('\n').append(silenceLandings.get()).append(" followers landed after the master went silent");
+        }
         for (String f : failures) {
             b.append('\n').append(f);
         }

@@ -74,4 +74,25 @@ class FollowMeRunTest {
         int i = line.indexOf(key) + key.length();
         return Double.parseDouble(line.substring(i, line.indexOf(" m", i)));
     }
+
+    @Test
+    @Timeout(180)
+    void whenTheMasterFallsSilentTheFollowersHoldAndThenLand() throws Exception {
+        Map<String, String> c = new HashMap<>(Map.of(
+                "protocol.name", FollowMeProtocol.NAME,
+                "protocol.options.squareM", "60",
+                "protocol.options.masterSilentAfterS", "6",
+                "protocol.options.masterTimeoutS", "2",
+                "protocol.options.holdS", "3",
+                "uavs.count", "3",
+                "simulation.speedup", "10",
+                "simulation.timeLimitS", "600",
+                "output.folder", dir.toString()));
+        RunResult r = new ExperimentRunner(ExperimentConfig.defaults().withAll(c)).basePort(0).run();
+        String text = r.summary().map(s -> s.protocolResult()).orElse(r.reason());
+        assertThat(r.outcome()).as(text).isEqualTo(Outcome.COMPLETED);
+        assertThat(text).contains("2 followers landed after the master went silent");
+        String log = Files.readString(r.folder().orElseThrow().resolve("run.log"));
+        assertThat(log).contains("UAV 1: no message from the master for").contains("UAV 2: the master is still silent");
+    }
 }

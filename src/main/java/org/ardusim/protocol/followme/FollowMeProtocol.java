@@ -78,6 +78,7 @@ public final class FollowMeProtocol implements Protocol {
     private final List<String> failures = new CopyOnWriteArrayList<>();
     private FormationErrors errors;
     private GeoPoint masterGround;
+    private final AtomicReference<MasterMessage> lastSent = new AtomicReference<>();
 
     @Override
     public String name() {
@@ -300,9 +301,10 @@ public final class FollowMeProtocol implements Protocol {
                             ? MasterMessage.Type.LAND : MasterMessage.Type.POSITION;
                     boolean silenced = masterSilentAfterS > 0 && clock.nanoTime() - talkStart > masterSilentAfterS * 1e9;
                     if (t.hasPosition() && !silenced) {
-                        uav.radio().send(new MasterMessage(type, seq++, t.latitudeDeg(), t.longitudeDeg(),
-                                t.altitudeRelM(), t.headingDeg(), t.velocityNorthMps(), t.velocityEastMps())
-                                .encode());
+                        MasterMessage m = new MasterMessage(type, seq++, t.latitudeDeg(), t.longitudeDeg(),
+                                t.altitudeRelM(), t.headingDeg(), t.velocityNorthMps(), t.velocityEastMps());
+                        lastSent.set(m);
+                        uav.radio().send(m.encode());
                     }
                     next += periodNanos;
                     clock.sleepUntil(next);
@@ -451,6 +453,23 @@ public final class FollowMeProtocol implements Protocol {
         }
         double vDown = -GAIN_PER_S * (altitudeM - t.altitudeRelM());
         c.moveVelocity(vN, vE, Math.max(-3, Math.min(3, vDown)));
+    }
+
+    /** The formation's slots around the master's last broadcast position. */
+    @Override
+    public Optional<org.ardusim.protocol.MapDrawing> mapDrawing() {
+        return Optional.of(canvas -> {
+            MasterMessage m = lastSent.get();
+            List<Slot> s = slots;
+            if (m == null || s == null) {
+                return;
+            }
+            GeoPoint master = GeoPoint.of(m.latDeg(), m.lonDeg());
+            for (int k = 1; k < s.size(); k++) {
+                GeoPoint p = slotPosition(master, m.headingDeg(), s.get(k));
+                canvas.circle(p.latDeg(), p.lonDeg(), 1.5, 0x1565C0);
+            }
+        });
     }
 
     @Override

@@ -461,6 +461,23 @@ public final class LoadTestProtocol implements Protocol {
         }
     }
 
+    /** The straight path of each UAV (overlapped: one line in practice). */
+    @Override
+    public java.util.Optional<org.ardusim.protocol.MapDrawing> mapDrawing() {
+        return java.util.Optional.of(canvas -> {
+            GeoPoint[] o = origin;
+            GeoPoint[] d = destination;
+            if (o == null || d == null) {
+                return;
+            }
+            for (int i = 0; i < o.length; i++) {
+                if (i == 0 || !o[i].equals(o[0]) || !d[i].equals(d[0])) {
+                    canvas.line(o[i].latDeg(), o[i].lonDeg(), d[i].latDeg(), d[i].lonDeg(), 0x6A1B9A, 1f);
+                }
+            }
+        });
+    }
+
     @Override
     public boolean isFinished() {
         if (uavCount == 0 || (reference.equals("run") && !referenceDone)) {

@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
@@ -27,6 +28,7 @@ import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.geo.LocalFrame;
 import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
+import org.ardusim.protocol.MapDrawing;
 import org.ardusim.protocol.Protocol;
 import org.ardusim.protocol.UavContext;
 import org.ardusim.protocol.mission.CopterMissionItems;
@@ -75,6 +77,7 @@ public final class MbcapProtocol implements Protocol {
     private List<Mission> missions = List.of();
     private AtomicReferenceArray<MbcapState> state = new AtomicReferenceArray<>(0);
     private AtomicReferenceArray<Copter> copters = new AtomicReferenceArray<>(0);
+    private AtomicReferenceArray<Beacon> lastBeacon = new AtomicReferenceArray<>(0);
     private final AtomicInteger done = new AtomicInteger();
     private final AtomicInteger failed = new AtomicInteger();
     private final AtomicInteger detected = new AtomicInteger();
@@ -126,6 +129,7 @@ public final class MbcapProtocol implements Protocol {
         missions = info.missions();
         state = new AtomicReferenceArray<>(uavCount);
         copters = new AtomicReferenceArray<>(uavCount);
+        lastBeacon = new AtomicReferenceArray<>(uavCount);
         delayS = new double[uavCount];
         for (int i = 0; i < uavCount; i++) {
             state.set(i, MbcapState.NORMAL);
@@ -336,6 +340,7 @@ public final class MbcapProtocol implements Protocol {
                 return;
             }
             self = beacon(t, now);
+            lastBeacon.set(id, self);
             uav.radio().send(self.encode());
         }
 
@@ -510,6 +515,37 @@ public final class MbcapProtocol implements Protocol {
             mine.addAll(route(t));
             return Prediction.polylineDistanceM(mine, Prediction.points(other)) >= warningDistanceM;
         }
+    }
+
+    /** Each UAV's last predicted path (green in NORMAL, orange while avoiding, red landing) and its state. */
+    @Override
+    public Optional<MapDrawing> mapDrawing() {
+        return Optional.of(canvas -> {
+            AtomicReferenceArray<Beacon> beacons = lastBeacon;
+            for (int i = 0; i < beacons.length(); i++) {
+                Beacon b = beacons.get(i);
+                if (b == null) {
+                    continue;
+                }
+                int rgb = switch (b.state()) {
+                    case NORMAL -> 0x2E7D32;
+                    case EMERGENCY_LAND -> 0xC62828;
+                    default -> 0xEF6C00;
+                };
+                GeoPoint prev = frame.toGeo(b.east(0), b.north(0), 0);
+                int n = b.isStatic() ? 1 : b.count();
+                for (int k = 1; k < n; k++) {
+                    GeoPoint g = frame.toGeo(b.east(k), b.north(k), 0);
+                    canvas.line(prev.latDeg(), prev.lonDeg(), g.latDeg(), g.lonDeg(), rgb, 1f);
+                    prev = g;
+                }
+                GeoPoint at = frame.toGeo(b.east(0), b.north(0), 0);
+                if (b.state() != MbcapState.NORMAL) {
+                    canvas.circle(at.latDeg(), at.lonDeg(), warningDistanceM / 2, rgb);
+                    canvas.text(at.latDeg(), at.lonDeg(), b.state().name(), rgb);
+                }
+            }
+        });
     }
 
     @Override

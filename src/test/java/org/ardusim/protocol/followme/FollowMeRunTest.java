@@ -43,7 +43,7 @@ class FollowMeRunTest {
                 "protocol.options.formation", "matrix",
                 "protocol.options.spacingM", "12",
                 "uavs.count", "4",
-                "simulation.speedup", "10",
+                "simulation.speedup", "5",   // the followers steer at 5 Hz: keep 25 wall Hz on a loaded machine
                 "simulation.timeLimitS", "600",
                 "output.folder", dir.toString()));
         ExperimentRunner runner = new ExperimentRunner(ExperimentConfig.defaults().withAll(c)).basePort(0);

@@ -86,6 +86,15 @@ public interface Protocol {
     default void writeResults(Path folder) throws IOException {
     }
 
+    /**
+     * One UAV's protocol state as a short word for the UAV status table and the companion (e.g. mbcap's
+     * {@code STAND_STILL}); empty when the protocol has none. Called from other threads at a few hertz: read
+     * the state without blocking.
+     */
+    default String uavState(int uavId) {
+        return "";
+    }
+
     /** What the protocol draws on the GUI's map, if anything. */
     default Optional<MapDrawing> mapDrawing() {
         return Optional.empty();

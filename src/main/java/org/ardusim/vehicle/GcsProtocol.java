@@ -332,7 +332,10 @@ final class GcsProtocol {
                 if (k < 0) {
                     return MavResult.UNSUPPORTED;
                 }
-                c.send(build(k));
+                // as ArduPilot: accepted, but HOME_POSITION is only sent once a home exists
+                if (k != S_HOME_POSITION || v.homeSet()) {
+                    c.send(build(k));
+                }
                 return MavResult.ACCEPTED;
             }
             case MavCmd.REQUEST_AUTOPILOT_CAPABILITIES:

@@ -22,6 +22,7 @@ import org.ardusim.mavlink.messages.AutopilotVersion;
 import org.ardusim.mavlink.messages.CommandAck;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
 import org.ardusim.mavlink.messages.Heartbeat;
+import org.ardusim.mavlink.messages.HomePosition;
 import org.ardusim.mavlink.messages.MissionAck;
 import org.ardusim.mavlink.messages.MissionClearAll;
 import org.ardusim.mavlink.messages.MissionCount;
@@ -100,6 +101,20 @@ class VehicleTcpTest {
         assertThat(av.capabilities() & 8).as("COMMAND_INT").isNotZero();
         assertThat(av.capabilities() & 8192).as("MAVLINK2").isNotZero();
         assertThat(av.capabilities() & 131072).as("PARAM_ENCODE_C_CAST").isNotZero();
+    }
+
+    @Test
+    void homePositionIsOnlySentOnceAHomeExistsAsArduPilotDoes() throws Exception {
+        try (Fleet f = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(3600));
+                TestGcs g = new TestGcs(f.port(0))) {
+            g.next(Heartbeat.class, T);
+            assertThat(g.commandAck(MavCmd.GET_HOME_POSITION)).isEqualTo(MavResult.FAILED);
+            assertThat(g.commandAck(MavCmd.REQUEST_MESSAGE, HomePosition.ID)).isEqualTo(MavResult.ACCEPTED);
+            // the vehicle answers in order: once this arrives, a HOME_POSITION for the request above would have too
+            g.command(MavCmd.REQUEST_MESSAGE, AutopilotVersion.ID);
+            g.next(AutopilotVersion.class, T);
+            assertThat(g.all(HomePosition.class)).as("no home before GPS lock").isEmpty();
+        }
     }
 
     @Test

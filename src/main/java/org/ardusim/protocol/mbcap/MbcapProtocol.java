@@ -137,6 +137,12 @@ public final class MbcapProtocol implements Protocol {
     }
 
     /** UAV {@code id}'s MBCAP state (its protocol state in the UAV status). */
+    @Override
+    public String uavState(int uavId) {
+        MbcapState st = uavId >= 0 && uavId < state.length() ? state(uavId) : null;
+        return st == null ? "" : st.name();
+    }
+
     public MbcapState state(int id) {
         return state.get(id);
     }

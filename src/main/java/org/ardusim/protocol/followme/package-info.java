@@ -1,6 +1,6 @@
 /**
  * The {@code followme} protocol: a master flies a route and broadcasts its position; the others take off safely
- * into a formation around it and keep it, turning with the master's heading. docs/swarm-protocols.md describes
+ * into a formation around it and keep it, turning with the master's heading. docs/protocols.md describes
  * options and result files.
  *
  * <p>May import: the protocol SPI and its {@code formation} helpers, {@code copter}, {@code radio},

@@ -25,6 +25,7 @@ import org.ardusim.mission.geo.LocalFrame;
 import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.Protocol;
+import org.ardusim.protocol.ProtocolOptions;
 import org.ardusim.protocol.StartPosition;
 import org.ardusim.protocol.UavContext;
 import org.ardusim.protocol.formation.Formation;
@@ -87,7 +88,7 @@ public final class FollowMeProtocol implements Protocol {
 
     @Override
     public void configure(JsonObject options) {
-        Options o = new Options(options, KNOWN);
+        ProtocolOptions o = new ProtocolOptions(options, KNOWN);
         formation = Formation.parse(o.string("formation", "line"));
         spacingM = o.number("spacingM", 10, 2, 1000);
         altitudeM = o.number("altitudeM", 10, 2, 500);

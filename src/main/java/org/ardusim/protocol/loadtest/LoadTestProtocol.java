@@ -24,6 +24,7 @@ import org.ardusim.mission.geo.LocalFrame;
 import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.Protocol;
+import org.ardusim.protocol.ProtocolOptions;
 import org.ardusim.protocol.StartPosition;
 import org.ardusim.protocol.UavContext;
 import org.ardusim.radio.Radio;
@@ -100,7 +101,7 @@ public final class LoadTestProtocol implements Protocol {
 
     @Override
     public void configure(JsonObject options) {
-        Options o = new Options(options, KNOWN);
+        ProtocolOptions o = new ProtocolOptions(options, KNOWN);
         packetsPerS = o.number("packetsPerS", 5, 0, 1000);
         packetBytes = (int) o.number("packetBytes", 705, 1, Radio.MAX_PAYLOAD_BYTES);
         altitudeM = o.number("altitudeM", 5, 1, 500);

@@ -30,6 +30,7 @@ import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.MapDrawing;
 import org.ardusim.protocol.Protocol;
+import org.ardusim.protocol.ProtocolOptions;
 import org.ardusim.protocol.UavContext;
 import org.ardusim.protocol.mission.CopterMissionItems;
 import org.ardusim.protocol.mbcap.Prediction.Point;
@@ -95,7 +96,7 @@ public final class MbcapProtocol implements Protocol {
 
     @Override
     public void configure(JsonObject options) {
-        Options o = new Options(options, KNOWN);
+        ProtocolOptions o = new ProtocolOptions(options, KNOWN);
         beaconPeriodMs = (long) o.number("beaconPeriodMs", 200, 20, 10_000);
         hopS = o.number("hopS", 0.5, 0.05, 10);
         maxPoints = (int) o.number("maxPoints", 59, 1, 110);

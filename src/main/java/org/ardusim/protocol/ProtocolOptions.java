@@ -1,14 +1,18 @@
-package org.ardusim.protocol.mbcap;
+package org.ardusim.protocol;
 
 import com.google.gson.JsonElement;
 import com.google.gson.JsonObject;
 import java.util.Set;
 
-/** Reads a protocol's JSON options with one-line messages naming the option. */
-final class Options {
+/**
+ * Reads a protocol's JSON options ({@code protocol.options}) for {@link Protocol#configure}: unknown names are
+ * refused with the list of known ones, and every bad value with one line naming the option
+ * ({@code spacingM must be 2..1000, got 0}).
+ */
+public final class ProtocolOptions {
     private final JsonObject o;
 
-    Options(JsonObject o, Set<String> known) {
+    public ProtocolOptions(JsonObject o, Set<String> known) {
         this.o = o == null ? new JsonObject() : o;
         for (String k : this.o.keySet()) {
             if (!known.contains(k)) {
@@ -18,7 +22,8 @@ final class Options {
         }
     }
 
-    double number(String name, double dflt, double min, double max) {
+    /** A number within [min, max], or the default when absent. */
+    public double number(String name, double dflt, double min, double max) {
         if (!o.has(name)) {
             return dflt;
         }
@@ -35,7 +40,8 @@ final class Options {
         return v;
     }
 
-    String string(String name, String dflt) {
+    /** A string, or the default when absent. */
+    public String string(String name, String dflt) {
         if (!o.has(name)) {
             return dflt;
         }
@@ -46,7 +52,8 @@ final class Options {
         return e.getAsString();
     }
 
-    boolean bool(String name, boolean dflt) {
+    /** {@code true} or {@code false}, or the default when absent. */
+    public boolean bool(String name, boolean dflt) {
         if (!o.has(name)) {
             return dflt;
         }

@@ -92,6 +92,12 @@ public final class ExperimentRunner {
     private volatile int basePort = DEFAULT_BASE_PORT;
     private volatile RunResult result;
     private final RunLogCapture runLog = new RunLogCapture();
+    private final CountDownLatch setupGate = new CountDownLatch(1);
+    private final CountDownLatch startGate = new CountDownLatch(1);
+    private volatile boolean gated;
+    private volatile List<Controller> liveControllers = List.of();
+    private volatile List<Mission> plannedMissions;
+    private volatile boolean protocolHasSetup;
 
     public ExperimentRunner(ExperimentConfig config) {
         this.config = java.util.Objects.requireNonNull(config, "config");
@@ -101,6 +107,54 @@ public final class ExperimentRunner {
     public ExperimentRunner basePort(int port) {
         this.basePort = port;
         return this;
+    }
+
+    /**
+     * Makes the run wait for commands (the GUI's Setup and Start buttons): in UAVS_CONFIGURED for
+     * {@link #beginSetup()} when the protocol has a setup step, and in READY_FOR_TEST for {@link #beginTest()}.
+     * Without it (the CLI) the run goes straight through. Call before {@link #run()}; a {@link #stop} ends the wait.
+     */
+    public ExperimentRunner waitForCommands() {
+        this.gated = true;
+        return this;
+    }
+
+    /** Lets the protocol's setup step begin (see {@link #waitForCommands()}); any thread, idempotent. */
+    public void beginSetup() {
+        setupGate.countDown();
+    }
+
+    /** Lets the test begin (see {@link #waitForCommands()}); any thread, idempotent. */
+    public void beginTest() {
+        startGate.countDown();
+    }
+
+    /** Whether the protocol has a setup step; known once the run left CONFIGURING. */
+    public boolean hasSetupStep() {
+        return protocolHasSetup;
+    }
+
+    /** The missions, one per UAV in id order, once the run left CONFIGURING (else null; empty when none). */
+    public List<Mission> plannedMissions() {
+        return plannedMissions;
+    }
+
+    /**
+     * The latest state of every connected UAV, in id order (empty before they connect and after the run);
+     * any thread, cheap (it copies the controllers' latest telemetry).
+     */
+    public List<UavState> uavStates() {
+        List<Controller> cs = liveControllers;
+        double originAltM = config.home().altM();
+        List<UavState> out = new ArrayList<>(cs.size());
+        for (Controller c : cs) {
+            Telemetry t = c.telemetry();
+            out.add(new UavState(t.uavId(), t.latitudeDeg(), t.longitudeDeg(), t.localEastM(), t.localNorthM(),
+                    t.altitudeAmslM() - originAltM, t.groundSpeedMps(), t.headingDeg(),
+                    t.mode() == null ? "" : t.mode().name(),
+                    t.batteryPercent() < 0 ? Double.NaN : t.batteryPercent(), t.flying()));
+        }
+        return out;
     }
 
     /** The lifecycle, to observe (add listeners before {@link #run()}). */
@@ -216,6 +270,8 @@ public final class ExperimentRunner {
                 homes.add(new Home(s.latDeg(), s.lonDeg(), home.altM(), s.headingDeg()));
             }
         }
+        plannedMissions = List.copyOf(missions);
+        protocolHasSetup = protocol.hasSetup();
         return new Plan(effective, protocol, missions, homes, info);
     }
 
@@ -314,6 +370,7 @@ public final class ExperimentRunner {
                 s.controllers.add(c);
                 c.start();
             }
+            liveControllers = List.copyOf(s.controllers);
             if (!awaitAll(s.controllers.stream().map(sitl ? Controller::linkUpAsync : Controller::readyAsync)
                     .toList(), "vehicles ready")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
@@ -351,7 +408,27 @@ public final class ExperimentRunner {
             }
             return test(plan, s, clock, writer, startedAt, logCapture);
         } finally {
+            liveControllers = List.of();
             machine.shutDown();
+        }
+    }
+
+    /** Waits at a command gate (when {@link #waitForCommands()}), giving up on a stop. */
+    private boolean passGate(CountDownLatch gate, String what) {
+        if (!gated || gate.getCount() == 0) {
+            return true;
+        }
+        log("waiting for " + what);
+        try {
+            while (!gate.await(100, TimeUnit.MILLISECONDS)) {
+                if (stopRequested.getCount() == 0) {
+                    return false;
+                }
+            }
+            return stopRequested.getCount() > 0;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return false;
         }
     }
 
@@ -490,15 +567,25 @@ public final class ExperimentRunner {
                         plan.info().mission(i), s.threads));
             }
             boolean ready = true;
+            String stage = "during the setup";
             if (protocol.hasSetup()) {
-                machine.moveTo(ExperimentState.SETUP_IN_PROGRESS);
-                ready = runSetup(protocol, contexts);
+                ready = passGate(setupGate, "Setup");
+                if (ready) {
+                    machine.moveTo(ExperimentState.SETUP_IN_PROGRESS);
+                    ready = runSetup(protocol, contexts);
+                } else {
+                    stage = "before the setup";
+                }
+            }
+            if (ready) {
+                machine.moveTo(ExperimentState.READY_FOR_TEST);
+                ready = passGate(startGate, "Start");
+                stage = "before the test started";
             }
             if (!ready) {
                 outcome = Outcome.INTERRUPTED;
-                reason = stopReason + " (during the setup)";
+                reason = stopReason + " (" + stage + ")";
             } else {
-                machine.moveTo(ExperimentState.READY_FOR_TEST);
                 machine.moveTo(ExperimentState.TEST_IN_PROGRESS);
                 testStart = clock.nanoTime();
                 testStarted = true;

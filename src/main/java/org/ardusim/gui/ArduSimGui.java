@@ -13,8 +13,8 @@ import org.ardusim.gui.map.TileSource;
 /**
  * Entry point of the graphical interface. {@link #launch(ExperimentConfig)} is what {@code ardusim gui} calls:
  * it installs the FlatLaf look and shows the configuration dialog; the chosen configuration then goes to the
- * {@code onStart} callback ({@link #launch(ExperimentConfig, Consumer)}) — the experiment runner's main window
- * when wired — or, by default, to a {@link MapWindow} previewing the missions.
+ * {@code onStart} callback ({@link #launch(ExperimentConfig, Consumer)}) or, by default, to an
+ * {@link ExperimentWindow} that runs it.
  */
 public final class ArduSimGui {
     private static volatile boolean lookInstalled;
@@ -51,14 +51,36 @@ public final class ArduSimGui {
     }
 
     /**
-     * Shows the configuration dialog with {@code initial}; on Start, opens a map window previewing the missions
-     * (until the runner's main window is wired in). Returns at once; any thread.
+     * Shows the configuration dialog with {@code initial}; on Start, opens the {@link ExperimentWindow} running
+     * the experiment (vehicles on the default ports). Returns at once; any thread. The returned future completes
+     * when the user is done: the dialog cancelled, or the experiment window closed (Exit) with every thread of
+     * its run stopped.
      */
-    public static void launch(ExperimentConfig initial) {
-        launch(initial, config -> {
-            MapWindow w = new MapWindow(config, TileSource.fromEnvironment());
-            w.setVisible(true);
-        });
+    public static java.util.concurrent.CompletableFuture<Void> launch(ExperimentConfig initial) {
+        return launch(initial, org.ardusim.experiment.ExperimentRunner.DEFAULT_BASE_PORT);
+    }
+
+    /** As {@link #launch(ExperimentConfig)}, vehicle 0 on TCP port {@code basePort} (0 = ephemeral, tests). */
+    public static java.util.concurrent.CompletableFuture<Void> launch(ExperimentConfig initial, int basePort) {
+        Objects.requireNonNull(initial, "initial");
+        var done = new java.util.concurrent.CompletableFuture<Void>();
+        installLookAndFeel();
+        SwingUtilities.invokeLater(() -> session(initial, basePort, done));
+        return done;
+    }
+
+    /** Configuration dialog, then the experiment window; New experiment… comes back here. Event thread. */
+    private static void session(ExperimentConfig initial, int basePort,
+            java.util.concurrent.CompletableFuture<Void> done) {
+        TileSource tiles = TileSource.fromEnvironment();
+        Optional<ExperimentConfig> chosen = configure(null, initial, tiles);
+        if (chosen.isEmpty()) {
+            done.complete(null);
+            return;
+        }
+        ExperimentWindow w = new ExperimentWindow(chosen.get(), tiles, basePort,
+                again -> SwingUtilities.invokeLater(() -> session(again, basePort, done)), () -> done.complete(null));
+        w.start();
     }
 
     /**

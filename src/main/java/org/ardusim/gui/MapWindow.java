@@ -39,6 +39,7 @@ public final class MapWindow extends JFrame {
     private final GuiLogAppender appender;
     private final LogPane log;
     private final JComboBox<RenderingQuality> quality = new JComboBox<>(RenderingQuality.values());
+    private final JToolBar bar = new JToolBar();
 
     /** Shows the planned missions of {@code config}, tiles from {@code tiles}. */
     public MapWindow(ExperimentConfig config, TileSource tiles) {
@@ -52,7 +53,6 @@ public final class MapWindow extends JFrame {
         appender = GuiLogAppender.attachToRoot();
         log = new LogPane(appender);
 
-        JToolBar bar = new JToolBar();
         bar.setFloatable(false);
         bar.add(new JLabel("Rendering quality "));
         quality.setSelectedItem(config.gui().renderingQuality());
@@ -79,6 +79,17 @@ public final class MapWindow extends JFrame {
     public void setSource(MapSource source) {
         map.setSource(source);
         status.setSource(source);
+    }
+
+    /** The toolbar (rendering quality); the experiment window adds its controls here. Event thread. */
+    public JToolBar toolbar() {
+        return bar;
+    }
+
+    /** Puts {@code c} (a status line) along the bottom of the window. Event thread. */
+    public void setStatusBar(javax.swing.JComponent c) {
+        getContentPane().add(c, BorderLayout.SOUTH);
+        revalidate();
     }
 
     public MapView map() {

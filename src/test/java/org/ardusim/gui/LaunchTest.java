@@ -20,6 +20,8 @@ import org.junit.jupiter.api.extension.ExtendWith;
 @ExtendWith(RequiresDisplay.class)
 class LaunchTest {
     private static final Duration WAIT = Duration.ofSeconds(15);
+    @org.junit.jupiter.api.io.TempDir
+    java.nio.file.Path out;
 
     @AfterEach
     void close() {
@@ -66,7 +68,8 @@ class LaunchTest {
 
     @Test
     void theDefaultLaunchOpensTheMapWindowWhereARealWheelZoomsAroundTheCursor() throws Exception {
-        ArduSimGui.launch(ExperimentConfig.defaults().with("missions.path", "missions/ten"));
+        var done = ArduSimGui.launch(ExperimentConfig.defaults().with("missions.path", "missions/ten")
+                .with("output.folder", out.toString()), 0);
         ConfigDialog d = openConfigDialog();
         Edt.run(() -> ((JButton) ConfigDialogTest.find(d, "start")).doClick());
         Edt.await("the map window", WAIT, () -> {
@@ -104,5 +107,11 @@ class LaunchTest {
         Point2D.Double after = Edt.call(() -> map.toLocal(x, y));
         assertThat(after.distance(before)).as("metres the point under the cursor moved")
                 .isLessThan(1.5 / Edt.call(() -> map.viewport().pixelsPerMetre()));
+        Edt.run(() -> {
+            for (Window w : Window.getWindows()) {
+                ExperimentWindow.of(w).ifPresent(ExperimentWindow::exit);
+            }
+        });
+        done.get(30, TimeUnit.SECONDS);   // Exit stopped the run (it waited for Start) and every thread
     }
 }

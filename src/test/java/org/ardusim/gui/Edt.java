@@ -71,6 +71,26 @@ public final class Edt {
         }
     }
 
+    /** Waits until a window of {@code type} shows and returns it. */
+    public static <W extends Window> W awaitWindow(String what, Duration timeout, Class<W> type) {
+        await(what, timeout, () -> {
+            for (Window w : Window.getWindows()) {
+                if (type.isInstance(w) && w.isShowing()) {
+                    return true;
+                }
+            }
+            return false;
+        });
+        return call(() -> {
+            for (Window w : Window.getWindows()) {
+                if (type.isInstance(w) && w.isShowing()) {
+                    return type.cast(w);
+                }
+            }
+            throw new AssertionError(what + " closed again");
+        });
+    }
+
     /** Disposes every window still open (after a test). */
     public static void disposeAll() {
         run(() -> {

@@ -40,6 +40,7 @@ import org.ardusim.mission.MissionFiles;
 import org.ardusim.mission.MissionFormatException;
 import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
+import org.ardusim.protocol.MapDrawing;
 import org.ardusim.protocol.Protocol;
 import org.ardusim.protocol.ProtocolThreads;
 import org.ardusim.protocol.Protocols;
@@ -96,6 +97,7 @@ public final class ExperimentRunner {
     private final CountDownLatch startGate = new CountDownLatch(1);
     private volatile boolean gated;
     private volatile List<Controller> liveControllers = List.of();
+    private volatile Protocol liveProtocol;
     private volatile List<Mission> plannedMissions;
     private volatile boolean protocolHasSetup;
 
@@ -145,6 +147,7 @@ public final class ExperimentRunner {
      */
     public List<UavState> uavStates() {
         List<Controller> cs = liveControllers;
+        Protocol protocol = liveProtocol;
         double originAltM = config.home().altM();
         List<UavState> out = new ArrayList<>(cs.size());
         for (Controller c : cs) {
@@ -152,9 +155,28 @@ public final class ExperimentRunner {
             out.add(new UavState(t.uavId(), t.latitudeDeg(), t.longitudeDeg(), t.localEastM(), t.localNorthM(),
                     t.altitudeAmslM() - originAltM, t.groundSpeedMps(), t.headingDeg(),
                     t.mode() == null ? "" : t.mode().name(),
-                    t.batteryPercent() < 0 ? Double.NaN : t.batteryPercent(), t.flying()));
+                    t.batteryPercent() < 0 ? Double.NaN : t.batteryPercent(), t.flying(),
+                    protocolState(protocol, t.uavId())));
         }
         return out;
+    }
+
+    private static String protocolState(Protocol protocol, int uav) {
+        if (protocol == null) {
+            return "";
+        }
+        try {
+            String st = protocol.uavState(uav);
+            return st == null ? "" : st;
+        } catch (RuntimeException e) {
+            return "?";   // a protocol's bug must not break the caller's sampling
+        }
+    }
+
+    /** What the running protocol draws on the map, if anything (empty before the UAVs start and after the run). */
+    public Optional<MapDrawing> protocolDrawing() {
+        Protocol protocol = liveProtocol;
+        return protocol == null ? Optional.empty() : protocol.mapDrawing();
     }
 
     /** The lifecycle, to observe (add listeners before {@link #run()}). */
@@ -371,6 +393,7 @@ public final class ExperimentRunner {
                 c.start();
             }
             liveControllers = List.copyOf(s.controllers);
+            liveProtocol = plan.protocol();
             if (!awaitAll(s.controllers.stream().map(sitl ? Controller::linkUpAsync : Controller::readyAsync)
                     .toList(), "vehicles ready")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
@@ -409,6 +432,7 @@ public final class ExperimentRunner {
             return test(plan, s, clock, writer, startedAt, logCapture);
         } finally {
             liveControllers = List.of();
+            liveProtocol = null;
             machine.shutDown();
         }
     }

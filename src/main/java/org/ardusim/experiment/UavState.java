@@ -15,9 +15,12 @@ package org.ardusim.experiment;
  * @param mode           flight mode name, {@code ""} when unknown
  * @param batteryPercent remaining battery, percent ({@code NaN} when unknown)
  * @param flying         whether the vehicle says it is in the air
+ * @param protocolState  the protocol's word for this UAV ({@link org.ardusim.protocol.Protocol#uavState}),
+ *                       {@code ""} when it has none
  */
 public record UavState(int id, double latDeg, double lonDeg, double eastM, double northM, double altM,
-        double speedMps, double headingDeg, String mode, double batteryPercent, boolean flying) {
+        double speedMps, double headingDeg, String mode, double batteryPercent, boolean flying,
+        String protocolState) {
 
     /** Whether a position arrived yet. */
     public boolean hasPosition() {

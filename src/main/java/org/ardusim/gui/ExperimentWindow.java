@@ -80,6 +80,7 @@ public final class ExperimentWindow {
     });
     private final Thread runnerThread;
     private LiveMapModel model;               // sampler thread only
+    private boolean drawingsSet;              // sampler thread only
 
     // event thread only
     private ExperimentState state = ExperimentState.CONFIGURING;
@@ -293,6 +294,12 @@ public final class ExperimentWindow {
                 m.publish();
                 SwingUtilities.invokeLater(() -> window.setSource(m));
             }
+            if (!drawingsSet) {   // the protocol is known once the UAVs start
+                runner.protocolDrawing().ifPresent(d -> {
+                    model.setDrawings(List.of(d));
+                    drawingsSet = true;
+                });
+            }
             List<UavState> states = runner.uavStates();
             if (states.isEmpty()) {
                 return;
@@ -301,7 +308,7 @@ public final class ExperimentWindow {
                 if (u.hasPosition()) {
                     model.update(new UavSnapshot(u.id(), u.latDeg(), u.lonDeg(), u.eastM(), u.northM(), u.altM(),
                             finiteOr0(u.speedMps()), finiteOr0(u.headingDeg()), u.mode(), u.batteryPercent(),
-                            "", collided.contains(u.id())));
+                            u.protocolState(), collided.contains(u.id())));
                 }
             }
             model.publish();

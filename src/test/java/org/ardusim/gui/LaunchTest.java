@@ -54,15 +54,26 @@ class LaunchTest {
         ConfigDialog d = openConfigDialog();
         assertThat(Edt.call(() -> d.fieldText("uavs.count"))).isEqualTo("6");
         JButton start = Edt.call(() -> (JButton) ConfigDialogTest.find(d, "start"));
+        Edt.await("Start shown and enabled", WAIT, () -> start.isShowing() && start.isEnabled());
         Robot robot = new Robot();
         robot.setAutoDelay(20);
         var p = Edt.call(() -> {
             var loc = start.getLocationOnScreen();
             return new java.awt.Point(loc.x + start.getWidth() / 2, loc.y + start.getHeight() / 2);
         });
-        robot.mouseMove(p.x, p.y);
-        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
-        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        // a click that lands before the window takes input (no window manager under Xvfb) is lost: click again
+        for (int attempt = 0; attempt < 3 && !started.isDone(); attempt++) {
+            robot.mouseMove(p.x, p.y);
+            robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+            robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+            robot.waitForIdle();
+            try {
+                started.get(5, TimeUnit.SECONDS);
+            } catch (java.util.concurrent.TimeoutException e) {
+                // not handed over yet
+            }
+        }
         assertThat(started.get(15, TimeUnit.SECONDS).uavs().count()).isEqualTo(6);
     }
 

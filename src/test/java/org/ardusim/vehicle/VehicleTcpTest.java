@@ -130,7 +130,8 @@ class VehicleTcpTest {
         assertThat(p.relativeAlt()).isBetween(14_000, 16_000);
         setMode(g, CopterMode.LAND);
         g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) == 0, Duration.ofSeconds(60));
-        GlobalPositionInt last = g.all(GlobalPositionInt.class).get(g.all(GlobalPositionInt.class).size() - 1);
+        List<GlobalPositionInt> seen = g.all(GlobalPositionInt.class);   // one copy: telemetry keeps arriving
+        GlobalPositionInt last = seen.get(seen.size() - 1);
         assertThat(last.relativeAlt()).isLessThan(200);
         assertThat(Math.hypot(northOf(last) - 40, eastOf(last) - 30)).isLessThan(1.0);
     }

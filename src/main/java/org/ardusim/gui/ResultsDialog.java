@@ -98,6 +98,16 @@ public final class ResultsDialog extends JDialog {
         tabs.addTab("Report", new JScrollPane(report));
         tabs.addTab("Altitude", altitude);
         tabs.addTab("Radio", radio);
+        for (ProtocolPlot spec : PROTOCOL_PLOTS) {
+            Path csv = folder.resolve(spec.file());
+            if (Files.isRegularFile(csv)) {
+                JPanel panel = new JPanel(new BorderLayout());
+                panel.setName("results.plot." + spec.file());
+                panel.add(new JLabel("Reading " + spec.file() + "…", JLabel.CENTER));
+                tabs.addTab(spec.tab(), panel);
+                loadProtocolPlot(spec, csv, panel);
+            }
+        }
 
         save.setName("results.save");
         discard.setName("results.discard");
@@ -182,6 +192,87 @@ public final class ResultsDialog extends JDialog {
                 altitude.revalidate();
                 altitude.repaint();
                 plotsReady = true;
+            }
+        }.execute();
+    }
+
+    /**
+     * A protocol result file plotted per UAV: {@code x} and {@code y} name columns of a CSV with a {@code uav}
+     * column (the built-in protocols' files; docs/gui.md lists them).
+     */
+    record ProtocolPlot(String file, String tab, String title, String x, String xLabel, String y, String yLabel) {
+    }
+
+    static final List<ProtocolPlot> PROTOCOL_PLOTS = List.of(
+            new ProtocolPlot("lag.csv", "Lag", "Time lag against the reference flight (loadtest)", "mark_m",
+                    "distance along the path (m)", "lag_s", "lag (s)"),
+            new ProtocolPlot("formation.csv", "Formation error", "Distance to the formation slot (followme)",
+                    "time_s", "time (s)", "error_m", "error (m)"));
+
+    /** At most this many UAVs get a line of their own in a protocol plot (a legend of 1000 helps nobody). */
+    private static final int MAX_PLOT_SERIES = 40;
+
+    private void loadProtocolPlot(ProtocolPlot spec, Path csv, JPanel panel) {
+        new SwingWorker<XYSeriesCollection, Void>() {
+            @Override
+            protected XYSeriesCollection doInBackground() throws IOException {
+                List<String> lines = Files.readAllLines(csv);
+                if (lines.isEmpty()) {
+                    return new XYSeriesCollection();
+                }
+                List<String> header = List.of(lines.get(0).split(","));
+                int ui = header.indexOf("uav");
+                int xi = header.indexOf(spec.x());
+                int yi = header.indexOf(spec.y());
+                if (ui < 0 || xi < 0 || yi < 0) {
+                    throw new IOException(spec.file() + " lacks the columns uav, " + spec.x() + ", " + spec.y());
+                }
+                Map<Integer, XYSeries> byUav = new java.util.TreeMap<>();
+                for (String line : lines.subList(1, lines.size())) {
+                    String[] f = line.split(",");
+                    if (f.length <= Math.max(ui, Math.max(xi, yi))) {
+                        continue;
+                    }
+                    int uav = Integer.parseInt(f[ui].trim());
+                    XYSeries series = byUav.get(uav);
+                    if (series == null) {
+                        if (byUav.size() >= MAX_PLOT_SERIES) {
+                            continue;
+                        }
+                        series = new XYSeries("UAV " + uav, false, true);
+                        byUav.put(uav, series);
+                    }
+                    series.add(Double.parseDouble(f[xi]), Double.parseDouble(f[yi]), false);
+                }
+                XYSeriesCollection data = new XYSeriesCollection();
+                byUav.values().forEach(data::addSeries);
+                return data;
+            }
+
+            @Override
+            protected void done() {
+                panel.removeAll();
+                try {
+                    XYSeriesCollection data = get();
+                    JFreeChart chart = ChartFactory.createXYLineChart(spec.title(), spec.xLabel(), spec.yLabel(),
+                            data, PlotOrientation.VERTICAL, data.getSeriesCount() <= 20, true, false);
+                    style(chart);
+                    XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, false);
+                    for (int i = 0; i < data.getSeriesCount(); i++) {
+                        String key = String.valueOf(data.getSeriesKey(i));
+                        r.setSeriesPaint(i, UavPalette.color(Integer.parseInt(key.substring(4))));
+                        r.setSeriesStroke(i, new BasicStroke(1.5f));
+                    }
+                    chart.getXYPlot().setRenderer(r);
+                    panel.add(panel(chart));
+                } catch (ExecutionException e) {
+                    panel.add(new JLabel("Cannot read " + spec.file() + ": " + e.getCause().getMessage(),
+                            JLabel.CENTER));
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+                panel.revalidate();
+                panel.repaint();
             }
         }.execute();
     }

@@ -1,0 +1,67 @@
+package org.ardusim.link;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.concurrent.TimeUnit;
+import org.ardusim.copter.Controller;
+import org.ardusim.copter.ControllerConfig;
+import org.ardusim.copter.ParamResult;
+import org.ardusim.experiment.realuav.PtyBridge;
+import org.ardusim.vehicle.Fleet;
+import org.ardusim.vehicle.FleetConfig;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+@Timeout(value = 60, unit = TimeUnit.SECONDS)
+class SerialLinkTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void controllerOverAPtyHearsTheHeartbeatAndGetsAnswers() throws Exception {
+        PtyBridge.requireSocat();
+        try (Fleet fleet = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0));
+             PtyBridge pty = PtyBridge.toTcp(dir, "ttyV0", fleet.port(0));
+             NioLoop loop = new NioLoop("serial-test-loop")) {
+            SerialLink link = new SerialLink(loop, pty.path().toString(), 57_600);
+            link.openPort();
+            try (Controller c = new Controller(link, ControllerConfig.defaults(0)).start()) {
+                assertThat(c.awaitReady(Duration.ofSeconds(20))).as("heartbeat and position over the PTY").isTrue();
+                assertThat(c.telemetry().linkUp()).isTrue();
+                assertThat(link.isConnected()).isTrue();
+                ParamResult speed = c.getParam("WPNAV_SPEED");
+                assertThat(speed.ok()).as("%s", speed).isTrue();
+                assertThat(c.setParam("WPNAV_SPEED", 750).ok()).isTrue();
+                assertThat(c.getParam("WPNAV_SPEED").value()).isEqualTo(750.0);
+            }
+            assertThat(link.isConnected()).isFalse();
+            link.close();   // idempotent
+        }
+        assertThat(Thread.getAllStackTraces().keySet()).noneMatch(t -> t.getName().startsWith("serial-"));
+    }
+
+    @Test
+    void aMissingPortIsOneLineListingThePortsThatExist() {
+        try (NioLoop loop = new NioLoop("serial-test-loop")) {
+            SerialLink link = new SerialLink(loop, dir.resolve("ttyNOPE").toString(), 57_600);
+            assertThatThrownBy(link::openPort)
+                    .isInstanceOf(SerialLink.SerialPortException.class)
+                    .hasMessageContaining("ttyNOPE does not exist")
+                    .hasMessageContaining("ports found:")
+                    .satisfies(e -> assertThat(e.getMessage()).doesNotContain("\n"));
+            link.close();
+        }
+    }
+
+    @Test
+    void symbolicLinksAreResolvedToTheirDevice() throws Exception {
+        Path target = java.nio.file.Files.createFile(dir.resolve("dev"));
+        Path sym = java.nio.file.Files.createSymbolicLink(dir.resolve("serial0"), target);
+        assertThat(SerialLink.resolve(sym.toString())).isEqualTo(target.toRealPath().toString());
+        assertThat(SerialLink.resolve("/dev/ttyAMA0")).isEqualTo("/dev/ttyAMA0");
+    }
+}

@@ -57,9 +57,6 @@ final class UavCommand implements Callable<Integer> {
             description = "This UAV's id (uav.id); default: from the MAC address of the active interface.")
     String uavId;
 
-    @Option(names = "--uav-count", paramLabel = "N", description = "UAVs in the swarm (uav.uavCount; default id+1).")
-    String uavCount;
-
     @Option(names = "--protocol", paramLabel = "NAME", description = "Protocol to run (protocol.name).")
     String protocol;
 
@@ -163,9 +160,6 @@ final class UavCommand implements Callable<Integer> {
         }
         if (uavId != null) {
             c = c.withUavId(uavId);
-        }
-        if (uavCount != null) {
-            c = c.withUavCount(uavCount);
         }
         if (startNow) {
             c = c.withStartNow(true);

@@ -29,7 +29,7 @@ import org.ardusim.radio.UdpRadioConfig;
  * more group, {@code uav}:
  * <pre>{@code
  * { "uav": { "id": 2, "serialPort": "/dev/ttyAMA0", "baud": 57600,
- *            "broadcast": "192.168.1.255", "radioPort": 14650, "uavCount": 3, "startNow": false },
+ *            "broadcast": "192.168.1.255", "radioPort": 14650, "startNow": false },
  *   "protocol": { "name": "mission" }, "missions": { "path": "mission.waypoints" } }
  * }</pre>
  *
@@ -38,19 +38,18 @@ import org.ardusim.radio.UdpRadioConfig;
  * @param baud        its baud rate (default 57600)
  * @param broadcast   the WiFi subnet's broadcast address; no default (null until given)
  * @param radioPort   UDP port of the radio (default 14650)
- * @param uavCount    UAVs in the swarm as the protocol sees them; 0 = this UAV's id + 1
  * @param startNow    start the protocol on its own instead of waiting for the companion's setup and start
  * @param experiment  protocol, missions, mission options, output folder: the simulator's keys
  */
 public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, String broadcast, int radioPort,
-        int uavCount, boolean startNow, ExperimentConfig experiment) {
+        boolean startNow, ExperimentConfig experiment) {
 
     public static final String GROUP = "uav";
 
     /** Defaults: no id (MAC), /dev/ttyAMA0 at 57600, no broadcast address, port 14650, start on command. */
     public static RealUavConfig defaults() {
         return new RealUavConfig(OptionalInt.empty(), SerialLink.DEFAULT_PORT, SerialLink.DEFAULT_BAUD, null,
-                UdpRadioConfig.DEFAULT_PORT, 0, false, ExperimentConfig.defaults());
+                UdpRadioConfig.DEFAULT_PORT, false, ExperimentConfig.defaults());
     }
 
     /** Reads {@code file}: its {@code uav} group here, everything else as an experiment configuration. */
@@ -92,10 +91,9 @@ public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, Stri
                     case "baud" -> c.withBaud(v.getAsString());
                     case "broadcast" -> c.withBroadcast(v.getAsString());
                     case "radioPort" -> c.withRadioPort(v.getAsString());
-                    case "uavCount" -> c.withUavCount(v.getAsString());
                     case "startNow" -> c.withStartNow(v.getAsBoolean());
                     default -> throw new IllegalArgumentException("unknown key uav." + m.getKey()
-                            + " (known: id, serialPort, baud, broadcast, radioPort, uavCount, startNow)");
+                            + " (known: id, serialPort, baud, broadcast, radioPort, startNow)");
                 };
             } catch (IllegalArgumentException | IllegalStateException | UnsupportedOperationException e) {
                 problems.add(file + ": " + e.getMessage());
@@ -108,17 +106,17 @@ public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, Stri
     }
 
     public RealUavConfig withExperiment(ExperimentConfig e) {
-        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, uavCount, startNow, e);
+        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, startNow, e);
     }
 
     /** A UAV id: an integer 0..65535, or "mac" for the MAC-derived one. */
     public RealUavConfig withUavId(String text) {
         if (text.isBlank() || text.strip().equalsIgnoreCase("mac")) {
-            return new RealUavConfig(OptionalInt.empty(), serialPort, baud, broadcast, radioPort, uavCount, startNow,
+            return new RealUavConfig(OptionalInt.empty(), serialPort, baud, broadcast, radioPort, startNow,
                     experiment);
         }
         int id = integer("UAV id", text, 0, 65_535);
-        return new RealUavConfig(OptionalInt.of(id), serialPort, baud, broadcast, radioPort, uavCount, startNow,
+        return new RealUavConfig(OptionalInt.of(id), serialPort, baud, broadcast, radioPort, startNow,
                 experiment);
     }
 
@@ -126,31 +124,26 @@ public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, Stri
         if (port == null || port.isBlank()) {
             throw new IllegalArgumentException("serial port is empty (e.g. /dev/ttyAMA0)");
         }
-        return new RealUavConfig(uavId, port.strip(), baud, broadcast, radioPort, uavCount, startNow, experiment);
+        return new RealUavConfig(uavId, port.strip(), baud, broadcast, radioPort, startNow, experiment);
     }
 
     public RealUavConfig withBaud(String text) {
         return new RealUavConfig(uavId, serialPort, integer("baud rate", text, 1200, 4_000_000), broadcast, radioPort,
-                uavCount, startNow, experiment);
+                startNow, experiment);
     }
 
     public RealUavConfig withBroadcast(String address) {
         return new RealUavConfig(uavId, serialPort, baud, address == null || address.isBlank() ? null : address.strip(),
-                radioPort, uavCount, startNow, experiment);
+                radioPort, startNow, experiment);
     }
 
     public RealUavConfig withRadioPort(String text) {
-        return new RealUavConfig(uavId, serialPort, baud, broadcast, integer("radio port", text, 1, 65_535), uavCount,
-                startNow, experiment);
-    }
-
-    public RealUavConfig withUavCount(String text) {
-        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, integer("UAV count", text, 0, 65_536),
+        return new RealUavConfig(uavId, serialPort, baud, broadcast, integer("radio port", text, 1, 65_535),
                 startNow, experiment);
     }
 
     public RealUavConfig withStartNow(boolean now) {
-        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, uavCount, now, experiment);
+        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, now, experiment);
     }
 
     private static int integer(String what, String text, int min, int max) {
@@ -194,11 +187,6 @@ public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, Stri
         }
         return idFromMac().orElseThrow(() -> new IllegalArgumentException("UAV id missing and no network interface "
                 + "with a MAC address is up: set --uav-id N"));
-    }
-
-    /** UAVs the protocol is told about: uavCount, at least this id + 1. */
-    public int resolvedUavCount(int id) {
-        return Math.max(uavCount, id + 1);
     }
 
     /**

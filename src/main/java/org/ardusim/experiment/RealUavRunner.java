@@ -59,11 +59,20 @@ import org.slf4j.LoggerFactory;
  * telemetry at {@code output.pathSampleRateHz}); one link loop and the serial link's reader and writer; the UDP
  * radio's receiver; the protocol's threads (a {@link ProtocolThreads} this runner stops). {@link #stop} may be
  * called from any thread (the Ctrl-C hook): the protocol is stopped, the port closed, results marked INTERRUPTED.
+ *
+ * <p>The local view: as in the original ArduSim on a real multicopter, the protocol instance on a UAV sees a
+ * one-UAV experiment ({@code uavCount} 1, this UAV at slot {@link #SLOT}, its own mission only), so end
+ * conditions over "every UAV" mean this UAV. Its real id (configured or from the MAC address) goes into every
+ * radio datagram, the log and the results (path CSV, summary). Protocols that must tell UAVs apart by id across
+ * the swarm (follow-me's master) need the SPI's own-id seam that comes with the companion work (issue 9).
  */
 public final class RealUavRunner {
     private static final Logger LOG = LoggerFactory.getLogger(RealUavRunner.class);
     private static final Duration READY_TIMEOUT = Duration.ofSeconds(60);
     private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
+
+    /** This UAV's slot in the protocol's one-UAV view. */
+    public static final int SLOT = 0;
 
     private final RealUavConfig config;
     private final ExperimentConfig experiment;
@@ -128,7 +137,7 @@ public final class RealUavRunner {
         } catch (IllegalArgumentException e) {
             throw new ExperimentException(e.getMessage());
         }
-        int count = config.resolvedUavCount(uavId);
+        int count = 1;   // the local view: see the class comment
         Protocol protocol;
         try {
             protocol = Protocols.byName(experiment.protocol().name());
@@ -141,19 +150,13 @@ public final class RealUavRunner {
             throw new ExperimentException("protocol " + protocol.name() + " needs a mission: set missions.path "
                     + "(--missions FILE), a .waypoints file beside the jar or in the configuration");
         }
-        // The protocol indexes missions by UAV id; a real UAV knows only its own, so every slot holds it.
-        List<Mission> missions = mine.map(m -> Collections.nCopies(count, m)).orElse(List.of());
+        List<Mission> missions = mine.map(List::of).orElse(List.of());
         var home = experiment.home();
         double originLat = mine.map(m -> m.home().latDeg()).orElse(home.latDeg());
         double originLon = mine.map(m -> m.home().lonDeg()).orElse(home.lonDeg());
         ExperimentInfo info = new ExperimentInfo(count, originLat, originLon, missions, experiment.missionOptions(),
                 experiment.simulation().seed(), 1.0);
         ExperimentConfig effective = experiment;
-        try {
-            effective = experiment.withValue(ConfigKeys.UAVS_COUNT.name(), count);
-        } catch (org.ardusim.experiment.config.ConfigException e) {
-            LOG.debug("uavs.count {} not recorded: {}", count, e.problems());
-        }
         return new Plan(uavId, count, protocol, mine.map(List::of).orElse(List.of()), broadcast, info, effective);
     }
 
@@ -213,7 +216,7 @@ public final class RealUavRunner {
         Plan plan = prepare();
         int id = plan.uavId();
         moveTo(RealUavState.CONNECTING);
-        log("UAV " + id + " (of " + plan.uavCount() + "), protocol " + plan.protocol().name() + ", serial "
+        log("UAV " + id + ", protocol " + plan.protocol().name() + ", serial "
                 + config.serialPort() + " at " + config.baud() + " baud, radio "
                 + plan.broadcast().getHostAddress() + ":" + config.radioPort());
         NioLoop loop = null;
@@ -291,8 +294,8 @@ public final class RealUavRunner {
         boolean testStarted = false;
         try {
             protocol.initialize(plan.info());
-            UavContext context = new UavContext(protocol.name(), id, plan.uavCount(), controller, radio, clock,
-                    plan.info().mission(id), threads);
+            UavContext context = new UavContext(protocol.name(), SLOT, plan.uavCount(), controller, radio, clock,
+                    plan.info().mission(SLOT), threads);
             boolean go = true;
             if (protocol.hasSetup()) {
                 log("waiting for the setup command");

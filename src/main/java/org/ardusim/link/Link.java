@@ -2,8 +2,8 @@ package org.ardusim.link;
 
 /**
  * A byte transport carrying MAVLink frames to one flight controller. Implementations: {@link TcpClientLink}
- * (SITL and the embedded fleet), {@link InMemoryLink} (tests); a serial link (Pixhawk on a companion
- * computer) implements this same interface in a later issue.
+ * (SITL and the embedded fleet), {@link InMemoryLink} (tests), {@link SerialLink} (a Pixhawk on a companion
+ * computer's serial port).
  *
  * <p>Threading: the handler is called on {@link #loop()}. {@link #send} may be called from any thread,
  * never blocks and copies the bytes; when the link is down or its outbound buffer is full the bytes are

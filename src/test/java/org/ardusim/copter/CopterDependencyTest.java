@@ -15,7 +15,7 @@ class CopterDependencyTest {
     @ArchTest
     static final ArchRule linkUsesOnlyMavlink = classes().that().resideInAPackage("org.ardusim.link..")
             .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.link..", "org.ardusim.mavlink..",
-                    "java..", "org.slf4j..");
+                    "java..", "org.slf4j..", "com.fazecast.jSerialComm..");   // SerialLink (DESIGN: link/ owns serial)
 
     @ArchTest
     static final ArchRule copterUsesLinkMavlinkAndGeodesy = classes().that().resideInAPackage("org.ardusim.copter..")

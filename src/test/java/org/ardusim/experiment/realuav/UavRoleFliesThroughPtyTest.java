@@ -91,7 +91,7 @@ class UavRoleFliesThroughPtyTest {
         try (var files = Files.list(folder)) {
             List<String> names = files.map(p -> p.getFileName().toString()).sorted().toList();
             assertThat(names).contains("config.json", "summary.json", "report.txt", "run.log", "paths.kml");
-            assertThat(names).anyMatch(n -> n.endsWith(".csv") && n.contains("4"));
+            assertThat(names).contains("path_4.csv");
         }
         // nothing of the run is left running: serial threads, link loop, radio, protocol threads
         Thread.sleep(200);

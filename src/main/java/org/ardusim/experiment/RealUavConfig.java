@@ -220,7 +220,7 @@ public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, Stri
     }
 
     /** The last byte of a MAC address, 0..255. */
-    static int idFromMac(byte[] mac) {
+    public static int idFromMac(byte[] mac) {
         return mac[mac.length - 1] & 0xff;
     }
 }

@@ -382,7 +382,9 @@ class VehicleTcpTest {
 
     @Test
     void loiterThrottleMidHoldsAndLowDescends() throws Exception {
-        h.start(1, 20);
+        // speed-up 5, not 20: an RC override lapses after RC_OVERRIDE_TIME (3 s of vehicle time), which at 20x is
+        // 0.15 s of wall time — less than a loaded machine may keep this test's thread waiting
+        h.start(1, 5);
         TestGcs g = h.gcs(0);
         takeoff(g, 15);
         g.awaitPosition(q -> q.relativeAlt() > 14_900 && Math.abs(q.vz()) < 5, T);

@@ -18,7 +18,7 @@ import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.collision.CollisionEvent;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ExperimentConfig;
-import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.output.Outcome;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;

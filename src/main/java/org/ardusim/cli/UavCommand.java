@@ -12,7 +12,7 @@ import org.ardusim.experiment.RealUavStartSignal;
 import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ConfigKeys;
-import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.output.Outcome;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;

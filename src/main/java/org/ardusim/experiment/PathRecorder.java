@@ -5,7 +5,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import org.ardusim.copter.Telemetry;
-import org.ardusim.experiment.results.PathSample;
+import org.ardusim.experiment.output.PathSample;
 
 /**
  * Samples every UAV's telemetry snapshot into {@link PathSample}s (the rows of {@code path_<id>.csv}) and remembers

@@ -2,8 +2,8 @@ package org.ardusim.experiment;
 
 import java.nio.file.Path;
 import java.util.Optional;
-import org.ardusim.experiment.results.Outcome;
-import org.ardusim.experiment.results.RunSummary;
+import org.ardusim.experiment.output.Outcome;
+import org.ardusim.experiment.output.RunSummary;
 
 /**
  * How a run ended.

@@ -36,8 +36,8 @@ class ExperimentDependenciesTest {
 
     @Test
     void theResultsWritersUseOnlyTheirNeighboursMissionsGsonAndTheJdk() {
-        classes().that().resideInAPackage("org.ardusim.experiment.results..")
-                .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.experiment.results..",
+        classes().that().resideInAPackage("org.ardusim.experiment.output..")
+                .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.experiment.output..",
                         "org.ardusim.experiment.config..", "org.ardusim.experiment.collision..",
                         "org.ardusim.mission..", "com.google.gson..", "java..")
                 .check(EXPERIMENT);

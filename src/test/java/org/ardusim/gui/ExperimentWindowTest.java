@@ -20,7 +20,7 @@ import javax.swing.JOptionPane;
 import javax.swing.JRootPane;
 import org.ardusim.experiment.ExperimentState;
 import org.ardusim.experiment.config.ExperimentConfig;
-import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.output.Outcome;
 import org.ardusim.gui.map.TileSource;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;

@@ -10,7 +10,7 @@ import java.time.Duration;
 import java.util.Optional;
 import javax.swing.JTabbedPane;
 import org.ardusim.experiment.RunResult;
-import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.output.Outcome;
 import org.jfree.chart.ChartPanel;
 import org.jfree.chart.plot.XYPlot;
 import org.junit.jupiter.api.AfterEach;

@@ -11,7 +11,7 @@ import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.ExperimentState;
 import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.config.ExperimentConfig;
-import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.output.Outcome;
 import org.ardusim.protocol.mission.MissionProtocol;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;

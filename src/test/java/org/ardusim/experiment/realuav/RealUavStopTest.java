@@ -15,7 +15,7 @@ import org.ardusim.experiment.RealUavConfig;
 import org.ardusim.experiment.RealUavRunner;
 import org.ardusim.experiment.RealUavStartSignal;
 import org.ardusim.experiment.RunResult;
-import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.output.Outcome;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;

@@ -11,9 +11,9 @@ import java.nio.file.Path;
 import java.util.List;
 import javax.xml.parsers.DocumentBuilderFactory;
 import org.ardusim.experiment.config.ExperimentConfig;
-import org.ardusim.experiment.results.PathCsv;
-import org.ardusim.experiment.results.PathSample;
-import org.ardusim.experiment.results.ResultsWriter;
+import org.ardusim.experiment.output.PathCsv;
+import org.ardusim.experiment.output.PathSample;
+import org.ardusim.experiment.output.ResultsWriter;
 import org.ardusim.mission.MissionFiles;
 
 /** Reading a results folder back, for the end-to-end tests. */

@@ -12,7 +12,7 @@ import java.util.Set;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.config.ExperimentConfig;
-import org.ardusim.experiment.results.Outcome;
+import org.ardusim.experiment.output.Outcome;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;

@@ -1,4 +1,4 @@
-package org.ardusim.experiment.results;
+package org.ardusim.experiment.output;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;

@@ -1,4 +1,4 @@
-package org.ardusim.experiment.results;
+package org.ardusim.experiment.output;
 
 import com.google.gson.GsonBuilder;
 import com.google.gson.JsonArray;

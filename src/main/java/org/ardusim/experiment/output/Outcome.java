@@ -1,4 +1,4 @@
-package org.ardusim.experiment.results;
+package org.ardusim.experiment.output;
 
 /** How a run ended: the {@code outcome} of summary.json and the first line of report.txt. */
 public enum Outcome {

@@ -1,4 +1,4 @@
-package org.ardusim.experiment.results;
+package org.ardusim.experiment.output;
 
 import java.io.IOException;
 import java.nio.file.AtomicMoveNotSupportedException;

@@ -1,4 +1,4 @@
-package org.ardusim.experiment.results;
+package org.ardusim.experiment.output;
 
 import java.util.Objects;
 

@@ -1,0 +1,12 @@
+/**
+ * A run's results folder (docs/results.md): {@link org.ardusim.experiment.output.ResultsFolder} (unique name,
+ * written as {@code <name>.incomplete/} and renamed when whole), {@link org.ardusim.experiment.output.ResultsWriter}
+ * and one class per file format (path CSV, KML, ns-2, BonnMotion, summary JSON, text report), fed with neutral
+ * records the runner fills from telemetry and the radio: {@link org.ardusim.experiment.output.PathSample},
+ * {@link org.ardusim.experiment.output.RunSummary}, {@link org.ardusim.experiment.output.RadioStatistics}.
+ * Per-UAV figures come from {@link org.ardusim.experiment.output.FlightStatistics} (pure).
+ *
+ * <p>May import: {@code org.ardusim.experiment.config}, {@code org.ardusim.experiment.collision},
+ * {@code org.ardusim.mission} (missions KML), Gson and the JDK.
+ */
+package org.ardusim.experiment.output;

@@ -45,7 +45,7 @@ class ExperimentDependenciesTest {
 
     @Test
     void everyExperimentPackageHasAPackageInfo() {
-        for (String p : new String[] {"", "/config", "/collision", "/results"}) {
+        for (String p : new String[] {"", "/config", "/collision", "/output"}) {
             assertThat(Path.of("src/main/java/org/ardusim/experiment" + p + "/package-info.java"))
                     .as("package-info of experiment" + p).exists();
         }

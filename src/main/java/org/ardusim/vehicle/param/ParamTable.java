@@ -15,8 +15,8 @@ import java.util.Map;
 
 /**
  * The parameter registry: every parameter a vehicle serves, in index order (alphabetical, like SITL's list),
- * immutable and shared by all vehicles. Built once from ArduCopter SITL 4.7's reported defaults (a resource copy of
- * {@code arducopter-params.csv}) overlaid with {@link KnownParams}, which adds range, unit and doc for the
+ * immutable and shared by all vehicles. Built once from ArduCopter SITL 4.7's reported defaults (the resource
+ * {@code sitl-param-defaults.csv}, what that SITL reported at boot) overlaid with {@link KnownParams}, which adds range, unit and doc for the
  * parameters the embedded vehicle acts on (and a few SITL does not list, such as the SR0_* stream rates).
  * {@code SYSID_THISMAV} is an alias of {@code MAV_SYSID} (4.7's new name): both names read and write one value.
  */
@@ -82,9 +82,9 @@ public final class ParamTable {
 
     private static ParamTable load() {
         Map<String, ParamDef> byName = new LinkedHashMap<>();
-        try (InputStream in = ParamTable.class.getResourceAsStream("arducopter-params.csv")) {
+        try (InputStream in = ParamTable.class.getResourceAsStream("sitl-param-defaults.csv")) {
             if (in == null) {
-                throw new IllegalStateException("arducopter-params.csv missing from the class path");
+                throw new IllegalStateException("sitl-param-defaults.csv missing from the class path");
             }
             BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.US_ASCII));
             String line = r.readLine(); // header

@@ -17,7 +17,8 @@ import java.util.Map;
  * The parameter registry: every parameter a vehicle serves, in index order (alphabetical, like SITL's list),
  * immutable and shared by all vehicles. Built once from ArduCopter SITL 4.7's reported defaults (the resource
  * {@code sitl-param-defaults.csv}, what that SITL reported at boot) overlaid with {@link KnownParams}, which
- * adds range, unit and doc for the parameters the embedded vehicle acts on (and a few SITL does not list, such as the SR0_* stream rates).
+ * adds range, unit and doc for the parameters the embedded vehicle acts on (and a few SITL does not list, such
+ * as the SR0_* stream rates).
  * {@code SYSID_THISMAV} is an alias of {@code MAV_SYSID} (4.7's new name): both names read and write one value.
  */
 public final class ParamTable {

@@ -783,20 +783,33 @@ public final class ExperimentRunner {
         RunSummary summary = new RunSummary(protocol.name(), outcome, reason, startedAt, Instant.now(), testDurationS,
                 config.simulation().seed(), uavs, RadioStatistics.ofPerUav(perUav), collisions,
                 protocolText == null ? "" : protocolText);
+        return writeResults(writer, summary, plan.effective(), plan.missions(), paths, protocol, logCapture,
+                this::log);
+    }
+
+    /**
+     * Writes a run's whole results folder (the simulator's and a real UAV's alike) and finishes it; a failure of
+     * the protocol's own files is logged and the rest still written; a failure to write the folder makes the run
+     * FAILED, the folder left incomplete.
+     */
+    static RunResult writeResults(ResultsWriter writer, RunSummary summary, ExperimentConfig effective,
+            List<Mission> missions, Map<Integer, List<PathSample>> paths, Protocol protocol, RunLogCapture runLog,
+            java.util.function.Consumer<String> log) {
         try {
-            writer.writeConfig(plan.effective());
-            writer.writeMissions(plan.missions());
-            writer.writePaths(paths, config.simulation().seed());
+            writer.writeConfig(effective);
+            writer.writeMissions(missions);
+            writer.writePaths(paths, effective.simulation().seed());
             try {
                 protocol.writeResults(writer.dir());
             } catch (IOException | RuntimeException e) {
-                log("the protocol's own result files failed: " + oneLine(e));
+                log.accept("the protocol's own result files failed: " + oneLine(e));
             }
             writer.writeSummary(summary);
-            log("results written: " + writer.folder().name());
-            writer.appendLog(logCapture.lines());
+            log.accept("results written: " + writer.folder().name());
+            writer.appendLog(runLog.lines());
             Path folder = writer.finish();
-            return new RunResult(outcome, reason, Optional.of(folder), Optional.of(summary));
+            return new RunResult(summary.outcome(), summary.outcomeReason(), Optional.of(folder),
+                    Optional.of(summary));
         } catch (IOException e) {
             LOG.error("writing the results into {} failed: {}", writer.dir(), e.toString());
             return new RunResult(Outcome.FAILED, "writing results failed: " + oneLine(e) + " (folder left as "

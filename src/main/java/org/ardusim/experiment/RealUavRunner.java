@@ -389,25 +389,8 @@ public final class RealUavRunner {
         RunSummary summary = new RunSummary(protocol.name(), outcome, reason, startedAt, Instant.now(), testDurationS,
                 experiment.simulation().seed(), uavs, RadioStatistics.ofPerUav(perUav), List.of(),
                 protocolText == null ? "" : protocolText);
-        try {
-            writer.writeConfig(plan.effective());
-            writer.writeMissions(plan.missions());
-            writer.writePaths(paths, experiment.simulation().seed());
-            try {
-                protocol.writeResults(writer.dir());
-            } catch (IOException | RuntimeException e) {
-                log("the protocol's own result files failed: " + oneLine(e));
-            }
-            writer.writeSummary(summary);
-            log("results written: " + writer.folder().name());
-            writer.appendLog(runLog.lines());
-            Path folder = writer.finish();
-            return new RunResult(outcome, reason, Optional.of(folder), Optional.of(summary));
-        } catch (IOException e) {
-            LOG.error("writing the results into {} failed: {}", writer.dir(), e.toString());
-            return new RunResult(Outcome.FAILED, "writing results failed: " + oneLine(e) + " (folder left as "
-                    + writer.dir() + ")", Optional.empty(), Optional.of(summary));
-        }
+        return ExperimentRunner.writeResults(writer, summary, plan.effective(), plan.missions(), paths, protocol,
+                runLog, this::log);
     }
 
     private RunResult notStarted(String why) {

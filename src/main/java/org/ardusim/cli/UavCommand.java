@@ -107,7 +107,7 @@ final class UavCommand implements Callable<Integer> {
                     + "use --start-now (uav.startNow) to start on its own");
             return Main.EXIT_USAGE;
         }
-        RealUavRunner runner = new RealUavRunner(config, RealUavStartSignal.immediate());
+        RealUavRunner runner = new RealUavRunner(config, RealUavStartSignal.immediate(config.resolvedUavId()));
         CountDownLatch reported = new CountDownLatch(1);
         Thread hook = new Thread(() -> {
             runner.stop("interrupted by a signal (Ctrl-C)");

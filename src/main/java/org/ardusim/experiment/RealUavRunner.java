@@ -299,7 +299,7 @@ public final class RealUavRunner {
             boolean go = true;
             if (protocol.hasSetup()) {
                 log("waiting for the setup command");
-                go = signal.await(RealUavStartSignal.Step.SETUP, stopRequested);
+                go = signal.awaitSetup(stopRequested).isPresent();
                 if (go) {
                     moveTo(RealUavState.SETUP);
                     protocol.setup(context);
@@ -307,7 +307,7 @@ public final class RealUavRunner {
             }
             if (go) {
                 log("waiting for the start command");
-                go = signal.await(RealUavStartSignal.Step.START, stopRequested);
+                go = signal.awaitStart(stopRequested);
             }
             if (!go || stopRequested.getCount() == 0) {
                 outcome = Outcome.INTERRUPTED;

@@ -46,7 +46,7 @@ class RealUavStopTest {
                 .withHomes(List.of(new Home(39.482, -0.346, 0, 0)));
         try (Fleet fleet = Fleet.start(fc);
              PtyBridge pty = PtyBridge.toTcp(dir, "ttyV1", fleet.port(0))) {
-            RealUavRunner runner = new RealUavRunner(RealUavConfig.load(config), RealUavStartSignal.immediate());
+            RealUavRunner runner = new RealUavRunner(RealUavConfig.load(config), RealUavStartSignal.immediate(0));
             CompletableFuture<RunResult> run = CompletableFuture.supplyAsync(() -> {
                 try {
                     return runner.run();

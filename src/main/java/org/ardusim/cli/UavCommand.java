@@ -13,6 +13,9 @@ import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ConfigKeys;
 import org.ardusim.experiment.output.Outcome;
+import org.ardusim.experiment.remote.ControlConfig;
+import org.ardusim.experiment.remote.ControlKey;
+import org.ardusim.experiment.remote.UavControlEndpoint;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -75,6 +78,14 @@ final class UavCommand implements Callable<Integer> {
             + "start commands (uav.startNow).")
     boolean startNow;
 
+    @Option(names = "--control-port", paramLabel = "P", description = "UDP port of the control channel to the PC "
+            + "companion (uav.controlPort; default 14651).")
+    String controlPort;
+
+    @Option(names = "--control-key", paramLabel = "PASSPHRASE", description = "Passphrase the companion uses too "
+            + "(uav.controlKey; default: the built-in key, which keeps other programs out but not another companion).")
+    String controlKey;
+
     @Option(names = "--verbose", description = "Show the INFO log on standard error too (run.log always has it).")
     boolean verbose;
 
@@ -102,12 +113,20 @@ final class UavCommand implements Callable<Integer> {
             err.println("ardusim uav: " + e.getMessage());
             return Main.EXIT_USAGE;
         }
-        if (!config.startNow()) {
-            err.println("ardusim uav: waiting for the PC companion's commands is not available yet: "
-                    + "use --start-now (uav.startNow) to start on its own");
-            return Main.EXIT_USAGE;
+        RealUavRunner runner = new RealUavRunner(config);
+        UavControlEndpoint endpoint = null;
+        RealUavStartSignal signal;
+        if (config.startNow()) {
+            signal = RealUavStartSignal.immediate(config.resolvedUavId());
+        } else {
+            try {
+                endpoint = openControl(config, runner, err);
+            } catch (IllegalArgumentException | java.io.UncheckedIOException e) {
+                err.println("ardusim uav: " + Main.oneLine(e));
+                return RunCommand.EXIT_FAILED;
+            }
+            signal = endpoint;
         }
-        RealUavRunner runner = new RealUavRunner(config, RealUavStartSignal.immediate(config.resolvedUavId()));
         CountDownLatch reported = new CountDownLatch(1);
         Thread hook = new Thread(() -> {
             runner.stop("interrupted by a signal (Ctrl-C)");
@@ -119,7 +138,7 @@ final class UavCommand implements Callable<Integer> {
         }, "ardusim-uav-shutdown");
         Runtime.getRuntime().addShutdownHook(hook);
         try {
-            RunResult r = runner.run();
+            RunResult r = runner.run(signal);
             err.println("ardusim uav: " + r.outcome() + " — " + r.reason());
             r.folder().ifPresent(f -> System.out.println(f.toAbsolutePath()));
             System.out.flush();
@@ -135,6 +154,9 @@ final class UavCommand implements Callable<Integer> {
             org.slf4j.LoggerFactory.getLogger(UavCommand.class).debug("internal error", e);
             return RunCommand.EXIT_FAILED;
         } finally {
+            if (endpoint != null) {
+                endpoint.close();
+            }
             err.flush();
             reported.countDown();
             try {
@@ -143,6 +165,21 @@ final class UavCommand implements Callable<Integer> {
                 // the JVM is shutting down (Ctrl-C): the hook is running
             }
         }
+    }
+
+    /** The control channel to the companion: this UAV's status out, its commands in. */
+    private static UavControlEndpoint openControl(RealUavConfig config, RealUavRunner runner, PrintStream err) {
+        ControlKey key;
+        if (config.controlKey() == null) {
+            key = ControlKey.defaultKey();
+            err.println("ardusim uav: warning: the control channel uses the built-in key: any ArduSim companion on "
+                    + "this network can command this UAV; set uav.controlKey (--control-key) on it and the companion");
+        } else {
+            key = ControlKey.fromPassphrase(config.controlKey());
+        }
+        ControlConfig cc = ControlConfig.of(config.broadcastAddress(), key).withPort(config.controlPort());
+        int id = config.resolvedUavId();
+        return new UavControlEndpoint(id, cc, () -> UavStatusOf.status(id, runner.status()), runner::emergency);
     }
 
     RealUavConfig applyFlags(RealUavConfig c) throws ConfigException {
@@ -163,6 +200,12 @@ final class UavCommand implements Callable<Integer> {
         }
         if (startNow) {
             c = c.withStartNow(true);
+        }
+        if (controlPort != null) {
+            c = c.withControlPort(controlPort);
+        }
+        if (controlKey != null) {
+            c = c.withControlKey(controlKey);
         }
         var e = c.experiment();
         if (protocol != null) {

@@ -29,7 +29,8 @@ import org.ardusim.radio.UdpRadioConfig;
  * more group, {@code uav}:
  * <pre>{@code
  * { "uav": { "id": 2, "serialPort": "/dev/ttyAMA0", "baud": 57600,
- *            "broadcast": "192.168.1.255", "radioPort": 14650, "startNow": false },
+ *            "broadcast": "192.168.1.255", "radioPort": 14650, "startNow": false,
+ *            "controlPort": 14651, "controlKey": "a passphrase" },
  *   "protocol": { "name": "mission" }, "missions": { "path": "mission.waypoints" } }
  * }</pre>
  *
@@ -39,17 +40,22 @@ import org.ardusim.radio.UdpRadioConfig;
  * @param broadcast   the WiFi subnet's broadcast address; no default (null until given)
  * @param radioPort   UDP port of the radio (default 14650)
  * @param startNow    start the protocol on its own instead of waiting for the companion's setup and start
+ * @param controlPort UDP port of the control channel to the PC companion (default 14651)
+ * @param controlKey  passphrase authenticating the control channel; null = the built-in default key
  * @param experiment  protocol, missions, mission options, output folder: the simulator's keys
  */
 public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, String broadcast, int radioPort,
-        boolean startNow, ExperimentConfig experiment) {
+        boolean startNow, int controlPort, String controlKey, ExperimentConfig experiment) {
 
     public static final String GROUP = "uav";
+
+    /** The control channel's default port (the companion's too). */
+    public static final int DEFAULT_CONTROL_PORT = 14651;
 
     /** Defaults: no id (MAC), /dev/ttyAMA0 at 57600, no broadcast address, port 14650, start on command. */
     public static RealUavConfig defaults() {
         return new RealUavConfig(OptionalInt.empty(), SerialLink.DEFAULT_PORT, SerialLink.DEFAULT_BAUD, null,
-                UdpRadioConfig.DEFAULT_PORT, false, ExperimentConfig.defaults());
+                UdpRadioConfig.DEFAULT_PORT, false, DEFAULT_CONTROL_PORT, null, ExperimentConfig.defaults());
     }
 
     /** Reads {@code file}: its {@code uav} group here, everything else as an experiment configuration. */
@@ -92,8 +98,10 @@ public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, Stri
                     case "broadcast" -> c.withBroadcast(v.getAsString());
                     case "radioPort" -> c.withRadioPort(v.getAsString());
                     case "startNow" -> c.withStartNow(v.getAsBoolean());
+                    case "controlPort" -> c.withControlPort(v.getAsString());
+                    case "controlKey" -> c.withControlKey(v.getAsString());
                     default -> throw new IllegalArgumentException("unknown key uav." + m.getKey()
-                            + " (known: id, serialPort, baud, broadcast, radioPort, startNow)");
+                            + " (known: id, serialPort, baud, broadcast, radioPort, startNow, controlPort, controlKey)");
                 };
             } catch (IllegalArgumentException | IllegalStateException | UnsupportedOperationException e) {
                 problems.add(file + ": " + e.getMessage());
@@ -106,44 +114,66 @@ public record RealUavConfig(OptionalInt uavId, String serialPort, int baud, Stri
     }
 
     public RealUavConfig withExperiment(ExperimentConfig e) {
-        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, startNow, e);
+        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, startNow, controlPort, controlKey,
+                e);
+    }
+
+    /** Every field but the passphrase (never logged). */
+    @Override
+    public String toString() {
+        return "RealUavConfig[uavId=" + uavId + ", serialPort=" + serialPort + ", baud=" + baud + ", broadcast="
+                + broadcast + ", radioPort=" + radioPort + ", startNow=" + startNow + ", controlPort=" + controlPort
+                + ", controlKey=" + (controlKey == null ? "default" : "(set)") + "]";
     }
 
     /** A UAV id: an integer 0..65535, or "mac" for the MAC-derived one. */
     public RealUavConfig withUavId(String text) {
         if (text.isBlank() || text.strip().equalsIgnoreCase("mac")) {
             return new RealUavConfig(OptionalInt.empty(), serialPort, baud, broadcast, radioPort, startNow,
-                    experiment);
+                    controlPort, controlKey, experiment);
         }
         int id = integer("UAV id", text, 0, 65_535);
         return new RealUavConfig(OptionalInt.of(id), serialPort, baud, broadcast, radioPort, startNow,
-                experiment);
+                controlPort, controlKey, experiment);
     }
 
     public RealUavConfig withSerialPort(String port) {
         if (port == null || port.isBlank()) {
             throw new IllegalArgumentException("serial port is empty (e.g. /dev/ttyAMA0)");
         }
-        return new RealUavConfig(uavId, port.strip(), baud, broadcast, radioPort, startNow, experiment);
+        return new RealUavConfig(uavId, port.strip(), baud, broadcast, radioPort, startNow, controlPort, controlKey,
+                experiment);
     }
 
     public RealUavConfig withBaud(String text) {
         return new RealUavConfig(uavId, serialPort, integer("baud rate", text, 1200, 4_000_000), broadcast, radioPort,
-                startNow, experiment);
+                startNow, controlPort, controlKey, experiment);
     }
 
     public RealUavConfig withBroadcast(String address) {
         return new RealUavConfig(uavId, serialPort, baud, address == null || address.isBlank() ? null : address.strip(),
-                radioPort, startNow, experiment);
+                radioPort, startNow, controlPort, controlKey, experiment);
     }
 
     public RealUavConfig withRadioPort(String text) {
         return new RealUavConfig(uavId, serialPort, baud, broadcast, integer("radio port", text, 1, 65_535),
-                startNow, experiment);
+                startNow, controlPort, controlKey, experiment);
     }
 
     public RealUavConfig withStartNow(boolean now) {
-        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, now, experiment);
+        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, now, controlPort, controlKey,
+                experiment);
+    }
+
+    public RealUavConfig withControlPort(String text) {
+        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, startNow,
+                integer("control port", text, 1, 65_535), controlKey, experiment);
+    }
+
+    /** The control channel's passphrase; blank = the built-in default key. */
+    public RealUavConfig withControlKey(String passphrase) {
+        return new RealUavConfig(uavId, serialPort, baud, broadcast, radioPort, startNow, controlPort,
+                passphrase == null || passphrase.isBlank() ? null : passphrase, experiment);
     }
 
     private static int integer(String what, String text, int min, int max) {

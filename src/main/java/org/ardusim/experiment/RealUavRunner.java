@@ -20,6 +20,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import org.ardusim.copter.CommandResult;
 import org.ardusim.copter.Controller;
+import org.ardusim.copter.Copter;
 import org.ardusim.copter.ControllerConfig;
 import org.ardusim.copter.Telemetry;
 import org.ardusim.experiment.config.ConfigKeys;
@@ -36,6 +37,7 @@ import org.ardusim.link.SerialLink;
 import org.ardusim.mission.Mission;
 import org.ardusim.mission.MissionFiles;
 import org.ardusim.mission.MissionFormatException;
+import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.Protocol;
@@ -51,54 +53,80 @@ import org.slf4j.LoggerFactory;
 
 /**
  * One real UAV's experiment: the Controller over a serial port to the flight controller, the radio over UDP
- * broadcast, the protocol's lifecycle for this one UAV (configure, initialize, setup, start, end condition), and
- * the results folder at the end, written by the same {@link ResultsWriter} as the simulator's. No fleet, no
- * simulated medium, no GUI; real time (speed-up 1).
+ * broadcast, the protocol's lifecycle for this one UAV (configure, wait for setup, initialize, setup, wait for
+ * start, start, end condition), and the results folder at the end, written by the same {@link ResultsWriter} as
+ * the simulator's. No fleet, no simulated medium, no GUI; real time (speed-up 1).
  *
- * <p>Threads: the caller's thread runs {@link #run()} (preparation, then the supervisor loop sampling the
+ * <p>The swarm view: the setup command ({@link RealUavStartSignal#awaitSetup}) names the swarm the PC companion
+ * hears ({@link Swarm}); the protocol sees it as the simulator's experiment: {@code uavCount} = the swarm's
+ * size, this UAV = its index in the swarm sorted by id (the lowest id is the protocol's UAV 0), the members'
+ * positions as {@link ExperimentInfo#ground}, the origin of local coordinates at the first member. Only this
+ * UAV's mission is known here: it is the context's mission ({@link UavContext#mission}); {@code info.missions()}
+ * holds it only when the UAV flies alone. {@code --start-now} is a swarm of one. The real id goes into every
+ * radio datagram, the log and the results (path CSV, summary).
+ *
+ * <p>Emergencies ({@link #emergency}, from the companion at any time): the protocol's threads are interrupted and
+ * its Copter refuses every further flight command ({@link GatedCopter}), then LAND, RTL or RC release + LOITER
+ * is sent to the flight controller; the run goes on recording the path until the multicopter is disarmed (or
+ * a stop), and ends INTERRUPTED naming the emergency.
+ *
+ * <p>Threads: the caller's thread runs {@link #run} (preparation, setup, then the supervisor loop sampling the
  * telemetry at {@code output.pathSampleRateHz}); one link loop and the serial link's reader and writer; the UDP
- * radio's receiver; the protocol's threads (a {@link ProtocolThreads} this runner stops). {@link #stop} may be
- * called from any thread (the Ctrl-C hook): the protocol is stopped, the port closed, results marked INTERRUPTED.
- *
- * <p>The local view: as in the original ArduSim on a real multicopter, the protocol instance on a UAV sees a
- * one-UAV experiment ({@code uavCount} 1, this UAV at slot {@link #SLOT}, its own mission only), so end
- * conditions over "every UAV" mean this UAV. Its real id (configured or from the MAC address) goes into every
- * radio datagram, the log and the results (path CSV, summary). Protocols that must tell UAVs apart by id across
- * the swarm (follow-me's master) need the SPI's own-id seam that comes with the companion work (issue 9).
+ * radio's receiver; the protocol's threads (a {@link ProtocolThreads} this runner stops). {@link #stop} and
+ * {@link #emergency} may be called from any thread.
  */
 public final class RealUavRunner {
     private static final Logger LOG = LoggerFactory.getLogger(RealUavRunner.class);
     private static final Duration READY_TIMEOUT = Duration.ofSeconds(60);
     private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
 
-    /** This UAV's slot in the protocol's one-UAV view. */
-    public static final int SLOT = 0;
-
     private final RealUavConfig config;
     private final ExperimentConfig experiment;
-    private final RealUavStartSignal signal;
     private final CountDownLatch stopRequested = new CountDownLatch(1);
     private final CountDownLatch finished = new CountDownLatch(1);
     private final RunLogCapture runLog = new RunLogCapture();
+    private final ProtocolThreads threads = new ProtocolThreads();
+    private final Object emergencyLock = new Object();
     private volatile String stopReason = "stopped";
     private volatile RealUavState state = RealUavState.PREPARING;
+    private volatile Controller controller;
+    private volatile Protocol protocol;
+    private volatile int slot = -1;
+    private volatile Emergency emergency;
+    private volatile Thread setupThread;
+    /** Counted down by a stop or the first emergency: what the signal's waits watch. */
+    private final CountDownLatch stopOrEmergency = new CountDownLatch(1);
 
-    /** Where the run is; logged at each change. */
-    public enum RealUavState { PREPARING, CONNECTING, CONFIGURED, SETUP, TEST_IN_PROGRESS, WRITING_RESULTS, ENDED }
+    /** Where the run is; logged at each change and told to the companion in every status. */
+    public enum RealUavState {
+        PREPARING, CONNECTING, WAITING_SETUP, SETUP, READY_TO_START, TEST_IN_PROGRESS, EMERGENCY, WRITING_RESULTS,
+        ENDED
+    }
 
-    public RealUavRunner(RealUavConfig config, RealUavStartSignal signal) {
+    /**
+     * What the runner tells about itself (the companion's status beacon is made of it).
+     *
+     * @param state         where the run is
+     * @param telemetry     the flight controller's last telemetry, empty before the link is up
+     * @param protocol      the protocol's name
+     * @param protocolState the protocol's state for this UAV ({@link Protocol#uavState}), or empty
+     */
+    public record Status(RealUavState state, Optional<Telemetry> telemetry, String protocol, String protocolState) {
+    }
+
+    public RealUavRunner(RealUavConfig config) {
         this.config = config;
         this.experiment = config.experiment();
-        this.signal = signal;
     }
 
     /** Asks the run to end (thread-safe); its results are then marked INTERRUPTED. */
     public void stop(String reason) {
         stopReason = reason;
         stopRequested.countDown();
+        stopOrEmergency.countDown();
     }
 
-    /** Waits for {@link #run()} to return, e.g. in a shutdown hook after {@link #stop}. */
+    /** Waits for {@link #run} to return, e.g. in a shutdown hook after {@link #stop}. */
     public boolean awaitFinished(Duration timeout) throws InterruptedException {
         return finished.await(timeout.toNanos(), TimeUnit.NANOSECONDS);
     }
@@ -107,16 +135,82 @@ public final class RealUavRunner {
         return state;
     }
 
+    /** The current status; cheap and safe from any thread. */
+    public Status status() {
+        Controller c = controller;
+        Protocol p = protocol;
+        String ps = "";
+        int s = slot;
+        if (p != null && s >= 0) {
+            try {
+                ps = p.uavState(s);
+            } catch (RuntimeException e) {
+                ps = "(uavState failed: " + oneLine(e) + ")";
+            }
+        }
+        return new Status(state, c == null ? Optional.empty() : Optional.of(c.telemetry()),
+                p == null ? experiment.protocol().name() : p.name(), ps == null ? "" : ps);
+    }
+
     /**
-     * Runs this UAV's experiment to its end.
+     * Orders an emergency (thread-safe, returns at once): the protocol is stopped and refused further flight
+     * commands, then the action goes to the flight controller. A second emergency replaces the first (e.g. LAND
+     * after RTL). Returns the one-line acknowledgement for the companion.
+     */
+    public String emergency(Emergency e) {
+        synchronized (emergencyLock) {
+            Controller c = controller;
+            if (c == null) {
+                return "refused: no flight controller yet (" + state + ")";
+            }
+            if (state == RealUavState.ENDED) {
+                return "refused: the run has ended";
+            }
+            boolean first = emergency == null;
+            emergency = e;
+            if (first) {
+                log("EMERGENCY " + e + " ordered by the companion: protocol stopped");
+                threads.interruptAll();
+                Thread t = setupThread;
+                if (t != null) {
+                    t.interrupt();
+                }
+                moveTo(RealUavState.EMERGENCY);
+                stopOrEmergency.countDown();
+            } else {
+                log("EMERGENCY " + e + " ordered by the companion");
+            }
+            CompletableFuture<CommandResult> f = switch (e) {
+                case LAND -> c.landAsync();
+                case RTL -> c.returnToLaunchAsync();
+                case RECOVER_CONTROL -> c.releaseRcAsync()
+                        .thenCompose(r -> c.setModeAsync(org.ardusim.mavlink.CopterMode.LOITER));
+            };
+            f.whenComplete((r, x) -> log("EMERGENCY " + e + ": " + (x != null ? "failed: " + oneLine(x)
+                    : r.ok() ? "done" : r.toString())));
+            return switch (e) {
+                case LAND -> "LAND sent; protocol stopped";
+                case RTL -> "RTL sent; protocol stopped";
+                case RECOVER_CONTROL -> "RC overrides released, LOITER set; protocol stopped";
+            };
+        }
+    }
+
+    private String emergencyReason() {
+        Emergency e = emergency;
+        return e == null ? null : "emergency " + e + " ordered by the companion";
+    }
+
+    /**
+     * Runs this UAV's experiment to its end, taking its steps from {@code signal}.
      *
      * @throws ExperimentException when it cannot start (one line: bad protocol, missing mission, serial port,
      *     broadcast address); no results folder is written then
      */
-    public RunResult run() throws ExperimentException {
+    public RunResult run(RealUavStartSignal signal) throws ExperimentException {
         runLog.attach();
         try {
-            return runAttached();
+            return runAttached(signal);
         } finally {
             moveTo(RealUavState.ENDED);
             runLog.detach();
@@ -124,8 +218,7 @@ public final class RealUavRunner {
         }
     }
 
-    private record Plan(int uavId, int uavCount, Protocol protocol, List<Mission> missions, InetAddress broadcast,
-            ExperimentInfo info, ExperimentConfig effective) {
+    private record Plan(int uavId, Protocol protocol, Optional<Mission> mission, InetAddress broadcast) {
     }
 
     private Plan prepare() throws ExperimentException {
@@ -137,27 +230,36 @@ public final class RealUavRunner {
         } catch (IllegalArgumentException e) {
             throw new ExperimentException(e.getMessage());
         }
-        int count = 1;   // the local view: see the class comment
-        Protocol protocol;
+        Protocol p;
         try {
-            protocol = Protocols.byName(experiment.protocol().name());
-            protocol.configure(experiment.protocolOptions());
+            p = Protocols.byName(experiment.protocol().name());
+            p.configure(experiment.protocolOptions());
         } catch (IllegalArgumentException e) {
             throw new ExperimentException("protocol " + experiment.protocol().name() + ": " + e.getMessage());
         }
         Optional<Mission> mine = loadMission(uavId);
-        if (mine.isEmpty() && protocol.needsMissions()) {
-            throw new ExperimentException("protocol " + protocol.name() + " needs a mission: set missions.path "
+        if (mine.isEmpty() && p.needsMissions()) {
+            throw new ExperimentException("protocol " + p.name() + " needs a mission: set missions.path "
                     + "(--missions FILE), a .waypoints file beside the jar or in the configuration");
         }
-        List<Mission> missions = mine.map(List::of).orElse(List.of());
+        return new Plan(uavId, p, mine, broadcast);
+    }
+
+    /** What the protocol learns of the swarm named by the setup command (see the class comment). */
+    ExperimentInfo info(Plan plan, Swarm swarm) {
         var home = experiment.home();
+        Optional<Mission> mine = plan.mission();
         double originLat = mine.map(m -> m.home().latDeg()).orElse(home.latDeg());
         double originLon = mine.map(m -> m.home().lonDeg()).orElse(home.lonDeg());
-        ExperimentInfo info = new ExperimentInfo(count, originLat, originLon, missions, experiment.missionOptions(),
-                experiment.simulation().seed(), 1.0);
-        ExperimentConfig effective = experiment;
-        return new Plan(uavId, count, protocol, mine.map(List::of).orElse(List.of()), broadcast, info, effective);
+        List<GeoPoint> ground = List.of();
+        if (swarm.size() > 1 && swarm.positionsKnown()) {
+            originLat = swarm.members().get(0).latDeg();
+            originLon = swarm.members().get(0).lonDeg();
+            ground = swarm.members().stream().map(m -> GeoPoint.of(m.latDeg(), m.lonDeg())).toList();
+        }
+        List<Mission> missions = swarm.size() == 1 ? mine.map(List::of).orElse(List.of()) : List.of();
+        return new ExperimentInfo(swarm.size(), originLat, originLon, missions, experiment.missionOptions(),
+                experiment.simulation().seed(), 1.0, ground);
     }
 
     /** This UAV's mission: the file (or folder entry {@code uavId}, else its only one), looked for beside the jar too. */
@@ -211,9 +313,10 @@ public final class RealUavRunner {
         }
     }
 
-    private RunResult runAttached() throws ExperimentException {
+    private RunResult runAttached(RealUavStartSignal signal) throws ExperimentException {
         Instant startedAt = Instant.now();
         Plan plan = prepare();
+        protocol = plan.protocol();
         int id = plan.uavId();
         moveTo(RealUavState.CONNECTING);
         log("UAV " + id + ", protocol " + plan.protocol().name() + ", serial "
@@ -221,9 +324,8 @@ public final class RealUavRunner {
                 + plan.broadcast().getHostAddress() + ":" + config.radioPort());
         NioLoop loop = null;
         SerialLink link = null;
-        Controller controller = null;
+        Controller c = null;
         Radio radio = null;
-        ProtocolThreads threads = new ProtocolThreads();
         try {
             loop = new NioLoop("ardusim-serial-link");
             link = new SerialLink(loop, config.serialPort(), config.baud());
@@ -232,16 +334,19 @@ public final class RealUavRunner {
             } catch (SerialLink.SerialPortException e) {
                 throw new ExperimentException(e.getMessage());
             }
-            ControllerConfig cc = ControllerConfig.defaults(id).withOrigin(plan.info().originLatDeg(),
-                    plan.info().originLonDeg());
-            controller = new Controller(link, cc).start();
-            if (!await(controller.readyAsync(), READY_TIMEOUT, "flight controller on " + config.serialPort()
+            var home = experiment.home();
+            ControllerConfig cc = ControllerConfig.defaults(id).withOrigin(
+                    plan.mission().map(m -> m.home().latDeg()).orElse(home.latDeg()),
+                    plan.mission().map(m -> m.home().lonDeg()).orElse(home.lonDeg()));
+            c = new Controller(link, cc).start();
+            controller = c;
+            if (!await(c.readyAsync(), READY_TIMEOUT, "flight controller on " + config.serialPort()
                     + ": no heartbeat and position within " + READY_TIMEOUT.toSeconds() + " s (wiring, baud rate, "
                     + "SERIAL2_PROTOCOL?)")) {
                 return notStarted("interrupted while connecting to the flight controller");
             }
             if (experiment.isExplicit(ConfigKeys.UAVS_FLIGHT_SPEED.name())) {
-                CompletableFuture<CommandResult> f = controller.setParamAsync("WPNAV_SPEED",
+                CompletableFuture<CommandResult> f = c.setParamAsync("WPNAV_SPEED",
                         experiment.uavs().flightSpeedMps() * 100);
                 if (!await(f, Duration.ofSeconds(10), "setting WPNAV_SPEED")) {
                     return notStarted("interrupted while configuring the flight controller");
@@ -255,7 +360,6 @@ public final class RealUavRunner {
             } catch (RuntimeException e) {
                 throw new ExperimentException("UDP radio on port " + config.radioPort() + ": " + oneLine(e));
             }
-            moveTo(RealUavState.CONFIGURED);
             ResultsWriter writer;
             try {
                 writer = new ResultsWriter(ResultsFolder.create(experiment.output().folderPath(),
@@ -263,14 +367,17 @@ public final class RealUavRunner {
             } catch (IOException e) {
                 throw new ExperimentException("output.folder: " + e.getMessage());
             }
-            return test(plan, controller, radio, threads, writer, startedAt);
+            return test(plan, signal, c, radio, writer, startedAt);
         } finally {
             threads.stopAll(THREAD_STOP_DEADLINE);
             if (radio != null) {
                 quietly(radio::close, "radio");
             }
-            if (controller != null) {
-                quietly(controller::close, "controller");
+            synchronized (emergencyLock) {
+                controller = null;
+            }
+            if (c != null) {
+                quietly(c::close, "controller");
             }
             if (link != null) {
                 quietly(link::close, "serial port");
@@ -281,55 +388,82 @@ public final class RealUavRunner {
         }
     }
 
-    private RunResult test(Plan plan, Controller controller, Radio radio, ProtocolThreads threads,
-            ResultsWriter writer, Instant startedAt) {
-        Protocol protocol = plan.protocol();
+    private RunResult test(Plan plan, RealUavStartSignal signal, Controller c, Radio radio, ResultsWriter writer,
+            Instant startedAt) {
+        Protocol p = plan.protocol();
         int id = plan.uavId();
         Clock clock = Clock.system(1.0);
-        PathRecorder recorder = new PathRecorder(1, plan.info().missions().isEmpty()
-                ? experiment.home().altM() : plan.info().missions().get(0).home().altM());
+        PathRecorder recorder = new PathRecorder(1, plan.mission().map(m -> m.home().altM())
+                .orElse(experiment.home().altM()));
         Outcome outcome;
         String reason;
         long testStart = clock.nanoTime();
         boolean testStarted = false;
+        List<Mission> missions = plan.mission().map(List::of).orElse(List.of());
+        CountDownLatch interrupt = stopOrEmergency;
         try {
-            protocol.initialize(plan.info());
-            UavContext context = new UavContext(protocol.name(), SLOT, plan.uavCount(), controller, radio, clock,
-                    plan.info().mission(SLOT), threads);
-            boolean go = true;
-            if (protocol.hasSetup()) {
-                log("waiting for the setup command");
-                go = signal.awaitSetup(stopRequested).isPresent();
-                if (go) {
+            moveTo(RealUavState.WAITING_SETUP);
+            log("waiting for the setup command");
+            Optional<Swarm> swarm = signal.awaitSetup(interrupt);
+            if (swarm.isPresent() && swarm.get().indexOf(id) < 0) {
+                throw new IllegalStateException("the setup command's swarm does not include UAV " + id);
+            }
+            if (swarm.isPresent() && emergency == null) {
+                ExperimentInfo info = info(plan, swarm.get());
+                slot = swarm.get().indexOf(id);
+                log("setup: UAV " + id + " is the protocol's UAV " + slot + " of " + swarm.get().size()
+                        + " (swarm " + swarm.get().members().stream().map(m -> String.valueOf(m.id())).toList() + ")");
+                p.initialize(info);
+                Copter gated = GatedCopter.of(c, this::emergencyReason);
+                UavContext context = new UavContext(p.name(), slot, info.uavCount(), gated, radio, clock,
+                        plan.mission(), threads);
+                boolean go = true;
+                if (p.hasSetup()) {
                     moveTo(RealUavState.SETUP);
-                    protocol.setup(context);
+                    setupThread = Thread.currentThread();
+                    try {
+                        p.setup(context);
+                    } finally {
+                        setupThread = null;
+                    }
+                    go = emergency == null;
+                }
+                if (go) {
+                    moveTo(RealUavState.READY_TO_START);
+                    log("waiting for the start command");
+                    go = signal.awaitStart(interrupt);
+                }
+                if (go && emergency == null && stopRequested.getCount() > 0) {
+                    moveTo(RealUavState.TEST_IN_PROGRESS);
+                    testStart = clock.nanoTime();
+                    testStarted = true;
+                    log("test started");
+                    p.start(context);
                 }
             }
-            if (go) {
-                log("waiting for the start command");
-                go = signal.awaitStart(stopRequested);
-            }
-            if (!go || stopRequested.getCount() == 0) {
+            if (testStarted || emergency != null) {
+                String[] why = new String[1];
+                outcome = supervise(p, c, clock, testStart, recorder, why);
+                reason = why[0];
+            } else {
                 outcome = Outcome.INTERRUPTED;
                 reason = stopReason + " (before the test started)";
-            } else {
-                moveTo(RealUavState.TEST_IN_PROGRESS);
-                testStart = clock.nanoTime();
-                testStarted = true;
-                log("test started");
-                protocol.start(context);
-                String[] why = new String[1];
-                outcome = supervise(protocol, controller, clock, testStart, recorder, why);
-                reason = why[0];
             }
         } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            outcome = Outcome.INTERRUPTED;
-            reason = "interrupted";
+            if (emergency != null) {
+                Thread.interrupted();
+                String[] why = new String[1];
+                outcome = superviseQuietly(p, c, clock, testStart, recorder, why);
+                reason = why[0];
+            } else {
+                Thread.currentThread().interrupt();
+                outcome = Outcome.INTERRUPTED;
+                reason = "interrupted";
+            }
         } catch (RuntimeException e) {
             LOG.error("UAV {}: experiment failed", id, e);
             outcome = Outcome.FAILED;
-            reason = "protocol " + protocol.name() + " failed: " + oneLine(e);
+            reason = "protocol " + p.name() + " failed: " + oneLine(e);
         }
         double testDurationS = testStarted ? (clock.nanoTime() - testStart) / 1e9 : 0;
         log("test ended: " + outcome + " — " + reason);
@@ -338,45 +472,67 @@ public final class RealUavRunner {
             log("protocol threads that did not stop: " + alive);
         }
         moveTo(RealUavState.WRITING_RESULTS);
-        return writeResults(plan, radio, writer, recorder, outcome, reason, startedAt, testDurationS);
+        return writeResults(plan, missions, radio, writer, recorder, outcome, reason, startedAt, testDurationS);
     }
 
-    private Outcome supervise(Protocol protocol, Controller controller, Clock clock, long testStart,
-            PathRecorder recorder, String[] why) throws InterruptedException {
+    private Outcome superviseQuietly(Protocol p, Controller c, Clock clock, long testStart, PathRecorder recorder,
+            String[] why) {
+        try {
+            return supervise(p, c, clock, testStart, recorder, why);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            why[0] = emergencyReason() + "; interrupted";
+            return Outcome.INTERRUPTED;
+        }
+    }
+
+    /**
+     * Samples the path until the end condition: the protocol finished, the time limit, a stop; after an
+     * emergency, until the multicopter is disarmed (landed) or a stop.
+     */
+    private Outcome supervise(Protocol p, Controller c, Clock clock, long testStart, PathRecorder recorder,
+            String[] why) throws InterruptedException {
         double timeLimitS = experiment.simulation().timeLimitS();
         long periodNanos = (long) (1e9 / experiment.output().pathSampleRateHz());
-        long next = testStart;
+        long next = clock.nanoTime();
+        boolean wasArmed = c.telemetry().armed();
         while (true) {
             double t = (clock.nanoTime() - testStart) / 1e9;
-            recorder.sample(0, t, controller.telemetry());
-            if (protocol.isFinished()) {
-                Optional<String> failure = protocol.failure();
-                why[0] = failure.map(f -> "protocol " + protocol.name() + " failed: " + f).orElse("protocol finished");
+            Telemetry now = c.telemetry();
+            recorder.sample(0, t, now);
+            if (emergency != null) {
+                wasArmed |= now.armed();
+                if (!now.armed() && (wasArmed || !now.flying())) {
+                    why[0] = emergencyReason() + "; disarmed";
+                    return Outcome.INTERRUPTED;
+                }
+            } else if (p.isFinished()) {
+                Optional<String> failure = p.failure();
+                why[0] = failure.map(f -> "protocol " + p.name() + " failed: " + f).orElse("protocol finished");
                 return failure.isPresent() ? Outcome.FAILED : Outcome.COMPLETED;
-            }
-            if (timeLimitS > 0 && t >= timeLimitS) {
+            } else if (timeLimitS > 0 && t >= timeLimitS) {
                 why[0] = "time limit of " + timeLimitS + " s";
                 return Outcome.TIME_LIMIT;
             }
             next += periodNanos;
-            long now = clock.nanoTime();
-            if (next <= now) {
-                next = now + periodNanos;
+            long nowNanos = clock.nanoTime();
+            if (next <= nowNanos) {
+                next = nowNanos + periodNanos;
             }
-            if (stopRequested.await(Math.max(0, next - now), TimeUnit.NANOSECONDS)) {
-                why[0] = stopReason;
+            if (stopRequested.await(Math.max(0, next - nowNanos), TimeUnit.NANOSECONDS)) {
+                why[0] = emergency != null ? emergencyReason() + "; then " + stopReason : stopReason;
                 return Outcome.INTERRUPTED;
             }
         }
     }
 
-    private RunResult writeResults(Plan plan, Radio radio, ResultsWriter writer, PathRecorder recorder,
-            Outcome outcome, String reason, Instant startedAt, double testDurationS) {
-        Protocol protocol = plan.protocol();
+    private RunResult writeResults(Plan plan, List<Mission> missions, Radio radio, ResultsWriter writer,
+            PathRecorder recorder, Outcome outcome, String reason, Instant startedAt, double testDurationS) {
+        Protocol p = plan.protocol();
         int id = plan.uavId();
         String protocolText;
         try {
-            protocolText = protocol.resultsText();
+            protocolText = p.resultsText();
         } catch (RuntimeException e) {
             protocolText = "(the protocol's results text failed: " + oneLine(e) + ")";
         }
@@ -386,11 +542,10 @@ public final class RealUavRunner {
         uavs.add(UavResult.of(id, paths.get(id), recorder.batteryUsedPercent(0)));
         Map<Integer, Map<String, Long>> perUav = new LinkedHashMap<>();
         perUav.put(id, ExperimentRunner.counters(radio.stats()));
-        RunSummary summary = new RunSummary(protocol.name(), outcome, reason, startedAt, Instant.now(), testDurationS,
+        RunSummary summary = new RunSummary(p.name(), outcome, reason, startedAt, Instant.now(), testDurationS,
                 experiment.simulation().seed(), uavs, RadioStatistics.ofPerUav(perUav), List.of(),
                 protocolText == null ? "" : protocolText);
-        return ExperimentRunner.writeResults(writer, summary, plan.effective(), plan.missions(), paths, protocol,
-                runLog, this::log);
+        return ExperimentRunner.writeResults(writer, summary, experiment, missions, paths, p, runLog, this::log);
     }
 
     private RunResult notStarted(String why) {

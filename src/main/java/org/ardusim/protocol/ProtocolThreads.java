@@ -67,6 +67,17 @@ public final class ProtocolThreads {
         return List.copyOf(failures);
     }
 
+    /**
+     * Interrupts every thread and refuses new ones, without waiting for them (safe to call from a thread that
+     * must not block, e.g. a network receiver ordering an emergency); {@link #stopAll} still joins them later.
+     */
+    public void interruptAll() {
+        stopped = true;
+        for (Thread t : threads) {
+            t.interrupt();
+        }
+    }
+
     /** Interrupts every thread, joins them until {@code deadline} in all; returns the names still alive. */
     public List<String> stopAll(Duration deadline) {
         stopped = true;

@@ -46,10 +46,10 @@ class RealUavStopTest {
                 .withHomes(List.of(new Home(39.482, -0.346, 0, 0)));
         try (Fleet fleet = Fleet.start(fc);
              PtyBridge pty = PtyBridge.toTcp(dir, "ttyV1", fleet.port(0))) {
-            RealUavRunner runner = new RealUavRunner(RealUavConfig.load(config), RealUavStartSignal.immediate(0));
+            RealUavRunner runner = new RealUavRunner(RealUavConfig.load(config));
             CompletableFuture<RunResult> run = CompletableFuture.supplyAsync(() -> {
                 try {
-                    return runner.run();
+                    return runner.run(RealUavStartSignal.immediate(2));
                 } catch (Exception e) {
                     throw new IllegalStateException(e);
                 }

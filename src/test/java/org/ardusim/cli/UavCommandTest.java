@@ -69,10 +69,16 @@ class UavCommandTest {
     }
 
     @Test
-    void withoutStartNowItSaysTheCompanionIsNotThereYet() {
-        Outcome o = UavCliSupport.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1");
-        assertOneLine(o);
-        assertThat(o.err()).contains("--start-now");
+    void withoutStartNowItListensForTheCompanionAndWarnsAboutTheDefaultKey() throws Exception {
+        int port;
+        try (java.net.DatagramSocket probe = new java.net.DatagramSocket(0, java.net.InetAddress.getLoopbackAddress())) {
+            port = probe.getLocalPort();
+        }
+        Outcome o = UavCliSupport.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1", "--control-port",
+                String.valueOf(port), "--serial", dir.resolve("ttyNone").toString());
+        assertThat(o.code()).isEqualTo(1);
+        assertThat(o.err()).contains("built-in key").contains("--control-key");
+        assertThat(o.err()).contains("serial port").contains("does not exist");
     }
 
     @Test

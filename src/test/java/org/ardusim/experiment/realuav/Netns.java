@@ -1,0 +1,115 @@
+package org.ardusim.experiment.realuav;
+
+import static org.assertj.core.api.Assumptions.assumeThat;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.HexFormat;
+import java.util.List;
+import java.util.concurrent.ThreadLocalRandom;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * A private Ethernet segment made of Linux network namespaces, for tests of UDP broadcast between "hosts": one
+ * namespace holds a bridge, each host namespace one veth whose peer is on that bridge, addresses
+ * {@code 10.213.0.x/24}. The segment touches no interface of the machine: traffic sent to its broadcast address
+ * stays inside the namespaces this object made, and {@link #close} deletes them all (and with them the veths and
+ * the bridge). Needs root and {@code ip netns}; {@link #requireRoot} skips the test otherwise, saying why.
+ */
+final class Netns implements AutoCloseable {
+    static final String BROADCAST = "10.213.0.255";
+
+    private final String token = HexFormat.of().toHexDigits((short) ThreadLocalRandom.current().nextInt());
+    private final String bridgeNs = "ardusim-" + token + "-br";
+    private final List<String> namespaces = new ArrayList<>();
+
+    /** Skips the calling test unless running as root with a working {@code ip netns}. */
+    static void requireRoot() {
+        String user = System.getProperty("user.name");
+        assumeThat(user).as("network-namespace tests need root (running as %s): skipped", user).isEqualTo("root");
+        boolean ok;
+        try {
+            ok = run(List.of("ip", "netns", "list")).isEmpty();
+        } catch (IOException e) {
+            ok = false;
+        }
+        assumeThat(ok).as("`ip netns` does not work here (iproute2 missing or no CAP_SYS_ADMIN): skipped").isTrue();
+    }
+
+    Netns() throws IOException {
+        try {
+            must("ip", "netns", "add", bridgeNs);
+            namespaces.add(bridgeNs);
+            must("ip", "-n", bridgeNs, "link", "add", "br0", "type", "bridge");
+            must("ip", "-n", bridgeNs, "link", "set", "br0", "up");
+        } catch (IOException | RuntimeException e) {
+            close();
+            throw e;
+        }
+    }
+
+    /** Adds host {@code index} (address 10.213.0.{index+1}); returns its namespace's name. */
+    String addHost(int index) throws IOException {
+        String ns = "ardusim-" + token + "-h" + index;
+        String veth = "as" + token + "h" + index;
+        must("ip", "netns", "add", ns);
+        namespaces.add(ns);
+        must("ip", "link", "add", veth, "type", "veth", "peer", "name", veth + "p");
+        must("ip", "link", "set", veth, "netns", ns);
+        must("ip", "link", "set", veth + "p", "netns", bridgeNs);
+        must("ip", "-n", bridgeNs, "link", "set", veth + "p", "master", "br0");
+        must("ip", "-n", bridgeNs, "link", "set", veth + "p", "up");
+        must("ip", "-n", ns, "addr", "add", address(index) + "/24", "broadcast", BROADCAST, "dev", veth);
+        must("ip", "-n", ns, "link", "set", veth, "up");
+        must("ip", "-n", ns, "link", "set", "lo", "up");
+        return ns;
+    }
+
+    static String address(int index) {
+        return "10.213.0." + (index + 1);
+    }
+
+    /** {@code command} prefixed so that it runs inside namespace {@code ns}. */
+    static List<String> inside(String ns, List<String> command) {
+        List<String> c = new ArrayList<>(List.of("ip", "netns", "exec", ns));
+        c.addAll(command);
+        return c;
+    }
+
+    @Override
+    public void close() {
+        for (int i = namespaces.size() - 1; i >= 0; i--) {
+            try {
+                run(List.of("ip", "netns", "del", namespaces.get(i)));
+            } catch (IOException e) {
+                // best effort: the next one still goes
+            }
+        }
+        namespaces.clear();
+    }
+
+    private static void must(String... command) throws IOException {
+        String err = run(List.of(command));
+        if (!err.isEmpty()) {
+            throw new IOException(String.join(" ", command) + ": " + err);
+        }
+    }
+
+    /** Runs a command; returns "" on success, else its output (or the exit code). */
+    private static String run(List<String> command) throws IOException {
+        Process p = new ProcessBuilder(command).redirectErrorStream(true).start();
+        try {
+            if (!p.waitFor(20, TimeUnit.SECONDS)) {
+                p.destroyForcibly();
+                return "timed out";
+            }
+        } catch (InterruptedException e) {
+            p.destroyForcibly();
+            Thread.currentThread().interrupt();
+            return "interrupted";
+        }
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
+        return p.exitValue() == 0 ? "" : (out.isEmpty() ? "exit " + p.exitValue() : out);
+    }
+}

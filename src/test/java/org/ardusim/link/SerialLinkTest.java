@@ -58,6 +58,28 @@ class SerialLinkTest {
     }
 
     @Test
+    void aPortAnotherProgramHoldsIsOneLineSayingBusy() throws Exception {
+        PtyBridge.requireSocat();
+        try (Fleet fleet = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0));
+             PtyBridge pty = PtyBridge.toTcp(dir, "ttyV0", fleet.port(0));
+             NioLoop loop = new NioLoop("serial-test-loop")) {
+            SerialLink first = new SerialLink(loop, pty.path().toString(), 57_600);
+            first.openPort();
+            try {
+                SerialLink second = new SerialLink(loop, pty.path().toString(), 57_600);
+                assertThatThrownBy(second::openPort)
+                        .isInstanceOf(SerialLink.SerialPortException.class)
+                        .hasMessageContaining("cannot be opened (busy")
+                        .hasMessageContaining("ports found:")
+                        .satisfies(e -> assertThat(e.getMessage()).doesNotContain("\n"));
+                second.close();
+            } finally {
+                first.close();
+            }
+        }
+    }
+
+    @Test
     void symbolicLinksAreResolvedToTheirDevice() throws Exception {
         Path target = java.nio.file.Files.createFile(dir.resolve("dev"));
         Path sym = java.nio.file.Files.createSymbolicLink(dir.resolve("serial0"), target);

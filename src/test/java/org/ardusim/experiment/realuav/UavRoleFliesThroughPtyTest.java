@@ -93,14 +93,23 @@ class UavRoleFliesThroughPtyTest {
             assertThat(names).contains("config.json", "summary.json", "report.txt", "run.log", "paths.kml");
             assertThat(names).contains("path_4.csv");
         }
-        // nothing of the run is left running: serial threads, link loop, radio, protocol threads
-        Thread.sleep(200);
-        Set<String> leaked = Thread.getAllStackTraces().keySet().stream()
+        // nothing of the run is left running: serial threads, link loop, radio, protocol threads (each was joined
+        // on close; a thread that has just returned may still be in its exit for a moment)
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
+        Set<String> leaked = leaked(before);
+        while (!leaked.isEmpty() && System.nanoTime() < deadline) {
+            TimeUnit.MILLISECONDS.sleep(20);
+            leaked = leaked(before);
+        }
+        assertThat(leaked).as("threads left by the uav role").isEmpty();
+    }
+
+    private static Set<String> leaked(Set<Thread> before) {
+        return Thread.getAllStackTraces().keySet().stream()
                 .filter(t -> !before.contains(t) && t.isAlive())
                 .map(Thread::getName)
                 .filter(n -> n.startsWith("serial-") || n.startsWith("ardusim-") || n.startsWith("uav")
                         || n.toLowerCase().contains("radio") || n.toLowerCase().contains("udp"))
                 .collect(Collectors.toSet());
-        assertThat(leaked).as("threads left by the uav role").isEmpty();
     }
 }

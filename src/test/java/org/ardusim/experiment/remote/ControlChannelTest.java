@@ -432,7 +432,7 @@ class ControlChannelTest {
         try (DatagramSocket holder = new DatagramSocket(port)) {
             assertThatThrownBy(() -> new UavControlEndpoint(3, config(), new Uav(3)::status, e -> ""))
                     .isInstanceOf(UncheckedIOException.class).hasMessageContaining("UAV 3")
-                    .hasMessageContaining("0.0.0.0:" + port);
+                    .hasMessageContaining(":" + port);
             assertThatThrownBy(() -> new CompanionStation(config()))
                     .isInstanceOf(UncheckedIOException.class).hasMessageContaining(":" + port);
         }

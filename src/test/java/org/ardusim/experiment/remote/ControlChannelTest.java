@@ -430,6 +430,7 @@ class ControlChannelTest {
     @Test
     void aPortHeldByAnotherProgramIsAnErrorNamingIt() throws Exception {
         try (DatagramSocket holder = new DatagramSocket(port)) {
+            assertThat(holder.getReuseAddress()).isFalse();
             assertThatThrownBy(() -> new UavControlEndpoint(3, config(), new Uav(3)::status, e -> ""))
                     .isInstanceOf(UncheckedIOException.class).hasMessageContaining("UAV 3")
                     .hasMessageContaining(":" + port);
@@ -496,34 +497,37 @@ class ControlChannelTest {
         awaitHeard(station, 8);
         u.endpoint.close();
         List<byte[]> seen = new CopyOnWriteArrayList<>();
-        try (DatagramSocket listener = new DatagramSocket(null)) {
-            listener.setReuseAddress(true);
-            listener.bind(new java.net.InetSocketAddress(port));
-            Thread t = new Thread(() -> {
-                byte[] buf = new byte[2048];
-                DatagramPacket p = new DatagramPacket(buf, buf.length);
-                while (!listener.isClosed()) {
-                    try {
-                        listener.receive(p);
-                        seen.add(Arrays.copyOf(buf, p.getLength()));
-                    } catch (java.io.IOException e) {
-                        return;
-                    }
+        DatagramSocket listener = new DatagramSocket(null);
+        listener.setReuseAddress(true);
+        listener.bind(new java.net.InetSocketAddress(port));
+        Thread t = new Thread(() -> {
+            byte[] buf = new byte[2048];
+            DatagramPacket p = new DatagramPacket(buf, buf.length);
+            while (!listener.isClosed()) {
+                try {
+                    listener.receive(p);
+                    seen.add(Arrays.copyOf(buf, p.getLength()));
+                } catch (java.io.IOException e) {
+                    return;
                 }
-            }, "test-listener");
-            t.start();
+            }
+        }, "test-listener");
+        t.start();
+        try {
             long sent = System.nanoTime();
             CommandTicket land = station.send(ControlCommand.LAND, OptionalInt.of(8));
 
             assertThat(land.awaitComplete(Duration.ofSeconds(20))).isFalse();
             double waitedS = (System.nanoTime() - sent) / 1e9;
-            assertThat(waitedS).isBetween(5.0, 12.0);
+            // resent for 5 s, acknowledgements taken 1 s longer
+            assertThat(waitedS).isBetween(5.9, 12.0);
             assertThat(land.acknowledged()).isEmpty();
             long copies = seen.stream().filter(d -> ControlWire.decode(d, KEY)
                     .filter(m -> m instanceof CommandMessage c && c.command() == ControlCommand.LAND).isPresent())
                     .count();
             // once at once, then every 200 ms for 5 s: about 25
             assertThat(copies).isBetween(15L, 30L);
+        } finally {
             listener.close();
             t.join(10_000);
         }

@@ -75,7 +75,7 @@ class UavCommandTest {
             port = probe.getLocalPort();
         }
         Outcome o = UavCliSupport.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1", "--control-port",
-                String.valueOf(port), "--serial", dir.resolve("ttyNone").toString());
+                String.valueOf(port), "--serial", dir.resolve("ttyNone").toString(), "--protocol", "followme");
         assertThat(o.code()).isEqualTo(1);
         assertThat(o.err()).contains("built-in key").contains("--control-key");
         assertThat(o.err()).contains("serial port").contains("does not exist");

@@ -163,9 +163,21 @@ public final class UavControlEndpoint implements RealUavStartSignal, AutoCloseab
         return repeated.get();
     }
 
-    /** Closes the socket and waits for both threads to end; a wait in awaitSetup/awaitStart then returns. */
+    /**
+     * Sends a last status (twice: it is the companion's only news that this UAV ended, e.g. ENDED), closes the
+     * socket and waits for both threads to end; a wait in awaitSetup/awaitStart then returns.
+     */
     @Override
     public void close() {
+        if (!closed.get()) {
+            for (int i = 0; i < 2; i++) {
+                try {
+                    sendStatus();
+                } catch (RuntimeException e) {
+                    LOG.debug("UAV {}: last status not sent: {}", uavId, e.toString());
+                }
+            }
+        }
         if (closed.compareAndSet(false, true)) {
             socket.close();
             lock.lock();

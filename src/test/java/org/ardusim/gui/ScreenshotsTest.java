@@ -131,4 +131,43 @@ class ScreenshotsTest {
         Edt.run(() -> tabs.setSelectedIndex(2));
         write(capture(d.getRootPane()), "config-dialog-protocol.png");
     }
+
+    @Test
+    void companionWindowWithFourUavsOneSilent() throws Exception {
+        var config = LoopbackUav.loopbackConfig();
+        var uavs = new java.util.ArrayList<LoopbackUav>();
+        try (var station = new org.ardusim.experiment.remote.CompanionStation(config)) {
+            double[][] at = {{39.48262, -0.34620}, {39.48290, -0.34575}, {39.48241, -0.34561}, {39.48275, -0.34660}};
+            int[] ids = {3, 7, 12, 21};
+            for (int i = 0; i < ids.length; i++) {
+                uavs.add(new LoopbackUav(ids[i], config, at[i][0], at[i][1]));
+            }
+            CompanionWindow w = Edt.call(() -> {
+                CompanionWindow cw = new CompanionWindow(station, "192.168.1.255:14651", TileSource.disabled(),
+                        () -> { });
+                cw.setSize(1400, 700);
+                cw.setVisible(true);
+                return cw;
+            });
+            Edt.await("four UAVs in the table", WAIT, () -> w.model().getRowCount() == 4);
+            uavs.get(3).close();
+            Edt.await("UAV 21 silent", Duration.ofSeconds(20), () -> w.model().silent(w.model().rowOf(21)));
+            Edt.await("Setup all enabled", WAIT, () -> ((javax.swing.JButton) ConfigDialogTest.find(
+                    w.getContentPane(), "setupAll")).isEnabled());
+            Edt.run(() -> ((javax.swing.JButton) ConfigDialogTest.find(w.getContentPane(), "setupAll")).doClick());
+            Edt.await("SETUP acknowledged", WAIT, () -> w.statusText().equals("SETUP: acknowledged by 3 of 3"));
+            Edt.await("READY_TO_START shown", WAIT, () -> "READY_TO_START".equals(w.model().getValueAt(0, 1)));
+            Edt.run(() -> {
+                w.selectUav(7);
+                w.map().fitAll();
+            });
+            Edt.await("map drawn with the UAVs", WAIT, () -> w.map().snapshot().uavs().size() == 4);
+            Edt.run(() -> w.map().fitAll());
+            write(capture(w.getRootPane()), "companion.png");
+        } finally {
+            for (LoopbackUav u : uavs) {
+                u.close();
+            }
+        }
+    }
 }

@@ -39,6 +39,7 @@ public final class LoopbackUav implements AutoCloseable {
     private final CountDownLatch stop = new CountDownLatch(1);
     private final UavControlEndpoint endpoint;
     private final Thread lifecycle;
+    private boolean closed;
 
     public LoopbackUav(int id, ControlConfig config, double latDeg, double lonDeg) {
         this(id, config, latDeg, lonDeg, "WAITING_SETUP");
@@ -134,7 +135,11 @@ public final class LoopbackUav implements AutoCloseable {
     }
 
     @Override
-    public void close() throws InterruptedException {
+    public synchronized void close() throws InterruptedException {
+        if (closed) {
+            return;
+        }
+        closed = true;
         stop.countDown();
         lifecycle.join(Duration.ofSeconds(10).toMillis());
         endpoint.close();

@@ -13,7 +13,7 @@ public final class CompanionTableModel extends AbstractTableModel {
     static final String[] COLUMNS = {"UAV", "State", "Mode", "Armed", "Latitude", "Longitude", "Alt (m)",
         "Battery (%)", "Protocol state", "Last seen (s)"};
     /** Preferred column widths, pixels. */
-    static final int[] WIDTHS = {46, 130, 70, 52, 90, 90, 56, 76, 120, 86};
+    static final int[] WIDTHS = {42, 134, 66, 50, 86, 86, 56, 76, 118, 96};
     private static final Class<?>[] TYPES = {Integer.class, String.class, String.class, String.class, Double.class,
         Double.class, Double.class, Double.class, String.class, Double.class};
 

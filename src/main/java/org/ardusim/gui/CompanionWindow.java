@@ -146,13 +146,9 @@ public final class CompanionWindow extends JFrame {
         controls.add(land);
         controls.add(rtl);
         controls.add(recover);
-        controls.add(new JSeparator(SwingConstants.VERTICAL));
-        JButton fit = new JButton(map.fitAllAction());
-        fit.setName("fitAll");
-        controls.add(fit);
 
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, map, new JScrollPane(table));
-        split.setResizeWeight(0.55);
+        split.setResizeWeight(0.5);
         JPanel south = new JPanel(new BorderLayout(12, 0));
         south.setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
         status.setName("status");
@@ -164,7 +160,7 @@ public final class CompanionWindow extends JFrame {
         getContentPane().add(south, BorderLayout.SOUTH);
         setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
         setSize(1400, 820);
-        split.setDividerLocation(660);
+        split.setDividerLocation(1400 - 880);
         setLocationByPlatform(true);
         addWindowListener(new WindowAdapter() {
             @Override

@@ -25,8 +25,12 @@ public final class CompanionRules {
     /** A UAV not heard for longer than this is shown as silent (greyed) and left out of the state rule. */
     public static final double SILENT_AFTER_S = CompanionStation.SWARM_WINDOW_S;
 
-    /** How long the views wait for a command's acknowledgements before saying who did not answer. */
-    public static final java.time.Duration ACK_WAIT = java.time.Duration.ofSeconds(6);
+    /**
+     * How long the views wait for a command's acknowledgements before saying who did not answer: as long as the
+     * station takes them (its resend window and grace).
+     */
+    public static final java.time.Duration ACK_WAIT = java.time.Duration.ofMillis(
+            CompanionStation.RESEND_WINDOW_MS + CompanionStation.ACK_GRACE_MS);
 
     private CompanionRules() {
     }

@@ -156,7 +156,8 @@ class ScreenshotsTest {
                     w.getContentPane(), "setupAll")).isEnabled());
             Edt.run(() -> ((javax.swing.JButton) ConfigDialogTest.find(w.getContentPane(), "setupAll")).doClick());
             Edt.await("SETUP acknowledged", WAIT, () -> w.statusText().equals("SETUP: acknowledged by 3 of 3"));
-            Edt.await("READY_TO_START shown", WAIT, () -> "READY_TO_START".equals(w.model().getValueAt(0, 1)));
+            Edt.await("the swarm READY_TO_START, Start all enabled", WAIT, () -> ((javax.swing.JButton)
+                    ConfigDialogTest.find(w.getContentPane(), "startAll")).isEnabled());
             Edt.run(() -> {
                 w.selectUav(7);
                 w.map().fitAll();

@@ -197,6 +197,35 @@ class CompanionWindowTest {
         assertThat(Edt.call(window::closed)).isTrue();
     }
 
+    @Test
+    @Timeout(60)
+    void aCommandTheStationCannotSendShowsItsReasonInAnErrorDialog() {
+        addUavs("TEST_IN_PROGRESS", 3);
+        open();
+        awaitRows(1);
+        station.close();
+        Edt.run(() -> window.selectUav(3));
+        SwingUtilities.invokeLater(() -> button("land").doClick());
+        Edt.await("the confirmation", WAIT, () -> confirmation().isPresent());
+        Edt.run(() -> press(confirmation().orElseThrow(), "Land"));
+        Edt.await("the error dialog", WAIT, () -> errorMessage().isPresent());
+        assertThat(Edt.call(() -> errorMessage().orElseThrow())).contains("closed");
+        assertThat(Edt.call(window::statusText)).startsWith("LAND: not sent: ");
+        assertThat(uav(3).emergencies()).isEmpty();
+    }
+
+    private static Optional<String> errorMessage() {
+        for (Window w : Window.getWindows()) {
+            if (w instanceof JDialog d && d.isShowing()) {
+                JOptionPane p = find(d, JOptionPane.class);
+                if (p != null && p.getMessageType() == JOptionPane.ERROR_MESSAGE) {
+                    return Optional.of(String.valueOf(p.getMessage()));
+                }
+            }
+        }
+        return Optional.empty();
+    }
+
     /** The emergency confirmation showing now (a JOptionPane with a warning). */
     static Optional<JOptionPane> confirmation() {
         for (Window w : Window.getWindows()) {

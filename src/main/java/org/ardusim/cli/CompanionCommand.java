@@ -99,7 +99,7 @@ final class CompanionCommand implements Callable<Integer> {
         PrintStream err = System.err;
         ControlConfig config;
         try {
-            config = config(err);
+            config = config();
         } catch (IllegalArgumentException e) {
             err.println(NAME + e.getMessage());
             return Main.EXIT_USAGE;
@@ -111,6 +111,10 @@ final class CompanionCommand implements Callable<Integer> {
         if (!headless && (setupWhen != null || startAfterSetup || exitWhenEnded || yes)) {
             err.println(NAME + "--setup-when, --start-after-setup, --exit-when-ended and --yes need --headless");
             return Main.EXIT_USAGE;
+        }
+        if (config.key().isDefault()) {
+            err.println(NAME + "warning: no --key or --key-file: the built-in default key is in use, so any ArduSim "
+                    + "companion on the network can command these UAVs");
         }
         if (headless) {
             ConsoleLog.warningsOnly();
@@ -172,7 +176,7 @@ final class CompanionCommand implements Callable<Integer> {
     }
 
     /** The control channel of the options; IllegalArgumentException with the one-line reason. */
-    ControlConfig config(PrintStream err) {
+    ControlConfig config() {
         if (broadcast == null || broadcast.isBlank()) {
             throw new IllegalArgumentException("control broadcast address missing: set --broadcast to your WiFi "
                     + "subnet's broadcast address, e.g. 192.168.1.255");
@@ -197,8 +201,6 @@ final class CompanionCommand implements Callable<Integer> {
             }
             k = ControlKey.fromPassphrase(key);
         } else {
-            err.println(NAME + "warning: no --key or --key-file: the built-in default key is in use, so any ArduSim "
-                    + "companion on the network can command these UAVs");
             k = ControlKey.defaultKey();
         }
         return new ControlConfig(b, port, local, k);

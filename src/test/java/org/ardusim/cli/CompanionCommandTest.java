@@ -276,4 +276,30 @@ class CompanionCommandTest {
         assertThat(console.output()).doesNotContain("[yes/N]");
         assertThat(console.quit()).isZero();
     }
+
+    @Test
+    @Timeout(60)
+    void withoutHeadlessTheWindowOpensAndClosingItEndsTheRole() throws Exception {
+        org.junit.jupiter.api.Assumptions.assumeTrue(Main.displayAvailable(),
+                "needs a display (run under xvfb-run)");
+        System.setProperty("ardusim.tiles", "off");
+        ControlConfig c = withUavs(3);
+        Console role = new Console("companion", "--broadcast", "127.255.255.255", "--port",
+                String.valueOf(c.port()), "--key", KEY);
+        org.ardusim.gui.CompanionWindow w = org.ardusim.gui.Edt.awaitWindow("the companion window", WAIT,
+                org.ardusim.gui.CompanionWindow.class);
+        assertThat(org.ardusim.gui.Edt.call(w::getTitle)).isEqualTo("ArduSim companion — 127.255.255.255:"
+                + c.port());
+        org.ardusim.gui.Edt.await("UAV 3 in the table", WAIT, () -> w.model().getRowCount() == 1);
+        org.ardusim.gui.Edt.run(w::dispose);
+        assertThat(role.exit.get(WAIT.toSeconds(), TimeUnit.SECONDS)).isZero();
+        role.typed.close();
+    }
+
+    @Test
+    void theScriptingOptionsNeedHeadless() {
+        Outcome o = run(noInput(), "companion", "--broadcast", "127.255.255.255", "--setup-when", "2");
+        assertThat(o.code()).isEqualTo(Main.EXIT_USAGE);
+        assertThat(o.err().lines().toList()).hasSize(1);
+    }
 }

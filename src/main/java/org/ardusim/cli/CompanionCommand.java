@@ -36,8 +36,8 @@ import picocli.CommandLine.Option;
         footer = {"", "Examples:",
             "  ardusim companion --broadcast 192.168.1.255 --key-file ~/.ardusim-key",
             "  ardusim companion --broadcast 192.168.1.255 --headless",
-            "  ardusim companion --broadcast 192.168.1.255 --headless --setup-when 3 --start-after-setup "
-                + "--exit-when-ended",
+            "  ardusim companion --broadcast 192.168.1.255 --headless --setup-when 3 \\",
+            "      --start-after-setup --exit-when-ended < /dev/null",
             "", "See docs/companion.md."})
 final class CompanionCommand implements Callable<Integer> {
     private static final String NAME = "ardusim companion: ";

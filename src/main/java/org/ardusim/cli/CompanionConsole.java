@@ -71,7 +71,6 @@ final class CompanionConsole {
     private boolean setupSentByRule;
     private boolean startSentByRule;
     private long startNanos = -1;
-    private boolean inputEnded;
 
     CompanionConsole(CompanionStation station, InputStream in, PrintStream out, Automation auto) {
         this(station, in, out, auto, System::nanoTime);
@@ -106,7 +105,6 @@ final class CompanionConsole {
                 return exit;
             }
             if (line == EOF) {
-                inputEnded = true;
                 if (!auto.exitWhenEnded()) {
                     finish();
                     return 0;
@@ -351,10 +349,5 @@ final class CompanionConsole {
 
     private static String num(double v, int decimals) {
         return Double.isFinite(v) ? String.format(Locale.ROOT, "%." + decimals + "f", v) : "-";
-    }
-
-    /** Whether the input has ended (tests). */
-    boolean inputEnded() {
-        return inputEnded;
     }
 }

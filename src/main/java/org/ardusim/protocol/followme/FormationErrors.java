@@ -8,9 +8,11 @@ import java.util.Locale;
 import java.util.concurrent.CopyOnWriteArrayList;
 
 /**
- * Every follower's distance to its slot over time. {@code formation.csv}: {@code uav,time_s,error_m,master_moving}
- * (time from the start of the test). The statistics cover the samples taken while the master flies its route
- * ({@code master_moving} 1), skipping each follower's first {@link #SETTLE_S} seconds of following.
+ * The followers' distances to their slots over time, as each follower computes it from what it knows: its own
+ * position and the master's last broadcast (position, velocity, heading; whether it flies its route).
+ * {@code formation.csv}: {@code uav,time_s,error_m,master_moving} (time from the start of the test). The
+ * statistics cover the samples taken while the master flies its route ({@code master_moving} 1, from the master's
+ * message), skipping each follower's first {@link #SETTLE_S} seconds of following.
  */
 public final class FormationErrors {
     /** Seconds of following after which a follower is considered settled. */
@@ -19,18 +21,18 @@ public final class FormationErrors {
     record Sample(int uav, double timeS, double errorM, boolean masterMoving) {
     }
 
-    private final int uavCount;
     private final List<Sample> samples = new CopyOnWriteArrayList<>();
-
-    FormationErrors(int uavCount) {
-        this.uavCount = uavCount;
-    }
 
     void add(int uav, double timeS, double errorM, boolean masterMoving) {
         samples.add(new Sample(uav, timeS, errorM, masterMoving));
     }
 
-    private boolean counts(Sample s) {
+    /** Every sample so far, in the order they were taken. */
+    List<Sample> samples() {
+        return List.copyOf(samples);
+    }
+
+    boolean counts(Sample s) {
         return s.masterMoving() && s.timeS() >= SETTLE_S;
     }
 
@@ -51,11 +53,12 @@ public final class FormationErrors {
         return samples.stream().filter(this::counts).count();
     }
 
-    String text() {
+    /** The statistics, overall and for each of {@code followers}. */
+    String text(List<Integer> followers) {
         StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
                 "formation error while the master flies (after %.0f s settling): mean %.2f m, max %.2f m over %d"
                         + " samples", SETTLE_S, meanM(-1), maxM(-1), countedSamples()));
-        for (int u = 1; u < uavCount; u++) {
+        for (int u : followers) {
             b.append(String.format(Locale.ROOT, "%nUAV %d: mean %.2f m, max %.2f m", u, meanM(u), maxM(u)));
         }
         return b.toString();

@@ -4,30 +4,46 @@ import java.nio.ByteBuffer;
 import java.util.Optional;
 
 /**
- * What the master broadcasts: its position, heading and velocity ({@code POSITION}), or that it is landing
- * ({@code LAND}). 59 bytes, big-endian: magic 'F', type, seq, lat, lon, altitude, heading, velocity north/east.
+ * What the master broadcasts during the test: its position, heading and velocity ({@code POSITION}), or that it is
+ * landing ({@code LAND}). 58 bytes, big-endian: the {@link Wire} header (magic 'F', version, type 1 POSITION or
+ * 2 LAND), flags (bit 0: flying its route), the sender's swarm index (unsigned 16 bits, 0 for the master), seq,
+ * latitude, longitude, altitude, heading, velocity north and east (doubles). The setup phase's
+ * {@link SetupMessage} has another type byte and length, so neither is ever taken for the other.
+ *
+ * @param flyingRoute whether the master is flying its route (the formation error counts only then)
  */
-record MasterMessage(Type type, int seq, double latDeg, double lonDeg, double altitudeRelM, double headingDeg,
-        double velocityNorthMps, double velocityEastMps) {
-    enum Type { POSITION, LAND }
+record MasterMessage(Type type, int senderIndex, int seq, boolean flyingRoute, double latDeg, double lonDeg,
+        double altitudeRelM, double headingDeg, double velocityNorthMps, double velocityEastMps) {
+    enum Type {
+        POSITION(Wire.TYPE_POSITION), LAND(Wire.TYPE_LAND);
 
-    private static final byte MAGIC = 'F';
+        final byte code;
+
+        Type(byte code) {
+            this.code = code;
+        }
+    }
+
+    static final int BYTES = Wire.HEADER_BYTES + 1 + 2 + 4 + 6 * 8;
 
     byte[] encode() {
-        ByteBuffer b = ByteBuffer.allocate(2 + 4 + 6 * 8);
-        b.put(MAGIC).put((byte) type.ordinal()).putInt(seq).putDouble(latDeg).putDouble(lonDeg)
-                .putDouble(altitudeRelM).putDouble(headingDeg).putDouble(velocityNorthMps).putDouble(velocityEastMps);
+        ByteBuffer b = Wire.header(BYTES, type.code);
+        b.put((byte) (flyingRoute ? 1 : 0)).putShort((short) senderIndex).putInt(seq).putDouble(latDeg)
+                .putDouble(lonDeg).putDouble(altitudeRelM).putDouble(headingDeg).putDouble(velocityNorthMps)
+                .putDouble(velocityEastMps);
         return b.array();
     }
 
-    /** The message in {@code frame}, empty when the frame is not one (another protocol's traffic). */
+    /** The message in {@code frame}, empty when the frame is not one (a setup message, another protocol's). */
     static Optional<MasterMessage> decode(byte[] frame) {
-        if (frame.length != 2 + 4 + 6 * 8 || frame[0] != MAGIC || frame[1] < 0 || frame[1] > 1) {
+        if (!Wire.is(frame, BYTES, Wire.TYPE_POSITION) && !Wire.is(frame, BYTES, Wire.TYPE_LAND)) {
             return Optional.empty();
         }
-        ByteBuffer b = ByteBuffer.wrap(frame, 2, frame.length - 2);
-        Type t = Type.values()[frame[1]];
-        return Optional.of(new MasterMessage(t, b.getInt(), b.getDouble(), b.getDouble(), b.getDouble(),
-                b.getDouble(), b.getDouble(), b.getDouble()));
+        ByteBuffer b = Wire.body(frame);
+        Type t = frame[2] == Wire.TYPE_LAND ? Type.LAND : Type.POSITION;
+        boolean flying = (b.get() & 1) != 0;
+        int sender = Short.toUnsignedInt(b.getShort());
+        return Optional.of(new MasterMessage(t, sender, b.getInt(), flying, b.getDouble(), b.getDouble(),
+                b.getDouble(), b.getDouble(), b.getDouble(), b.getDouble()));
     }
 }

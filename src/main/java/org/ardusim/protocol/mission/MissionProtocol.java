@@ -2,8 +2,12 @@ package org.ardusim.protocol.mission;
 
 import com.google.gson.JsonObject;
 import java.time.Duration;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import java.util.concurrent.ConcurrentSkipListSet;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReferenceArray;
 import org.ardusim.copter.CommandResult;
@@ -24,6 +28,10 @@ import org.ardusim.protocol.UavContext;
  * the ground (GUIDED, arm, MISSION_START). A UAV is done when it has disarmed after flying (a mission ending in
  * LAND or RTL) or, for a mission that ends in the air, when its last waypoint is reached. The protocol is finished
  * when every UAV is done or has failed. No options ({@code protocol.options} must be empty).
+ *
+ * <p>A UAV flies the mission of its context ({@link UavContext#mission()}). "Every UAV" means every UAV this
+ * instance ran (those whose start was called here): all of them in the simulator, one on a real UAV, where each
+ * runs its own instance and knows only its own mission.
  */
 public final class MissionProtocol implements Protocol {
     public static final String NAME = "mission";
@@ -37,6 +45,7 @@ public final class MissionProtocol implements Protocol {
     private volatile MissionOptions options = MissionOptions.defaults();
     private volatile List<Mission> missions = List.of();
     private AtomicReferenceArray<Status> status = new AtomicReferenceArray<>(0);
+    private final Set<Integer> ranHere = new ConcurrentSkipListSet<>();
 
     @Override
     public String name() {
@@ -58,7 +67,7 @@ public final class MissionProtocol implements Protocol {
 
     @Override
     public void initialize(ExperimentInfo info) {
-        if (info.missions().size() < info.uavCount()) {
+        if (!info.missions().isEmpty() && info.missions().size() < info.uavCount()) {
             throw new IllegalArgumentException("the mission protocol needs one mission per UAV: "
                     + info.uavCount() + " UAVs, " + info.missions().size() + " missions");
         }
@@ -77,6 +86,7 @@ public final class MissionProtocol implements Protocol {
 
     @Override
     public void start(UavContext uav) {
+        ranHere.add(uav.uavId());
         uav.startThread("mission", () -> fly(uav));
     }
 
@@ -84,7 +94,13 @@ public final class MissionProtocol implements Protocol {
         int id = uav.uavId();
         Copter copter = uav.copter();
         status.set(id, new Status(UavPhase.LOADING, ""));
-        List<MissionItem> planned = MissionPlanner.vehicleItems(missions.get(id), options);
+        Optional<Mission> mine = uav.mission()
+                .or(() -> id < missions.size() ? Optional.of(missions.get(id)) : Optional.empty());
+        if (mine.isEmpty()) {
+            fail(uav, "no mission for this UAV");
+            return;
+        }
+        List<MissionItem> planned = MissionPlanner.vehicleItems(mine.get(), options);
         List<MissionItem> items = CopterMissionItems.withoutHome(planned);
         for (Map.Entry<String, Double> p : options.vehicleParameters().entrySet()) {
             CommandResult r = copter.setParam(p.getKey(), p.getValue());
@@ -105,7 +121,7 @@ public final class MissionProtocol implements Protocol {
             return;
         }
         status.set(id, new Status(UavPhase.FLYING, ""));
-        uav.log().info("UAV {}: mission {} started ({} items)", id, missions.get(id).name(), items.size());
+        uav.log().info("UAV {}: mission {} started ({} items)", id, mine.get().name(), items.size());
         boolean endsOnGround = planned.get(planned.size() - 1).isMissionEnd();
         double radiusM = options.acceptanceRadiusCm() / 100.0;
         AtomicBoolean seenArmed = new AtomicBoolean();
@@ -131,13 +147,24 @@ public final class MissionProtocol implements Protocol {
         uav.log().warn("UAV {}: mission failed: {}", uav.uavId(), why);
     }
 
+    /** The UAVs the results cover: those this instance ran, or every UAV before any ran. */
+    private List<Integer> counted(AtomicReferenceArray<Status> s) {
+        List<Integer> out = new ArrayList<>();
+        for (int i = 0; i < s.length(); i++) {
+            if (ranHere.isEmpty() || ranHere.contains(i)) {
+                out.add(i);
+            }
+        }
+        return out;
+    }
+
     @Override
     public boolean isFinished() {
         AtomicReferenceArray<Status> s = status;
-        if (s.length() == 0) {
+        if (s.length() == 0 || ranHere.isEmpty()) {
             return false;
         }
-        for (int i = 0; i < s.length(); i++) {
+        for (int i : counted(s)) {
             UavPhase p = s.get(i).phase();
             if (p != UavPhase.ENDED && p != UavPhase.FAILED) {
                 return false;
@@ -147,33 +174,35 @@ public final class MissionProtocol implements Protocol {
     }
 
     @Override
-    public java.util.Optional<String> failure() {
+    public Optional<String> failure() {
         AtomicReferenceArray<Status> s = status;
+        List<Integer> uavs = counted(s);
         int failed = 0;
         String first = "";
-        for (int i = 0; i < s.length(); i++) {
+        for (int i : uavs) {
             if (s.get(i).phase() == UavPhase.FAILED) {
                 if (failed++ == 0) {
                     first = "UAV " + i + ": " + s.get(i).detail();
                 }
             }
         }
-        return failed == 0 ? java.util.Optional.empty()
-                : java.util.Optional.of(failed + " of " + s.length() + " UAVs failed their missions, first " + first);
+        return failed == 0 ? Optional.empty()
+                : Optional.of(failed + " of " + uavs.size() + " UAVs failed their missions, first " + first);
     }
 
     @Override
     public String resultsText() {
         AtomicReferenceArray<Status> s = status;
+        List<Integer> uavs = counted(s);
         StringBuilder b = new StringBuilder();
         int ended = 0;
-        for (int i = 0; i < s.length(); i++) {
+        for (int i : uavs) {
             if (s.get(i).phase() == UavPhase.ENDED) {
                 ended++;
             }
         }
-        b.append(ended).append(" of ").append(s.length()).append(" UAVs completed their missions");
-        for (int i = 0; i < s.length(); i++) {
+        b.append(ended).append(" of ").append(uavs.size()).append(" UAVs completed their missions");
+        for (int i : uavs) {
             Status st = s.get(i);
             if (st.phase() != UavPhase.ENDED) {
                 b.append("\nUAV ").append(i).append(": ").append(st.phase())

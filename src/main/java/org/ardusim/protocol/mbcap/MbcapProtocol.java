@@ -49,6 +49,10 @@ import org.ardusim.protocol.mbcap.Prediction.Point;
  * and, once it is farther than the warning distance and moving away, returns to NORMAL, after which the waiting
  * UAV resumes too. A pair is not re-checked for {@code recheckS} after a solved conflict. A UAV stuck out of
  * NORMAL for {@code deadlockTimeoutS} lands (EMERGENCY_LAND); one whose partner's beacons expire resumes.
+ *
+ * <p>Each UAV flies the mission of its context; the end condition and the "UAVs ended" count cover the UAVs this
+ * instance started (all in the simulator, one per instance on real UAVs). The minimum separation is measured
+ * from the Copters of the UAVs this instance runs, so it needs them all in one instance (the simulator).
  */
 public final class MbcapProtocol implements Protocol {
     public static final String NAME = "mbcap";
@@ -79,6 +83,7 @@ public final class MbcapProtocol implements Protocol {
     private AtomicReferenceArray<MbcapState> state = new AtomicReferenceArray<>(0);
     private AtomicReferenceArray<Copter> copters = new AtomicReferenceArray<>(0);
     private AtomicReferenceArray<Beacon> lastBeacon = new AtomicReferenceArray<>(0);
+    private final AtomicInteger started = new AtomicInteger();
     private final AtomicInteger done = new AtomicInteger();
     private final AtomicInteger failed = new AtomicInteger();
     private final AtomicInteger detected = new AtomicInteger();
@@ -120,7 +125,7 @@ public final class MbcapProtocol implements Protocol {
 
     @Override
     public void initialize(ExperimentInfo info) {
-        if (info.missions().size() < info.uavCount()) {
+        if (!info.missions().isEmpty() && info.missions().size() < info.uavCount()) {
             throw new IllegalArgumentException("mbcap needs one mission per UAV: " + info.uavCount() + " UAVs, "
                     + info.missions().size() + " missions");
         }
@@ -155,6 +160,7 @@ public final class MbcapProtocol implements Protocol {
 
     @Override
     public void start(UavContext uav) {
+        started.incrementAndGet();
         copters.set(uav.uavId(), uav.copter());
         Map<Integer, Heard> heard = new ConcurrentHashMap<>();
         uav.startThread("mbcap-listener", () -> listen(uav, heard));
@@ -272,7 +278,13 @@ public final class MbcapProtocol implements Protocol {
         }
 
         private boolean startMission() throws InterruptedException {
-            planned = MissionPlanner.vehicleItems(missions.get(id), missionOptions);
+            Optional<Mission> mine = uav.mission()
+                    .or(() -> id < missions.size() ? Optional.of(missions.get(id)) : Optional.empty());
+            if (mine.isEmpty()) {
+                uav.log().warn("UAV {}: no mission for this UAV", id);
+                return false;
+            }
+            planned = MissionPlanner.vehicleItems(mine.get(), missionOptions);
             for (Map.Entry<String, Double> p : missionOptions.vehicleParameters().entrySet()) {
                 CommandResult r = c.setParam(p.getKey(), p.getValue());
                 if (!r.ok()) {
@@ -557,7 +569,8 @@ public final class MbcapProtocol implements Protocol {
 
     @Override
     public boolean isFinished() {
-        return uavCount > 0 && done.get() + failed.get() >= uavCount;
+        int n = started.get();   // the UAVs this instance runs: every UAV in the simulator, one on a real UAV
+        return uavCount > 0 && n > 0 && done.get() + failed.get() >= n;
     }
 
     @Override
@@ -575,7 +588,7 @@ public final class MbcapProtocol implements Protocol {
                 + " minimum separation %.1f m; delay caused (time stopped for others) %.1f s in all, %.1f s at most"
                 + " for one UAV; %d of %d UAVs ended their missions", detected.get(), resolved.get(),
                 emergencies.get(), Double.isInfinite(minSeparationM) ? Double.NaN : minSeparationM, total, max,
-                done.get(), uavCount);
+                done.get(), started.get() == 0 ? uavCount : started.get());
     }
 
     /** The smallest separation seen between two flying UAVs. */

@@ -481,16 +481,22 @@ public final class LoadTestProtocol implements Protocol {
 
     @Override
     public boolean isFinished() {
-        if (uavCount == 0 || (reference.equals("run") && !referenceDone)) {
+        // over the UAVs this instance runs (setup or start called here): all in the simulator, one on a real UAV
+        if (uavCount == 0 || copters.get(0) != null && reference.equals("run") && !referenceDone) {
             return false;
         }
+        int ran = 0;
         for (int i = 0; i < uavCount; i++) {
+            if (copters.get(i) == null) {
+                continue;
+            }
+            ran++;
             Phase p = phase.get(i);
             if (p != Phase.DONE && p != Phase.FAILED) {
                 return false;
             }
         }
-        return true;
+        return ran > 0;
     }
 
     /** Seconds from each UAV's start to each mark ({@code [uav][mark]}, NaN where not passed). */
@@ -532,13 +538,17 @@ public final class LoadTestProtocol implements Protocol {
         }
         StringBuilder b = new StringBuilder();
         int done = 0;
+        int ran = 0;
         for (int i = 0; i < uavCount; i++) {
             if (phase.get(i) == Phase.DONE) {
                 done++;
             }
+            if (copters.get(i) != null) {
+                ran++;
+            }
         }
         b.append(String.format(Locale.ROOT, "loadtest: %d of %d UAVs flew the %d marks (every %.1f m); traffic %s;"
-                + " frames sent %d, received %d", done, uavCount, marksM.length, markM,
+                + " frames sent %d, received %d", done, ran == 0 ? uavCount : ran, marksM.length, markM,
                 packetsPerS <= 0 ? "none" : packetsPerS + " packets/s of " + packetBytes + " B", sent.get(),
                 received.get()));
         LagStats lag = lagStats();

@@ -43,7 +43,7 @@ class MissionPerUavInstanceTest {
         ExperimentInfo info = new ExperimentInfo(n, Home.DEFAULT.latDeg(), Home.DEFAULT.lonDeg(), List.of(),
                 MissionOptions.defaults(), 1, SPEEDUP);
         Clock clock = Clock.system(SPEEDUP);
-        try (Fleet fleet = Fleet.start(FleetConfig.of(n).withBasePort(0).withSpeedup(SPEEDUP).withGpsLockDelayS(0.5)
+        try (Fleet fleet = Fleet.start(FleetConfig.of(n).withBasePort(0).withSpeedup(SPEEDUP).withGpsLockDelayS(0)
                 .withHomes(homes));
              NioLoop loop = new NioLoop("test-mission-link");
              SimulatedMedium medium = RadioFactory.simulated(RadioConfig.defaults(), n, (u, out) -> { },
@@ -57,6 +57,12 @@ class MissionPerUavInstanceTest {
                         .start();
                 controllers.add(c);
                 assertThat(c.awaitReady(Duration.ofSeconds(20))).isTrue();
+                // as the runner does before any protocol starts: the vehicle has a position (GUIDED needs it)
+                long locked = System.nanoTime() + Duration.ofSeconds(20).toNanos();
+                while (fleet.snapshot(i).timeS() < 0.2) {
+                    assertThat(System.nanoTime()).as("UAV %d's GPS lock", i).isLessThan(locked);
+                    LockSupport.parkNanos(5_000_000);
+                }
                 Home h = homes.get(i);
                 Mission m = new Mission("UAV " + i, MissionItem.home(h.latDeg(), h.lonDeg(), 0), List.of(
                         MissionItem.takeoff(10), MissionItem.waypoint(h.latDeg() + 20 / 111_000.0, h.lonDeg(), 10),

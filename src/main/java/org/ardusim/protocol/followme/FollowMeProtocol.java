@@ -64,7 +64,7 @@ import org.ardusim.radio.RadioClosedException;
 public final class FollowMeProtocol implements Protocol {
     public static final String NAME = "followme";
     private static final Set<String> KNOWN = Set.of("formation", "spacingM", "altitudeM", "broadcastHz",
-            "masterTimeoutS", "holdS", "squareM", "path", "speedMps", "seed", "masterSilentAfterS");
+            "masterTimeoutS", "holdS", "squareM", "path", "speedMps", "seed", "masterSilentAfterS", "transitM");
     private static final double GAIN_PER_S = 0.8;
     private static final double MAX_SPEED_MPS = 20;
     /** Setup messages a UAV sends per second (experiment time), from its setup until its test starts. */
@@ -94,6 +94,8 @@ public final class FollowMeProtocol implements Protocol {
     private Formation formation = Formation.LINE;
     private double spacingM = 10;
     private double altitudeM = 10;
+    /** Followers fly to their slots this much above altitudeM, then descend: clear of the master and earlier waves. */
+    private double transitM = 5;
     private double broadcastHz = 5;
     private double masterTimeoutS = 3;
     private double holdS = 5;
@@ -147,6 +149,7 @@ public final class FollowMeProtocol implements Protocol {
         formation = Formation.parse(o.string("formation", "line"));
         spacingM = o.number("spacingM", 10, 2, 1000);
         altitudeM = o.number("altitudeM", 10, 2, 500);
+        transitM = o.number("transitM", 5, 0, 100);
         broadcastHz = o.number("broadcastHz", 5, 0.2, 50);
         masterTimeoutS = o.number("masterTimeoutS", 3, 0.1, 600);
         holdS = o.number("holdS", 5, 0, 3600);
@@ -314,7 +317,7 @@ public final class FollowMeProtocol implements Protocol {
         if (id == 0) {
             me.takeOffNanos = clock.nanoTime();
             enter(me, Phase.TAKING_OFF, SetupMessage.Status.TAKING_OFF);
-            requireOk(uav, me, takeOff(c, clock, true), "take-off");
+            requireOk(uav, me, takeOff(c, clock, true, altitudeM), "take-off");
             me.inSlotNanos = clock.nanoTime();
             enter(me, Phase.IN_FORMATION, SetupMessage.Status.IN_SLOT);
             uav.log().info("UAV 0 (master): at {} m", altitudeM);
@@ -324,11 +327,15 @@ public final class FollowMeProtocol implements Protocol {
         awaitPredecessors(uav, me);
         me.takeOffNanos = clock.nanoTime();
         enter(me, Phase.TAKING_OFF, SetupMessage.Status.TAKING_OFF);
-        requireOk(uav, me, takeOff(c, clock, false), "take-off");
+        double transitAltM = altitudeM + transitM;
+        requireOk(uav, me, takeOff(c, clock, false, transitAltM), "take-off");
         Slot s = slots.get(slotOfUav[id]);
         GeoPoint target = slotPosition(masterGround, 0, s);
-        uav.log().info("UAV {}: take-off wave {} done, to slot {}", id, wave, slotOfUav[id]);
-        requireOk(uav, me, c.moveTo(target.latDeg(), target.lonDeg(), altitudeM, true), "move to slot");
+        uav.log().info("UAV {}: take-off wave {} done, to slot {} at {} m", id, wave, slotOfUav[id], transitAltM);
+        requireOk(uav, me, c.moveTo(target.latDeg(), target.lonDeg(), transitAltM, true), "move to slot");
+        if (transitM > 0) {
+            requireOk(uav, me, c.moveTo(target.latDeg(), target.lonDeg(), altitudeM, true), "descend into slot");
+        }
         me.inSlotNanos = clock.nanoTime();
         enter(me, Phase.IN_FORMATION, SetupMessage.Status.IN_SLOT);
         uav.log().info("UAV {}: in slot {}", id, slotOfUav[id]);
@@ -391,7 +398,7 @@ public final class FollowMeProtocol implements Protocol {
     }
 
     /** The master flies at speedMps; followers may go twice as fast, to catch up on the outside of turns. */
-    private CommandResult takeOff(Copter c, Clock clock, boolean master) throws InterruptedException {
+    private CommandResult takeOff(Copter c, Clock clock, boolean master, double toAltM) throws InterruptedException {
         long end = clock.nanoTime() + Duration.ofSeconds(60).toNanos();
         CommandResult r;
         while (true) {   // the position estimate may still be settling right after UAVS_CONFIGURED
@@ -405,7 +412,7 @@ public final class FollowMeProtocol implements Protocol {
             clock.sleep(Duration.ofMillis(500));
         }
         if (r.ok()) {
-            r = c.takeOff(altitudeM);
+            r = c.takeOff(toAltM);
         }
         if (r.ok()) {
             r = c.setSpeed(master ? speedMps : 2 * speedMps);

@@ -38,6 +38,7 @@ final class Netns implements AutoCloseable {
     }
 
     Netns() throws IOException {
+        removeAbandoned();
         try {
             must("ip", "netns", "add", bridgeNs);
             namespaces.add(bridgeNs);
@@ -46,6 +47,24 @@ final class Netns implements AutoCloseable {
         } catch (IOException | RuntimeException e) {
             close();
             throw e;
+        }
+    }
+
+    /**
+     * Deletes namespaces a killed test run left behind (named like ours, no process inside): a test JVM killed
+     * with SIGKILL cannot run its {@link #close}.
+     */
+    private static void removeAbandoned() throws IOException {
+        Process p = new ProcessBuilder("ip", "netns", "list").redirectErrorStream(true).start();
+        String list = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        for (String line : list.split("\n")) {
+            String name = line.strip().split(" ")[0];
+            if (name.matches("ardusim-[0-9a-f]{4}-(br|h[0-9]+)")) {
+                Process pids = new ProcessBuilder("ip", "netns", "pids", name).redirectErrorStream(true).start();
+                if (new String(pids.getInputStream().readAllBytes(), StandardCharsets.UTF_8).isBlank()) {
+                    run(List.of("ip", "netns", "del", name));
+                }
+            }
         }
     }
 

@@ -115,8 +115,33 @@ class NetnsSwarmTest {
             var summary = JsonParser.parseString(Files.readString(folder.resolve("summary.json"))).getAsJsonObject();
             assertThat(summary.get("outcome").getAsString()).as("UAV %d outcome", IDS[i]).isEqualTo("COMPLETED");
             assertThat(Files.exists(folder.resolve("path_" + IDS[i] + ".csv"))).isTrue();
+            if (i > 0) {
+                assertFollowed(IDS[i], folder.resolve("formation.csv"));
+            }
         }
         assertFlewFollowMe(track, n);
+    }
+
+    /** A follower's own record of its distance to its slot while the master flew its route. */
+    private static void assertFollowed(int id, Path csv) throws IOException {
+        List<String> lines = Files.readAllLines(csv);
+        assertThat(lines.get(0)).isEqualTo("uav,time_s,error_m,master_moving");
+        double sum = 0;
+        double max = 0;
+        int count = 0;
+        for (String line : lines.subList(1, lines.size())) {
+            String[] f = line.split(",");
+            if (Boolean.parseBoolean(f[3]) || "1".equals(f[3])) {
+                double e = Double.parseDouble(f[2]);
+                sum += e;
+                max = Math.max(max, e);
+                count++;
+            }
+        }
+        System.out.printf(java.util.Locale.ROOT, "follower %d: formation error while the master flew: mean %.2f m, "
+                + "max %.2f m over %d samples%n", id, sum / count, max, count);
+        assertThat(count).as("follower %d followed the moving master", id).isGreaterThan(50);
+        assertThat(sum / count).as("follower %d's mean distance to its slot", id).isLessThan(10);
     }
 
     /** All flew; the master covered its square; each follower stayed near the master while it flew. */

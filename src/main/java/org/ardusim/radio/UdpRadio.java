@@ -55,16 +55,10 @@ public final class UdpRadio implements Radio {
     InetSocketAddress local = config.bindAddress() == null
         ? new InetSocketAddress(config.port())
         : new InetSocketAddress(config.bindAddress(), config.port());
-    DatagramSocket s = null;
+    DatagramSocket s;
     try {
-      s = new DatagramSocket(null);
-      s.setReuseAddress(true);
-      s.setBroadcast(true);
-      s.bind(local);
+      s = BroadcastSockets.bind(local);
     } catch (IOException e) {
-      if (s != null) {
-        s.close();
-      }
       throw new UncheckedIOException("UAV " + config.uavId() + ": cannot open UDP radio on " + local
           + ": " + e.getMessage(), e);
     }

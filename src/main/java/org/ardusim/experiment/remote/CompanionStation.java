@@ -4,10 +4,8 @@ import java.io.IOException;
 import java.net.DatagramPacket;
 import java.net.DatagramSocket;
 import java.net.InetSocketAddress;
-import java.net.SocketException;
 import java.security.SecureRandom;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Iterator;
 import java.util.List;
 import java.util.Locale;
@@ -86,7 +84,8 @@ public final class CompanionStation implements AutoCloseable {
         } while (s == 0);
         this.session = s;
         this.socket = ControlSockets.open(config, "companion");
-        this.receiver = ControlSockets.daemon(this::receiveLoop, "companion-receive");
+        this.receiver = ControlSockets.daemon(() -> ControlSockets.receiveLoop(socket, closed, rejected, "companion",
+                this::handle), "companion-receive");
         this.resender = ControlSockets.daemon(this::resendLoop, "companion-resend");
         receiver.start();
         resender.start();
@@ -212,31 +211,6 @@ public final class CompanionStation implements AutoCloseable {
             if (!closed.get() && !t.sendFailureLogged) {
                 t.sendFailureLogged = true;
                 LOG.warn("companion: sending {} to {} failed (it is resent): {}", t, broadcast, e.getMessage());
-            }
-        }
-    }
-
-    private void receiveLoop() {
-        byte[] buf = new byte[ControlSockets.RECEIVE_BUFFER_BYTES];
-        DatagramPacket packet = new DatagramPacket(buf, buf.length);
-        while (!closed.get()) {
-            try {
-                packet.setLength(buf.length);
-                socket.receive(packet);
-            } catch (SocketException e) {
-                if (!closed.get()) {
-                    LOG.warn("companion: control channel stopped receiving: {}", e.getMessage());
-                }
-                return;
-            } catch (IOException e) {
-                LOG.warn("companion: control channel receive failed: {}", e.getMessage());
-                continue;
-            }
-            try {
-                handle(Arrays.copyOf(buf, packet.getLength()), packet);
-            } catch (RuntimeException e) {
-                rejected.incrementAndGet();
-                LOG.warn("companion: control datagram from {} dropped", packet.getSocketAddress(), e);
             }
         }
     }

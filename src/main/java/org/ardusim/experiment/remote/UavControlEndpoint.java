@@ -4,8 +4,6 @@ import java.io.IOException;
 import java.net.DatagramPacket;
 import java.net.DatagramSocket;
 import java.net.InetSocketAddress;
-import java.net.SocketException;
-import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Optional;
@@ -114,7 +112,8 @@ public final class UavControlEndpoint implements RealUavStartSignal, AutoCloseab
         this.emergency = java.util.Objects.requireNonNull(emergency, "emergency");
         this.broadcast = new InetSocketAddress(config.broadcast(), config.port());
         this.socket = ControlSockets.open(config, "UAV " + uavId);
-        this.receiver = ControlSockets.daemon(this::receiveLoop, "uav-control-receive");
+        this.receiver = ControlSockets.daemon(() -> ControlSockets.receiveLoop(socket, closed, rejected, "UAV " + uavId,
+                (datagram, packet) -> handle(datagram, packet.getSocketAddress())), "uav-control-receive");
         this.beacon = ControlSockets.daemon(this::statusLoop, "uav-control-status");
         receiver.start();
         beacon.start();
@@ -190,31 +189,6 @@ public final class UavControlEndpoint implements RealUavStartSignal, AutoCloseab
             start.complete(false);
         }
         ControlSockets.join(receiver, beacon);
-    }
-
-    private void receiveLoop() {
-        byte[] buf = new byte[ControlSockets.RECEIVE_BUFFER_BYTES];
-        DatagramPacket packet = new DatagramPacket(buf, buf.length);
-        while (!closed.get()) {
-            try {
-                packet.setLength(buf.length);
-                socket.receive(packet);
-            } catch (SocketException e) {
-                if (!closed.get()) {
-                    LOG.warn("UAV {}: control channel stopped receiving: {}", uavId, e.getMessage());
-                }
-                return;
-            } catch (IOException e) {
-                LOG.warn("UAV {}: control channel receive failed: {}", uavId, e.getMessage());
-                continue;
-            }
-            try {
-                handle(Arrays.copyOf(buf, packet.getLength()), packet.getSocketAddress());
-            } catch (RuntimeException e) {
-                rejected.incrementAndGet();
-                LOG.warn("UAV {}: control datagram from {} dropped", uavId, packet.getSocketAddress(), e);
-            }
-        }
     }
 
     private void handle(byte[] datagram, java.net.SocketAddress from) {

@@ -10,11 +10,11 @@ public final class BroadcastSockets {
   }
 
   /**
-     * A socket bound to {@code local} with SO_REUSEADDR (several radios, UAV processes or a companion on one host
-     * share the port, and each gets every broadcast) and SO_BROADCAST on.
-     *
-     * @throws IOException when it cannot be bound (nothing is left open then)
-     */
+   * A socket bound to {@code local} with SO_REUSEADDR (several radios, UAV processes or a companion on one host
+   * share the port, and each gets every broadcast) and SO_BROADCAST on.
+   *
+   * @throws IOException when it cannot be bound (nothing is left open then)
+   */
   public static DatagramSocket bind(InetSocketAddress local) throws IOException {
     DatagramSocket s = new DatagramSocket(null);
     try {

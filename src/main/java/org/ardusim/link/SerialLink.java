@@ -27,7 +27,8 @@ import org.slf4j.LoggerFactory;
  *
  * <p>{@link #openPort()} opens the port synchronously and throws {@link SerialPortException} with one line
  * naming the ports that exist when it is missing or busy: a misconfigured port is a set-up error, not a link
- * that comes and goes. A symbolic link (socat's PTY links, {@code /dev/serial0}) is resolved first.
+ * that comes and goes. A symbolic link (socat's PTY links, {@code /dev/serial0}) is resolved first. Once open, a
+ * port that goes away is reopened by its name until it is back (see {@link #readLoop}).
  */
 public final class SerialLink implements Link {
     private static final Logger LOG = LoggerFactory.getLogger(SerialLink.class);
@@ -37,6 +38,9 @@ public final class SerialLink implements Link {
     private static final int OUT_CAPACITY = 64 * 1024;
     private static final int READ_TIMEOUT_MS = 100;
     private static final int WRITE_TIMEOUT_MS = 1000;
+    /** First and longest wait between attempts to reopen a port that went away. */
+    static final long REOPEN_FIRST_MS = 200;
+    static final long REOPEN_MAX_MS = 2000;
 
     /** A serial port that cannot be opened: missing, busy, or not a serial device. */
     public static final class SerialPortException extends IOException {
@@ -56,7 +60,7 @@ public final class SerialLink implements Link {
     private volatile boolean connected;
     private volatile boolean closed;
     private LinkHandler handler;
-    private SerialPort port;
+    private volatile SerialPort port;
     private Thread reader;
     private Thread writer;
 
@@ -90,11 +94,7 @@ public final class SerialLink implements Link {
             throw new SerialPortException("serial port " + portName + " does not exist; ports found: "
                     + availablePorts());
         }
-        SerialPort p = SerialPort.getCommPort(device);
-        p.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
-        p.setFlowControl(SerialPort.FLOW_CONTROL_DISABLED);
-        p.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
-                READ_TIMEOUT_MS, WRITE_TIMEOUT_MS);
+        SerialPort p = configured(device);
         if (!p.openPort()) {
             int code = p.getLastErrorCode();
             throw new SerialPortException("serial port " + portName + " cannot be opened (busy, or no permission: "
@@ -102,6 +102,15 @@ public final class SerialLink implements Link {
         }
         port = p;
         LOG.info("{} opened ({} baud, 8N1)", describe(), baud);
+    }
+
+    private SerialPort configured(String device) {
+        SerialPort p = SerialPort.getCommPort(device);
+        p.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
+        p.setFlowControl(SerialPort.FLOW_CONTROL_DISABLED);
+        p.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
+                READ_TIMEOUT_MS, WRITE_TIMEOUT_MS);
+        return p;
     }
 
     /**
@@ -168,6 +177,12 @@ public final class SerialLink implements Link {
         return portName.substring(portName.lastIndexOf('/') + 1);
     }
 
+    /**
+     * Reads until closed. When the port goes away (a USB flight controller re-plugged, a loose connector that
+     * makes the device vanish, a PTY whose other end closed) the link goes down (the Controller fails what was
+     * pending with LINK_LOST) and the port is reopened, by the same name, every 0.2 s doubling to 2 s, until it
+     * opens or the link is closed; then the link is up again and the Controller reconnects as over TCP.
+     */
     private void readLoop() {
         byte[] buf = new byte[4096];
         while (!closed) {
@@ -181,8 +196,11 @@ public final class SerialLink implements Link {
                 return;
             }
             if (n < 0) {
-                down("read failed (port gone?)");
-                return;
+                down("read failed (port gone?); reopening it");
+                if (!reopen()) {
+                    return;
+                }
+                continue;
             }
             if (n == 0) {
                 continue;
@@ -190,6 +208,51 @@ public final class SerialLink implements Link {
             byte[] chunk = Arrays.copyOf(buf, n);
             loop.execute(() -> deliver(chunk));
         }
+    }
+
+    /** Closes the lost port and opens it again (see {@link #readLoop}); false when the link was closed first. */
+    private boolean reopen() {
+        port.closePort();
+        long waitMs = REOPEN_FIRST_MS;
+        int attempts = 0;
+        while (!closed) {
+            try {
+                Thread.sleep(waitMs);   // a retry period, not a synchronisation: nothing signals a device's return
+            } catch (InterruptedException e) {
+                return false;           // close() interrupts
+            }
+            waitMs = Math.min(REOPEN_MAX_MS, waitMs * 2);
+            attempts++;
+            String device = resolve(portName);
+            if (!Files.exists(Path.of(device))) {
+                continue;
+            }
+            SerialPort p = configured(device);
+            if (!p.openPort()) {
+                LOG.debug("{}: reopen attempt {} failed (error {})", describe(), attempts, p.getLastErrorCode());
+                continue;
+            }
+            synchronized (this) {
+                if (closed) {
+                    p.closePort();
+                    return false;
+                }
+                port = p;
+                connected = true;
+            }
+            LOG.warn("{}: reopened after {} attempt(s)", describe(), attempts);
+            loop.execute(() -> {
+                if (!closed) {
+                    try {
+                        handler.onConnected();
+                    } catch (RuntimeException e) {
+                        LOG.warn("{}: handler failed on reconnect", describe(), e);
+                    }
+                }
+            });
+            return true;
+        }
+        return false;
     }
 
     private void deliver(byte[] chunk) {
@@ -293,8 +356,12 @@ public final class SerialLink implements Link {
         if (w != null) {
             w.interrupt();
         }
+        if (r != null) {
+            r.interrupt();   // leaves a reopen wait at once; a blocking read ends within its timeout
+        }
         join(w);
         join(r);   // ends within one read timeout
+        p = port;  // the reader may have reopened it meanwhile
         if (p != null) {
             p.closePort();
         }

@@ -8,6 +8,7 @@ import java.time.Duration;
 import java.util.concurrent.TimeUnit;
 import org.ardusim.copter.Controller;
 import org.ardusim.copter.ControllerConfig;
+import org.ardusim.copter.ControllerState;
 import org.ardusim.copter.ParamResult;
 import org.ardusim.experiment.realuav.PtyBridge;
 import org.ardusim.vehicle.Fleet;
@@ -42,6 +43,48 @@ class SerialLinkTest {
             link.close();   // idempotent
         }
         assertThat(Thread.getAllStackTraces().keySet()).noneMatch(t -> t.getName().startsWith("serial-"));
+    }
+
+    @Test
+    void aPortThatGoesAwayIsReopenedAndTheControllerReconnects() throws Exception {
+        PtyBridge.requireSocat();
+        try (Fleet fleet = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0));
+             NioLoop loop = new NioLoop("serial-test-loop")) {
+            PtyBridge pty = PtyBridge.toTcp(dir, "ttyV0", fleet.port(0));
+            SerialLink link = new SerialLink(loop, pty.path().toString(), 57_600);
+            link.openPort();
+            try (Controller c = new Controller(link, ControllerConfig.defaults(0)).start()) {
+                assertThat(c.awaitReady(Duration.ofSeconds(20))).isTrue();
+                pty.close();   // the "flight controller" is unplugged: its device disappears
+                awaitState(c, ControllerState.LINK_LOST, "link lost after the PTY went away");
+                assertThat(link.isConnected()).isFalse();
+                try (PtyBridge again = PtyBridge.toTcp(dir, "ttyV0", fleet.port(0))) {
+                    long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+                    while (!up(c) && System.nanoTime() < deadline) {
+                        TimeUnit.MILLISECONDS.sleep(20);
+                    }
+                    assertThat(up(c)).as("reconnected: %s", c.state()).isTrue();
+                    assertThat(link.isConnected()).isTrue();
+                    ParamResult speed = c.getParam("WPNAV_SPEED");
+                    assertThat(speed.ok()).as("answers after the reconnection: %s", speed).isTrue();
+                }
+            }
+        }
+        assertThat(Thread.getAllStackTraces().keySet()).noneMatch(t -> t.getName().startsWith("serial-")
+                && t.isAlive());
+    }
+
+    private static boolean up(Controller c) {
+        ControllerState s = c.state();
+        return s != ControllerState.CONNECTING && s != ControllerState.LINK_LOST && s != ControllerState.CLOSED;
+    }
+
+    private static void awaitState(Controller c, ControllerState s, String what) throws InterruptedException {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(20);
+        while (c.state() != s && System.nanoTime() < deadline) {
+            TimeUnit.MILLISECONDS.sleep(20);
+        }
+        assertThat(c.state()).as(what).isEqualTo(s);
     }
 
     @Test

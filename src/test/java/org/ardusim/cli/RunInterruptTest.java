@@ -13,6 +13,7 @@ import java.util.List;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
+import org.ardusim.testing.Sigint;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.condition.EnabledOnOs;
@@ -32,9 +33,10 @@ class RunInterruptTest {
     @Timeout(120)
     void sigintMidRunWritesResultsMarkedInterruptedAndLeavesNoProcess() throws Exception {
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        ProcessBuilder pb = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"),
-                "org.ardusim.cli.Main", "run", "--missions", "missions/ten", "--uavs", "3", "--speedup", "2",
-                "--base-port", "0", "--status-every", "0.1", "--output", out.toString());
+        ProcessBuilder pb = new ProcessBuilder(Sigint.receivable(List.of(java, "-cp",
+                System.getProperty("java.class.path"), "org.ardusim.cli.Main", "run", "--missions", "missions/ten",
+                "--uavs", "3", "--speedup", "2", "--base-port", "0", "--status-every", "0.1", "--output",
+                out.toString())));
         pb.redirectOutput(out.resolve("stdout.txt").toFile());
         Process child = pb.start();
         try {

@@ -16,6 +16,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
+import org.ardusim.testing.Sigint;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -109,8 +110,9 @@ class SitlLauncherTest {
         Path bin = FakeSitl.write(tmp, "fake-ok");
         int base = FakeSitl.freeBase(2);
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Process jvm = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"),
-                SitlChildMain.class.getName(), bin.toString(), Integer.toString(base)).redirectErrorStream(true).start();
+        Process jvm = new ProcessBuilder(Sigint.receivable(List.of(java, "-cp", System.getProperty("java.class.path"),
+                SitlChildMain.class.getName(), bin.toString(), Integer.toString(base)))).redirectErrorStream(true)
+                .start();
         try {
             BufferedReader out = new BufferedReader(new InputStreamReader(jvm.getInputStream(), StandardCharsets.UTF_8));
             List<Long> pids = new ArrayList<>();

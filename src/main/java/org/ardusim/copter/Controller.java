@@ -1088,6 +1088,29 @@ public final class Controller implements Copter, AutoCloseable {
         listeners.remove(listener);
     }
 
+    /**
+     * Moves the origin of local metres (telemetry's {@code localEastM/localNorthM}) to {@code latDeg, lonDeg}: a
+     * real UAV learns its swarm's common origin only when the companion's setup arrives. Completes once the
+     * telemetry snapshot is in the new frame.
+     */
+    public CompletableFuture<Void> setOriginAsync(double latDeg, double lonDeg) {
+        CompletableFuture<Void> done = new CompletableFuture<>();
+        loop.execute(() -> {
+            originLat = latDeg;
+            originLon = lonDeg;
+            geo = new Geo(latDeg, lonDeg);
+            if (positionTime != 0) {
+                double[] en = new double[2];
+                geo.toLocal(lat, lon, en);
+                east = en[0];
+                north = en[1];
+                publish();
+            }
+            done.complete(null);
+        });
+        return done;
+    }
+
     @Override
     public CompletableFuture<Void> readyAsync() {
         return ready;

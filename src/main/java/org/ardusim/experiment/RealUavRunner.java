@@ -413,6 +413,7 @@ public final class RealUavRunner {
                 slot = swarm.get().indexOf(id);
                 log("setup: UAV " + id + " is the protocol's UAV " + slot + " of " + swarm.get().size()
                         + " (swarm " + swarm.get().members().stream().map(m -> String.valueOf(m.id())).toList() + ")");
+                c.setOriginAsync(info.originLatDeg(), info.originLonDeg()).orTimeout(5, TimeUnit.SECONDS).join();
                 p.initialize(info);
                 Copter gated = GatedCopter.of(c, this::emergencyReason);
                 UavContext context = new UavContext(p.name(), slot, info.uavCount(), gated, radio, clock,

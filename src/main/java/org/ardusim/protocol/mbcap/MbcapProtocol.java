@@ -90,6 +90,11 @@ public final class MbcapProtocol implements Protocol {
     private final AtomicInteger resolved = new AtomicInteger();
     private final AtomicInteger emergencies = new AtomicInteger();
     private volatile double minSeparationM = Double.POSITIVE_INFINITY;
+    /**
+     * The smallest separation between a UAV this instance runs and another UAV as its beacons placed it: the
+     * only measure a real UAV has (its instance runs one UAV; the others are known from the radio).
+     */
+    private volatile double minBeaconSeparationM = Double.POSITIVE_INFINITY;
     private double[] delayS = new double[0];
     private final List<String> transitions = new CopyOnWriteArrayList<>();
     private final java.util.concurrent.atomic.AtomicBoolean monitoring = new java.util.concurrent.atomic.AtomicBoolean();
@@ -173,17 +178,32 @@ public final class MbcapProtocol implements Protocol {
     record Heard(Beacon beacon, long atNanos) {
     }
 
-    private static void listen(UavContext uav, Map<Integer, Heard> heard) {
+    private void listen(UavContext uav, Map<Integer, Heard> heard) {
         try {
             while (!Thread.currentThread().isInterrupted()) {
                 byte[] f = uav.radio().receive();
-                Beacon.decode(f).filter(b -> b.uavId() != uav.uavId())
-                        .ifPresent(b -> heard.put(b.uavId(), new Heard(b, uav.clock().nanoTime())));
+                Beacon.decode(f).filter(b -> b.uavId() != uav.uavId()).ifPresent(b -> {
+                    heard.put(b.uavId(), new Heard(b, uav.clock().nanoTime()));
+                    beaconSeparation(uav.copter().telemetry(), b);
+                });
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         } catch (RuntimeException e) {
             // the radio was closed at the end of the experiment
+        }
+    }
+
+    /** Updates {@link #minBeaconSeparationM} with this UAV's distance to where {@code b} says its sender is. */
+    private void beaconSeparation(Telemetry me, Beacon b) {
+        if (!me.flying() || !me.hasPosition() || b.count() == 0 || me.altitudeRelM() <= 1 || b.alt(0) <= 1
+                || Math.abs(me.altitudeRelM() - b.alt(0)) >= altitudeDifferenceM) {
+            return;
+        }
+        EnuPoint p = frame.toEnu(GeoPoint.of(me.latitudeDeg(), me.longitudeDeg()));
+        double d = Math.hypot(p.eastM() - b.east(0), p.northM() - b.north(0));
+        if (d < minBeaconSeparationM) {
+            minBeaconSeparationM = d;
         }
     }
 
@@ -584,16 +604,24 @@ public final class MbcapProtocol implements Protocol {
                 max = Math.max(max, d);
             }
         }
+        boolean oneHere = started.get() <= 1 && uavCount > 1;   // a real UAV: the others only heard
+        double sep = oneHere ? minBeaconSeparationM : minSeparationM;
         return String.format(Locale.ROOT, "mbcap: conflicts detected %d, resolved %d, emergency landings %d;"
-                + " minimum separation %.1f m; delay caused (time stopped for others) %.1f s in all, %.1f s at most"
-                + " for one UAV; %d of %d UAVs ended their missions", detected.get(), resolved.get(),
-                emergencies.get(), Double.isInfinite(minSeparationM) ? Double.NaN : minSeparationM, total, max,
+                + " minimum separation %.1f m%s; delay caused (time stopped for others) %.1f s in all, %.1f s at"
+                + " most for one UAV; %d of %d UAVs ended their missions", detected.get(), resolved.get(),
+                emergencies.get(), Double.isInfinite(sep) ? Double.NaN : sep,
+                oneHere ? " (to the others' beacon positions)" : "", total, max,
                 done.get(), started.get() == 0 ? uavCount : started.get());
     }
 
-    /** The smallest separation seen between two flying UAVs. */
+    /** The smallest separation seen between two flying UAVs (the UAVs this instance runs, from telemetry). */
     public double minSeparationM() {
         return minSeparationM;
+    }
+
+    /** The smallest distance from a UAV this instance runs to another's beacon position. */
+    public double minBeaconSeparationM() {
+        return minBeaconSeparationM;
     }
 
     public int conflictsDetected() {

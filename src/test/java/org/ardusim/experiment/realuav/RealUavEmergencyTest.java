@@ -79,27 +79,32 @@ class RealUavEmergencyTest {
         return RealUavConfig.load(file);
     }
 
-    private static CompletableFuture<RunResult> run(RealUavRunner runner, Steps steps) {
-        return CompletableFuture.supplyAsync(() -> {
+    private static final FleetConfig FLEET = FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0)
+            .withHomes(List.of(new Home(39.482, -0.346, 0, 0)));
+
+    /** Runs {@code runner} on another thread; returns once it waits for the setup command. */
+    private static CompletableFuture<RunResult> runUntilWaitingForSetup(RealUavRunner runner, Steps steps)
+            throws InterruptedException {
+        CompletableFuture<RunResult> result = CompletableFuture.supplyAsync(() -> {
             try {
                 return runner.run(steps);
             } catch (Exception e) {
                 throw new IllegalStateException(e);
             }
         });
+        await(() -> runner.state() == RealUavState.WAITING_SETUP || result.isDone(), "waiting for setup");
+        assertThat(result).as("still running").isNotDone();
+        return result;
     }
 
     @Test
     void recoverControlInFlightHandsTheMulticopterToThePilot() throws Exception {
         PtyBridge.requireSocat();
-        FleetConfig fc = FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0)
-                .withHomes(List.of(new Home(39.482, -0.346, 0, 0)));
-        try (Fleet fleet = Fleet.start(fc);
+        try (Fleet fleet = Fleet.start(FLEET);
              PtyBridge pty = PtyBridge.toTcp(dir, "ttyV0", fleet.port(0))) {
             RealUavRunner runner = new RealUavRunner(config(pty.path()));
             Steps steps = new Steps();
-            CompletableFuture<RunResult> result = run(runner, steps);
-            await(() -> runner.state() == RealUavState.WAITING_SETUP, "waiting for setup");
+            CompletableFuture<RunResult> result = runUntilWaitingForSetup(runner, steps);
             steps.setup.countDown();
             await(() -> runner.state() == RealUavState.READY_TO_START, "ready to start");
             steps.start.countDown();
@@ -129,14 +134,11 @@ class RealUavEmergencyTest {
     @Test
     void anEmergencyBeforeSetupEndsTheRunWithoutFlying() throws Exception {
         PtyBridge.requireSocat();
-        FleetConfig fc = FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0)
-                .withHomes(List.of(new Home(39.482, -0.346, 0, 0)));
-        try (Fleet fleet = Fleet.start(fc);
+        try (Fleet fleet = Fleet.start(FLEET);
              PtyBridge pty = PtyBridge.toTcp(dir, "ttyV0", fleet.port(0))) {
             RealUavRunner runner = new RealUavRunner(config(pty.path()));
             Steps steps = new Steps();
-            CompletableFuture<RunResult> result = run(runner, steps);
-            await(() -> runner.state() == RealUavState.WAITING_SETUP, "waiting for setup");
+            CompletableFuture<RunResult> result = runUntilWaitingForSetup(runner, steps);
             assertThat(runner.emergency(Emergency.LAND)).contains("LAND sent");
             RunResult r = result.get(30, TimeUnit.SECONDS);
             assertThat(r.outcome()).isEqualTo(Outcome.INTERRUPTED);

@@ -8,23 +8,14 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import java.util.concurrent.locks.LockSupport;
-import org.ardusim.copter.Controller;
-import org.ardusim.copter.ControllerConfig;
-import org.ardusim.link.NioLoop;
-import org.ardusim.link.TcpClientLink;
 import org.ardusim.mission.Mission;
 import org.ardusim.mission.MissionItem;
 import org.ardusim.mission.MissionOptions;
-import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
+import org.ardusim.protocol.OneInstancePerUav;
 import org.ardusim.protocol.ProtocolThreads;
 import org.ardusim.protocol.UavContext;
-import org.ardusim.radio.RadioConfig;
-import org.ardusim.radio.RadioFactory;
-import org.ardusim.radio.SimulatedMedium;
-import org.ardusim.radio.SystemRadioClock;
 import org.ardusim.vehicle.Fleet;
-import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
 import org.ardusim.vehicle.VehicleSnapshot;
 import org.junit.jupiter.api.Test;
@@ -55,32 +46,16 @@ class MbcapPerUavInstanceTest {
         int n = missions.size();
         List<Home> homes = missions.stream().map(m -> new Home(m.home().latDeg(), m.home().lonDeg(), 0, 0)).toList();
         ExperimentInfo info = new ExperimentInfo(n, LAT, LON, List.of(), MissionOptions.defaults(), 1, SPEEDUP);
-        Clock clock = Clock.system(SPEEDUP);
-        try (Fleet fleet = Fleet.start(FleetConfig.of(n).withBasePort(0).withSpeedup(SPEEDUP).withGpsLockDelayS(0)
-                .withHomes(homes));
-             NioLoop loop = new NioLoop("test-mbcap-link");
-             SimulatedMedium medium = RadioFactory.simulated(RadioConfig.defaults(), n, (u, out) -> { },
-                     new SystemRadioClock(SPEEDUP))) {
+        try (OneInstancePerUav uavs = OneInstancePerUav.start(homes, LAT, LON, SPEEDUP)) {
+            Fleet fleet = uavs.fleet();
             List<MbcapProtocol> protocols = new ArrayList<>();
             List<ProtocolThreads> threads = new ArrayList<>();
-            List<Controller> controllers = new ArrayList<>();
-            for (int i = 0; i < n; i++) {
-                Controller c = new Controller(TcpClientLink.localhost(loop, fleet.port(i)),
-                        ControllerConfig.defaults(i).withOrigin(LAT, LON)).start();
-                controllers.add(c);
-                assertThat(c.awaitReady(Duration.ofSeconds(20))).isTrue();
-                long locked = System.nanoTime() + Duration.ofSeconds(20).toNanos();
-                while (fleet.snapshot(i).timeS() < 0.2) {
-                    assertThat(System.nanoTime()).as("UAV %d's GPS lock", i).isLessThan(locked);
-                    LockSupport.parkNanos(5_000_000);
-                }
-            }
             for (int i = 0; i < n; i++) {
                 MbcapProtocol p = new MbcapProtocol();
                 p.configure(null);
                 p.initialize(info);
                 ProtocolThreads t = new ProtocolThreads();
-                p.start(new UavContext(MbcapProtocol.NAME, i, n, controllers.get(i), medium.radio(i), clock,
+                p.start(new UavContext(MbcapProtocol.NAME, i, n, uavs.controller(i), uavs.radio(i), uavs.clock(),
                         Optional.of(missions.get(i)), t));
                 protocols.add(p);
                 threads.add(t);
@@ -111,9 +86,6 @@ class MbcapPerUavInstanceTest {
                 assertThat(p.minBeaconSeparationM()).as("instance %d: %s", i, p.resultsText())
                         .isCloseTo(closest, within(10.0));
                 assertThat(threads.get(i).stopAll(Duration.ofSeconds(5))).isEmpty();
-            }
-            for (Controller c : controllers) {
-                c.close();
             }
         }
     }

@@ -86,6 +86,7 @@ class RunInterruptTest {
             }
             assertThat(descendants).noneMatch(ProcessHandle::isAlive);
         } finally {
+            child.descendants().forEach(ProcessHandle::destroyForcibly);
             child.destroyForcibly();
             child.waitFor(10, TimeUnit.SECONDS);
         }

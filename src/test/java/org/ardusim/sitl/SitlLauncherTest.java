@@ -141,6 +141,7 @@ class SitlLauncherTest {
             }
             assertThat(root).doesNotExist();
         } finally {
+            jvm.descendants().forEach(ProcessHandle::destroyForcibly);   // when the test failed before its cleanup
             jvm.destroyForcibly();
         }
     }

@@ -10,8 +10,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import org.ardusim.experiment.ExperimentException;
@@ -76,20 +74,13 @@ final class BatchCommand implements Callable<Integer> {
         Path outDir = Path.of(output != null ? output : sweep.runs().get(0).config().output().folder());
         AtomicBoolean interrupted = new AtomicBoolean();
         AtomicReference<ExperimentRunner> current = new AtomicReference<>();
-        CountDownLatch done = new CountDownLatch(1);
-        Thread hook = new Thread(() -> {
+        CtrlC ctrlC = CtrlC.onSignal("batch", () -> {
             interrupted.set(true);
             ExperimentRunner r = current.get();
             if (r != null) {
                 r.stop("interrupted by a signal (Ctrl-C)");
             }
-            try {
-                done.await(60, TimeUnit.SECONDS);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }, "ardusim-batch-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
+        });
         List<String> rows = new ArrayList<>();
         rows.add(header(sweep));
         boolean anyFailed = false;
@@ -126,12 +117,7 @@ final class BatchCommand implements Callable<Integer> {
             err.println("ardusim batch: cannot write " + outDir.resolve(INDEX) + ": " + e.getMessage());
             return 1;
         } finally {
-            done.countDown();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException e) {
-                // shutting down
-            }
+            ctrlC.close();
         }
         if (interrupted.get()) {
             return RunCommand.EXIT_INTERRUPTED;

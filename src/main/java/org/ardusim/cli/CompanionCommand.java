@@ -126,17 +126,12 @@ final class CompanionCommand implements Callable<Integer> {
             err.println(NAME + Main.oneLine(e));
             return 1;
         }
-        Thread hook = new Thread(station::close, "ardusim-companion-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
+        CtrlC ctrlC = CtrlC.onSignal("companion", station::close);
         try {
             return headless ? console(station) : window(station, config);
         } finally {
             station.close();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException e) {
-                // the JVM is shutting down (Ctrl-C): the hook is running
-            }
+            ctrlC.close();
         }
     }
 

@@ -7,8 +7,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import org.ardusim.experiment.ExperimentException;
 import org.ardusim.experiment.ExperimentListener;
 import org.ardusim.experiment.ExperimentProgress;
@@ -114,24 +112,13 @@ final class RunCommand implements Callable<Integer> {
         ExperimentRunner runner = new ExperimentRunner(config).basePort(basePort);
         StatusLine status = new StatusLine(err, System.console() != null, statusEveryS);
         runner.machine().addListener(status);
-        CountDownLatch reported = new CountDownLatch(1);
-        Thread hook = new Thread(() -> {
-            runner.stop("interrupted by a signal (Ctrl-C)");
-            try {
-                reported.await(60, TimeUnit.SECONDS);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }, "ardusim-run-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
-        boolean hookRemoved = false;
+        CtrlC ctrlC = CtrlC.onSignal("run", () -> runner.stop("interrupted by a signal (Ctrl-C)"));
         try {
             RunResult r = runner.run();
             status.end();
             err.println("ardusim run: " + r.outcome() + " — " + r.reason());
             r.folder().ifPresent(f -> System.out.println(f.toAbsolutePath()));
             System.out.flush();
-            hookRemoved = removeHook(hook);
             if (r.outcome() == Outcome.INTERRUPTED) {
                 return EXIT_INTERRUPTED;
             }
@@ -139,20 +126,15 @@ final class RunCommand implements Callable<Integer> {
         } catch (ExperimentException e) {
             status.end();
             err.println("ardusim run: " + singleLine(e.getMessage()));
-            hookRemoved = removeHook(hook);
             return EXIT_FAILED;
         } catch (RuntimeException e) {
             status.end();
             err.println("ardusim run: internal error: " + Main.oneLine(e) + " (" + e.getClass().getSimpleName() + ")");
             org.slf4j.LoggerFactory.getLogger(RunCommand.class).debug("internal error", e);
-            hookRemoved = removeHook(hook);
             return EXIT_FAILED;
         } finally {
             err.flush();
-            reported.countDown();
-            if (!hookRemoved) {
-                removeHook(hook);
-            }
+            ctrlC.close();
         }
     }
 
@@ -160,15 +142,6 @@ final class RunCommand implements Callable<Integer> {
     static String singleLine(String message) {
         return message == null ? "" : message.strip().replaceAll("([:;.])\\s*\\R\\s*", "$1 ")
                 .replaceAll("\\s*\\R\\s*", "; ");
-    }
-
-    private static boolean removeHook(Thread hook) {
-        try {
-            Runtime.getRuntime().removeShutdownHook(hook);
-        } catch (IllegalStateException e) {
-            // the JVM is shutting down (Ctrl-C): the hook is running
-        }
-        return true;
     }
 
     Map<String, String> overrides() {

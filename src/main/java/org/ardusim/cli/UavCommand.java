@@ -3,8 +3,6 @@ package org.ardusim.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import org.ardusim.experiment.ExperimentException;
 import org.ardusim.experiment.RealUavConfig;
 import org.ardusim.experiment.RealUavRunner;
@@ -127,16 +125,7 @@ final class UavCommand implements Callable<Integer> {
             }
             signal = endpoint;
         }
-        CountDownLatch reported = new CountDownLatch(1);
-        Thread hook = new Thread(() -> {
-            runner.stop("interrupted by a signal (Ctrl-C)");
-            try {
-                reported.await(60, TimeUnit.SECONDS);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }, "ardusim-uav-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
+        CtrlC ctrlC = CtrlC.onSignal("uav", () -> runner.stop("interrupted by a signal (Ctrl-C)"));
         try {
             RunResult r = runner.run(signal);
             err.println("ardusim uav: " + r.outcome() + " — " + r.reason());
@@ -158,12 +147,7 @@ final class UavCommand implements Callable<Integer> {
                 endpoint.close();
             }
             err.flush();
-            reported.countDown();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException e) {
-                // the JVM is shutting down (Ctrl-C): the hook is running
-            }
+            ctrlC.close();
         }
     }
 

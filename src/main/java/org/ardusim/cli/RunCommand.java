@@ -7,16 +7,13 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
-import org.ardusim.experiment.ExperimentException;
 import org.ardusim.experiment.ExperimentListener;
 import org.ardusim.experiment.ExperimentProgress;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.ExperimentState;
-import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.collision.CollisionEvent;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ExperimentConfig;
-import org.ardusim.experiment.output.Outcome;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -114,24 +111,7 @@ final class RunCommand implements Callable<Integer> {
         runner.machine().addListener(status);
         CtrlC ctrlC = CtrlC.onSignal("run", () -> runner.stop("interrupted by a signal (Ctrl-C)"));
         try {
-            RunResult r = runner.run();
-            status.end();
-            err.println("ardusim run: " + r.outcome() + " — " + r.reason());
-            r.folder().ifPresent(f -> System.out.println(f.toAbsolutePath()));
-            System.out.flush();
-            if (r.outcome() == Outcome.INTERRUPTED) {
-                return EXIT_INTERRUPTED;
-            }
-            return r.outcome().ranToItsEnd() ? 0 : EXIT_FAILED;
-        } catch (ExperimentException e) {
-            status.end();
-            err.println("ardusim run: " + singleLine(e.getMessage()));
-            return EXIT_FAILED;
-        } catch (RuntimeException e) {
-            status.end();
-            err.println("ardusim run: internal error: " + Main.oneLine(e) + " (" + e.getClass().getSimpleName() + ")");
-            org.slf4j.LoggerFactory.getLogger(RunCommand.class).debug("internal error", e);
-            return EXIT_FAILED;
+            return RunReport.runAndReport("ardusim run", err, runner::run, status::end);
         } finally {
             err.flush();
             ctrlC.close();

@@ -3,14 +3,11 @@ package org.ardusim.cli;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
-import org.ardusim.experiment.ExperimentException;
 import org.ardusim.experiment.RealUavConfig;
 import org.ardusim.experiment.RealUavRunner;
 import org.ardusim.experiment.RealUavStartSignal;
-import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ConfigKeys;
-import org.ardusim.experiment.output.Outcome;
 import org.ardusim.experiment.remote.ControlConfig;
 import org.ardusim.experiment.remote.ControlKey;
 import org.ardusim.experiment.remote.UavControlEndpoint;
@@ -127,21 +124,7 @@ final class UavCommand implements Callable<Integer> {
         }
         CtrlC ctrlC = CtrlC.onSignal("uav", () -> runner.stop("interrupted by a signal (Ctrl-C)"));
         try {
-            RunResult r = runner.run(signal);
-            err.println("ardusim uav: " + r.outcome() + " — " + r.reason());
-            r.folder().ifPresent(f -> System.out.println(f.toAbsolutePath()));
-            System.out.flush();
-            if (r.outcome() == Outcome.INTERRUPTED) {
-                return RunCommand.EXIT_INTERRUPTED;
-            }
-            return r.outcome().ranToItsEnd() ? 0 : RunCommand.EXIT_FAILED;
-        } catch (ExperimentException e) {
-            err.println("ardusim uav: " + RunCommand.singleLine(e.getMessage()));
-            return RunCommand.EXIT_FAILED;
-        } catch (RuntimeException e) {
-            err.println("ardusim uav: internal error: " + Main.oneLine(e) + " (" + e.getClass().getSimpleName() + ")");
-            org.slf4j.LoggerFactory.getLogger(UavCommand.class).debug("internal error", e);
-            return RunCommand.EXIT_FAILED;
+            return RunReport.runAndReport("ardusim uav", err, () -> runner.run(signal), () -> { });
         } finally {
             if (endpoint != null) {
                 endpoint.close();

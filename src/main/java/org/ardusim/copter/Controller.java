@@ -42,8 +42,10 @@ import org.ardusim.mavlink.MavlinkParser;
 import org.ardusim.mavlink.messages.BatteryStatus;
 import org.ardusim.mavlink.messages.CommandAck;
 import org.ardusim.mavlink.messages.CommandLong;
+import org.ardusim.mavlink.messages.EkfStatusReport;
 import org.ardusim.mavlink.messages.ExtendedSysState;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
+import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
 import org.ardusim.mavlink.messages.HomePosition;
 import org.ardusim.mavlink.messages.MissionAck;
@@ -207,6 +209,7 @@ public final class Controller implements Copter, AutoCloseable {
     private Geo geo;
     private long lastHeartbeat;
     private long positionTime;
+    private Readiness readiness = Readiness.UNKNOWN;
 
     public Controller(Link link, ControllerConfig config) {
         this.link = link;
@@ -547,6 +550,9 @@ public final class Controller implements Copter, AutoCloseable {
                 SysStatus s = SysStatus.decode(f.reader());
                 voltage = s.voltageBattery() == 65535 ? Double.NaN : s.voltageBattery() / 1000.0;
                 batteryPct = s.batteryRemaining();
+                boolean known = (s.onboardControlSensorsEnabled() & Readiness.PREARM_CHECK_BIT) != 0;
+                readiness = readiness.withPreArm(known,
+                        known && (s.onboardControlSensorsHealth() & Readiness.PREARM_CHECK_BIT) != 0);
                 publish();
             }
             case BatteryStatus.ID -> {
@@ -557,6 +563,17 @@ public final class Controller implements Copter, AutoCloseable {
                 }
             }
             case ExtendedSysState.ID -> landedState = ExtendedSysState.decode(f.reader()).landedState();
+            case EkfStatusReport.ID -> {
+                readiness = readiness.withEkfFlags(EkfStatusReport.decode(f.reader()).flags());
+                publish();
+            }
+            case GpsRawInt.ID -> {
+                int fix = GpsRawInt.decode(f.reader()).fixType();
+                if (fix != readiness.gpsFixType()) {
+                    readiness = readiness.withGpsFix(fix);
+                    publish();
+                }
+            }
             case HomePosition.ID -> {
                 HomePosition h = HomePosition.decode(f.reader());
                 homeLat = h.latitude() / 1e7;
@@ -719,6 +736,10 @@ public final class Controller implements Copter, AutoCloseable {
 
     private void onStatusText(Statustext s) {
         String text = s.text().trim();
+        if (text.startsWith("PreArm:")) {
+            readiness = readiness.withPreArmText(text);
+            publish();
+        }
         texts[(int) (textCount % texts.length)] = text;
         textCount++;
         LOG.debug("{} says: {}", uav, text);
@@ -967,7 +988,8 @@ public final class Controller implements Copter, AutoCloseable {
         streamFallbackSent = false;
         int posUs = cfg.positionIntervalMs() * 1000;
         int[][] wanted = {{GlobalPositionInt.ID, posUs}, {SysStatus.ID, 1_000_000}, {BatteryStatus.ID, 1_000_000},
-            {ExtendedSysState.ID, 1_000_000}, {MissionCurrent.ID, 1_000_000}};
+            {ExtendedSysState.ID, 1_000_000}, {MissionCurrent.ID, 1_000_000}, {GpsRawInt.ID, 1_000_000},
+            {EkfStatusReport.ID, 1_000_000}};
         for (int[] w : wanted) {
             Request r = commandRequest("SET_MESSAGE_INTERVAL " + w[0], MavCmd.SET_MESSAGE_INTERVAL, w[0], w[1]);
             r.internal = true;
@@ -988,6 +1010,7 @@ public final class Controller implements Copter, AutoCloseable {
         send(new RequestDataStream(targetSys, targetComp, MavDataStream.POSITION, posHz, 1));
         send(new RequestDataStream(targetSys, targetComp, MavDataStream.EXTENDED_STATUS, 1, 1));
         send(new RequestDataStream(targetSys, targetComp, MavDataStream.EXTRA1, 1, 1));
+        send(new RequestDataStream(targetSys, targetComp, MavDataStream.EXTRA3, 1, 1));
     }
 
     // ---- telemetry ----------------------------------------------------------------------------------------
@@ -1002,7 +1025,7 @@ public final class Controller implements Copter, AutoCloseable {
         double gs = Math.hypot(vn, ve);
         Telemetry t = new Telemetry(cfg.uavId(), state, up, lat, lon, altAmsl, altRel, east, north, utm[0], utm[1],
                 (int) utm[2], vn, ve, vd, gs, heading, mode, customMode, armed, flying, voltage, batteryPct,
-                consumedMah, currentWp, reachedWp, homeLat, homeLon, homeAlt, lastHeartbeat, positionTime);
+                consumedMah, currentWp, reachedWp, homeLat, homeLon, homeAlt, lastHeartbeat, positionTime, readiness);
         snapshot = t;
         if (!waiters.isEmpty()) {
             checkWaiters(t);

@@ -37,6 +37,7 @@ import org.ardusim.mavlink.CopterMode;
  * @param homeAltitudeAmslM  home altitude AMSL
  * @param lastHeartbeatNanos loop clock of the last vehicle heartbeat, 0 never
  * @param positionNanos      loop clock of the last position, 0 never
+ * @param readiness          what the vehicle says about being ready to arm ({@link Readiness})
  */
 public record Telemetry(int uavId, ControllerState state, boolean linkUp, double latitudeDeg, double longitudeDeg,
                         double altitudeAmslM, double altitudeRelM, double localEastM, double localNorthM,
@@ -45,18 +46,26 @@ public record Telemetry(int uavId, ControllerState state, boolean linkUp, double
                         CopterMode mode, long customMode, boolean armed, boolean flying, double batteryVoltageV,
                         int batteryPercent, int batteryConsumedMah, int currentWaypoint, int lastReachedWaypoint,
                         double homeLatitudeDeg, double homeLongitudeDeg, double homeAltitudeAmslM,
-                        long lastHeartbeatNanos, long positionNanos) {
+                        long lastHeartbeatNanos, long positionNanos, Readiness readiness) {
 
     /** The snapshot before anything arrived. */
     public static Telemetry initial(int uavId) {
         double n = Double.NaN;
         return new Telemetry(uavId, ControllerState.CONNECTING, false, n, n, n, n, n, n, n, n, 0, n, n, n, n, n, null,
-                -1, false, false, n, -1, -1, -1, -1, n, n, n, 0, 0);
+                -1, false, false, n, -1, -1, -1, -1, n, n, n, 0, 0, Readiness.UNKNOWN);
     }
 
     /** True once a position arrived. */
     public boolean hasPosition() {
         return positionNanos != 0;
+    }
+
+    /**
+     * Ready to arm and fly on its position, as the vehicle publishes it: pre-arm checks passing, EKF using an
+     * absolute position, GPS fix, and a position received ({@link Readiness#ready}).
+     */
+    public boolean readyToArm() {
+        return hasPosition() && readiness.ready();
     }
 
     /** True once HOME_POSITION arrived. */

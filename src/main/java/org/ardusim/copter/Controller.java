@@ -1,17 +1,14 @@
 package org.ardusim.copter;
 
-import java.lang.reflect.Field;
-import java.lang.reflect.Modifier;
 import java.nio.ByteBuffer;
 import java.time.Duration;
 import java.util.ArrayDeque;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
@@ -28,8 +25,6 @@ import org.ardusim.mavlink.MavAutopilot;
 import org.ardusim.mavlink.MavCmd;
 import org.ardusim.mavlink.MavDataStream;
 import org.ardusim.mavlink.MavFrame;
-import org.ardusim.mavlink.MavLandedState;
-import org.ardusim.mavlink.MavMissionResult;
 import org.ardusim.mavlink.MavModeFlag;
 import org.ardusim.mavlink.MavParamType;
 import org.ardusim.mavlink.MavResult;
@@ -47,17 +42,8 @@ import org.ardusim.mavlink.messages.ExtendedSysState;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
 import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
-import org.ardusim.mavlink.messages.HomePosition;
-import org.ardusim.mavlink.messages.MissionAck;
-import org.ardusim.mavlink.messages.MissionClearAll;
-import org.ardusim.mavlink.messages.MissionCount;
 import org.ardusim.mavlink.messages.MissionCurrent;
-import org.ardusim.mavlink.messages.MissionItemInt;
 import org.ardusim.mavlink.messages.MissionItemReached;
-import org.ardusim.mavlink.messages.MissionRequest;
-import org.ardusim.mavlink.messages.MissionRequestInt;
-import org.ardusim.mavlink.messages.MissionRequestList;
-import org.ardusim.mavlink.messages.MissionSetCurrent;
 import org.ardusim.mavlink.messages.ParamRequestRead;
 import org.ardusim.mavlink.messages.ParamSet;
 import org.ardusim.mavlink.messages.ParamValue;
@@ -75,7 +61,8 @@ import org.slf4j.LoggerFactory;
  * Drives one flight controller over one {@link Link}: the paper's Controller, as an event-driven state
  * machine on the link's loop instead of a thread. It sends a GCS heartbeat at 1 Hz, asks for the telemetry
  * streams, keeps an immutable {@link Telemetry} snapshot, and runs the requests of {@link Copter} one at a
- * time: simple command + ACK, throttle-on (no ACK), send mission, get mission, and parameters.
+ * time: simple command + ACK, throttle-on (no ACK), parameters, and the mission sub-protocol, which it hands
+ * to its {@link MissionTransfer} (send mission, get mission, clear, set current).
  *
  * <p>Threading: every field below is confined to the loop, except {@code snapshot} and {@code state}
  * (volatile, written on the loop) and the listener list. Public methods post a task and return a future.
@@ -83,16 +70,16 @@ import org.slf4j.LoggerFactory;
  */
 public final class Controller implements Copter, AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
+    /** MAV_CMD_RUN_PREARM_CHECKS (not in MavCmd yet): ArduPilot runs its checks and reports each failure. */
+    static final int RUN_PREARM_CHECKS = 401;
     private static final int AUTOPILOT_COMPONENT = 1;
-    private static final int MISSION_TYPE_MISSION = 0;
     private static final int TYPE_MASK_POSITION_ONLY = 0x0DF8;
     private static final int TYPE_MASK_VELOCITY_ONLY = 0x0DC7;
     private static final int RC_IGNORE = 65535;
     private static final int HOME_POSITION_ID = 242;
-    private static final Map<Integer, String> COMMAND_NAMES = commandNames();
+    private static final String PREARM = "PreArm:";
 
-    private enum Kind { COMMAND, NO_ACK, PARAM_GET, PARAM_SET, SET_CURRENT, MISSION_CLEAR, MISSION_UPLOAD,
-        MISSION_DOWNLOAD }
+    private enum Kind { COMMAND, NO_ACK, PARAM_GET, PARAM_SET, MISSION }
 
     /** One queued or in-flight request; loop-confined after submission. */
     private static final class Request {
@@ -108,43 +95,20 @@ public final class Controller implements Copter, AutoCloseable {
         // COMMAND
         int command;
         float[] params;
+        /** Refused by a COMMAND_ACK that came before the vehicle's reason: waiting briefly for its STATUSTEXT. */
+        CommandResult refusal;
         // NO_ACK
         MavlinkMessage[] messages;
         // PARAM_*
         String paramId;
         float paramValue;
         double value = Double.NaN;
-        // SET_CURRENT
-        int seq;
-        // MISSION_*
-        List<MissionItem> items;
-        MissionItem[] received;
-        int count;
-        int lastSent = -1;
-        int highestRequested = -1;
-        boolean legacyItems;
-        int nextSeq;
+        // MISSION
+        MissionTransfer.WorkItem work;
 
         Request(Kind kind, String name) {
             this.kind = kind;
             this.name = name;
-        }
-    }
-
-    /** A condition on telemetry someone waits for (take-off altitude, goto target). */
-    private static final class Waiter {
-        final Predicate<Telemetry> done;
-        final Function<Telemetry, String> abort;
-        final CompletableFuture<CommandResult> future;
-        final String what;
-        Cancellable timer;
-
-        Waiter(Predicate<Telemetry> done, Function<Telemetry, String> abort, CompletableFuture<CommandResult> f,
-               String what) {
-            this.done = done;
-            this.abort = abort;
-            this.future = f;
-            this.what = what;
         }
     }
 
@@ -156,12 +120,13 @@ public final class Controller implements Copter, AutoCloseable {
     private final MavlinkEncoder encoder;
     private final byte[] tx = new byte[MavlinkFrame.MAX_FRAME_LENGTH];
     private final ArrayDeque<Request> queue = new ArrayDeque<>();
-    private final List<Waiter> waiters = new ArrayList<>();
-    private final CopyOnWriteArrayList<CopterListener> listeners = new CopyOnWriteArrayList<>();
+    private final Waiters waiters;
+    private final CopterListeners listeners;
     private final Map<String, Integer> paramTypes = new HashMap<>();
-    private final String[] texts = new String[16];
+    private final StatusTexts texts = new StatusTexts();
+    private final TelemetryState tel;
+    private final MissionTransfer missions;
     private final long commandTimeoutNanos;
-    private final long missionTimeoutNanos;
     private final long heartbeatPeriodNanos;
 
     private volatile ControllerState state = ControllerState.CONNECTING;
@@ -176,40 +141,9 @@ public final class Controller implements Copter, AutoCloseable {
     private int[] rcOverride;
     private int targetSys;
     private int targetComp = AUTOPILOT_COMPONENT;
-    private long textCount;
+    private long preArmTexts;
     private boolean streamFallbackSent;
     private String lastLossReason = "no heartbeat yet";
-
-    // telemetry under construction (loop-confined)
-    private double lat = Double.NaN;
-    private double lon = Double.NaN;
-    private double altAmsl = Double.NaN;
-    private double altRel = Double.NaN;
-    private double east = Double.NaN;
-    private double north = Double.NaN;
-    private final double[] utm = {Double.NaN, Double.NaN, 0};
-    private double vn = Double.NaN;
-    private double ve = Double.NaN;
-    private double vd = Double.NaN;
-    private double heading = Double.NaN;
-    private CopterMode mode;
-    private long customMode = -1;
-    private boolean armed;
-    private int landedState = MavLandedState.UNDEFINED;
-    private double voltage = Double.NaN;
-    private int batteryPct = -1;
-    private int consumedMah = -1;
-    private int currentWp = -1;
-    private int reachedWp = -1;
-    private double homeLat = Double.NaN;
-    private double homeLon = Double.NaN;
-    private double homeAlt = Double.NaN;
-    private double originLat;
-    private double originLon;
-    private Geo geo;
-    private long lastHeartbeat;
-    private long positionTime;
-    private Readiness readiness = Readiness.UNKNOWN;
 
     public Controller(Link link, ControllerConfig config) {
         this.link = link;
@@ -220,11 +154,47 @@ public final class Controller implements Copter, AutoCloseable {
         this.parser = new MavlinkParser(this::onFrame);
         this.encoder = new MavlinkEncoder(config.gcsSysId(), config.gcsCompId());
         this.commandTimeoutNanos = config.commandTimeout().toNanos();
-        this.missionTimeoutNanos = config.missionTimeout().toNanos();
         this.heartbeatPeriodNanos = config.heartbeatPeriod().toNanos();
-        this.originLat = config.originLatDeg();
-        this.originLon = config.originLonDeg();
+        this.waiters = new Waiters(loop, uav);
+        this.listeners = new CopterListeners(config.uavId());
+        this.tel = new TelemetryState(config.uavId(), config.originLatDeg(), config.originLonDeg());
+        this.missions = new MissionTransfer(loop, new MissionHost(), config);
         this.snapshot = Telemetry.initial(config.uavId());
+    }
+
+    /** What the mission sub-protocol sees of its Controller. */
+    private final class MissionHost implements MissionTransfer.Host {
+        @Override
+        public void send(MavlinkMessage m) {
+            Controller.this.send(m);
+        }
+
+        @Override
+        public void enter(ControllerState s) {
+            setState(s);
+        }
+
+        @Override
+        public void finished(CommandResult result) {
+            if (current != null && current.kind == Kind.MISSION) {
+                finish(current, result);
+            }
+        }
+
+        @Override
+        public String vehicleTexts() {
+            return current == null ? null : texts.since(current.textMark);
+        }
+
+        @Override
+        public int targetSystem() {
+            return targetSys;
+        }
+
+        @Override
+        public int targetComponent() {
+            return targetComp;
+        }
     }
 
     /** Opens the link and starts the heartbeat; returns this. Call once. */
@@ -269,13 +239,7 @@ public final class Controller implements Copter, AutoCloseable {
         state = next;
         LOG.trace("{}: {} -> {}", uav, prev, next);
         publish();
-        for (CopterListener l : listeners) {
-            try {
-                l.onStateChanged(cfg.uavId(), prev, next);
-            } catch (RuntimeException e) {
-                LOG.warn("{}: listener failed", uav, e);
-            }
-        }
+        listeners.stateChanged(prev, next);
     }
 
     private void submit(Request r) {
@@ -309,7 +273,7 @@ public final class Controller implements Copter, AutoCloseable {
         }
         current = r;
         r.attempts = 0;
-        r.textMark = textCount;
+        r.textMark = texts.mark();
         switch (r.kind) {
             case COMMAND -> {
                 setState(ControllerState.COMMAND_WAIT_ACK);
@@ -333,27 +297,7 @@ public final class Controller implements Copter, AutoCloseable {
                 sendParamSet(r);
                 armTimer(r, commandTimeoutNanos);
             }
-            case SET_CURRENT -> {
-                setState(ControllerState.MISSION_SET_CURRENT_WAIT);
-                send(new MissionSetCurrent(targetSys, targetComp, r.seq));
-                armTimer(r, commandTimeoutNanos);
-            }
-            case MISSION_CLEAR -> {
-                setState(ControllerState.MISSION_CLEAR_WAIT_ACK);
-                send(new MissionClearAll(targetSys, targetComp, MISSION_TYPE_MISSION));
-                armTimer(r, missionTimeoutNanos);
-            }
-            case MISSION_UPLOAD -> {
-                r.count = r.items.size();
-                setState(ControllerState.MISSION_UPLOAD_WAIT_REQUEST);
-                send(new MissionCount(targetSys, targetComp, r.count, MISSION_TYPE_MISSION));
-                armTimer(r, missionTimeoutNanos);
-            }
-            case MISSION_DOWNLOAD -> {
-                setState(ControllerState.MISSION_DOWNLOAD_WAIT_COUNT);
-                send(new MissionRequestList(targetSys, targetComp, MISSION_TYPE_MISSION));
-                armTimer(r, missionTimeoutNanos);
-            }
+            case MISSION -> missions.start(r.work);
         }
     }
 
@@ -364,19 +308,20 @@ public final class Controller implements Copter, AutoCloseable {
         requestTimer = loop.schedule(() -> onTimeout(r), nanos);
     }
 
-    /** A request's answer did not come in time: resend per its protocol, or give up. */
+    /** A command's or parameter's answer did not come in time: resend, or give up. */
     private void onTimeout(Request r) {
         if (r != current) {
             return;
         }
-        boolean mission = r.kind == Kind.MISSION_CLEAR || r.kind == Kind.MISSION_UPLOAD
-                || r.kind == Kind.MISSION_DOWNLOAD;
-        int retries = mission ? cfg.missionRetries() : cfg.commandRetries();
-        if (r.attempts >= retries) {
-            if (r.kind == Kind.MISSION_UPLOAD || r.kind == Kind.MISSION_DOWNLOAD) {
-                send(new MissionAck(targetSys, targetComp, MavMissionResult.OPERATION_CANCELLED, MISSION_TYPE_MISSION));
-            }
-            finish(r, CommandResult.of(CommandResult.Status.TIMEOUT, timeoutReason(r, retries + 1)));
+        if (r.refusal != null) {
+            finish(r, r.refusal); // the vehicle gave no reason for its refusal
+            return;
+        }
+        if (r.attempts >= cfg.commandRetries()) {
+            String waited = state == ControllerState.COMMAND_WAIT_ACK ? "COMMAND_ACK"
+                    : "PARAM_VALUE (unknown parameter?)";
+            finish(r, CommandResult.of(CommandResult.Status.TIMEOUT, "no " + waited + " for " + r.name + " after "
+                    + (cfg.commandRetries() + 1) + " attempts"));
             return;
         }
         r.attempts++;
@@ -385,35 +330,11 @@ public final class Controller implements Copter, AutoCloseable {
             case COMMAND_WAIT_ACK -> sendCommandLong(r);
             case PARAM_GET_WAIT_VALUE -> send(new ParamRequestRead(targetSys, targetComp, r.paramId, -1));
             case PARAM_SET_WAIT_VALUE -> sendParamSet(r);
-            case MISSION_SET_CURRENT_WAIT -> send(new MissionSetCurrent(targetSys, targetComp, r.seq));
-            case MISSION_CLEAR_WAIT_ACK -> send(new MissionClearAll(targetSys, targetComp, MISSION_TYPE_MISSION));
-            case MISSION_UPLOAD_WAIT_REQUEST -> send(new MissionCount(targetSys, targetComp, r.count,
-                    MISSION_TYPE_MISSION));
-            case MISSION_UPLOAD_SENDING_ITEMS -> sendItem(r, r.lastSent);
-            case MISSION_DOWNLOAD_WAIT_COUNT -> send(new MissionRequestList(targetSys, targetComp,
-                    MISSION_TYPE_MISSION));
-            case MISSION_DOWNLOAD_WAIT_ITEM -> send(new MissionRequestInt(targetSys, targetComp, r.nextSeq,
-                    MISSION_TYPE_MISSION));
             default -> {
                 return;
             }
         }
-        armTimer(r, mission ? missionTimeoutNanos : commandTimeoutNanos);
-    }
-
-    private String timeoutReason(Request r, int attempts) {
-        String waited = switch (state) {
-            case COMMAND_WAIT_ACK -> "COMMAND_ACK";
-            case PARAM_GET_WAIT_VALUE, PARAM_SET_WAIT_VALUE -> "PARAM_VALUE (unknown parameter?)";
-            case MISSION_SET_CURRENT_WAIT -> "MISSION_CURRENT " + r.seq;
-            case MISSION_CLEAR_WAIT_ACK -> "MISSION_ACK";
-            case MISSION_UPLOAD_WAIT_REQUEST -> "MISSION_REQUEST";
-            case MISSION_UPLOAD_SENDING_ITEMS -> "MISSION_REQUEST/MISSION_ACK after item " + r.lastSent;
-            case MISSION_DOWNLOAD_WAIT_COUNT -> "MISSION_COUNT";
-            case MISSION_DOWNLOAD_WAIT_ITEM -> "MISSION_ITEM " + r.nextSeq;
-            default -> "an answer";
-        };
-        return "no " + waited + " for " + r.name + " after " + attempts + " attempts";
+        armTimer(r, commandTimeoutNanos);
     }
 
     /** Ends the in-flight request and starts the next one. */
@@ -458,10 +379,9 @@ public final class Controller implements Copter, AutoCloseable {
         }
         tick = loop.schedule(this::onTick, heartbeatPeriodNanos);
         sendHeartbeat();
-        if ((state == ControllerState.IDLE || state.busy())
-                && loop.nanoTime() - lastHeartbeat > cfg.heartbeatsToLose() * heartbeatPeriodNanos) {
-            double s = (loop.nanoTime() - lastHeartbeat) / 1e9;
-            linkLost(String.format(java.util.Locale.ROOT, "no heartbeat for %.1f s", s));
+        long silent = loop.nanoTime() - tel.lastHeartbeatNanos();
+        if ((state == ControllerState.IDLE || state.busy()) && silent > cfg.heartbeatsToLose() * heartbeatPeriodNanos) {
+            linkLost(String.format(Locale.ROOT, "no heartbeat for %.1f s", silent / 1e9));
         }
     }
 
@@ -486,15 +406,8 @@ public final class Controller implements Copter, AutoCloseable {
             linkUp.completeExceptionally(new IllegalStateException(lastLossReason));
         }
         linkUp = new CompletableFuture<>();
-        CommandResult lost = CommandResult.of(CommandResult.Status.LINK_LOST, uav + ": " + lastLossReason);
-        failAll(lost);
-        for (CopterListener l : listeners) {
-            try {
-                l.onLinkLost(cfg.uavId(), lastLossReason);
-            } catch (RuntimeException e) {
-                LOG.warn("{}: listener failed", uav, e);
-            }
-        }
+        failAll(CommandResult.of(CommandResult.Status.LINK_LOST, uav + ": " + lastLossReason));
+        listeners.linkLost(lastLossReason);
     }
 
     private void failAll(CommandResult result) {
@@ -502,6 +415,7 @@ public final class Controller implements Copter, AutoCloseable {
             requestTimer.cancel();
             requestTimer = null;
         }
+        missions.cancel();
         Request r = current;
         current = null;
         if (r != null) {
@@ -510,14 +424,7 @@ public final class Controller implements Copter, AutoCloseable {
         while ((r = queue.poll()) != null) {
             complete(r, result);
         }
-        List<Waiter> ws = new ArrayList<>(waiters);
-        waiters.clear();
-        for (Waiter w : ws) {
-            if (w.timer != null) {
-                w.timer.cancel();
-            }
-            w.future.complete(result);
-        }
+        waiters.failAll(result);
     }
 
     private void onFrame(MavlinkFrame f) {
@@ -545,90 +452,37 @@ public final class Controller implements Copter, AutoCloseable {
                     onHeartbeat(Heartbeat.decode(f.reader()));
                 }
             }
-            case GlobalPositionInt.ID -> onPosition(GlobalPositionInt.decode(f.reader()));
-            case SysStatus.ID -> {
-                SysStatus s = SysStatus.decode(f.reader());
-                voltage = s.voltageBattery() == 65535 ? Double.NaN : s.voltageBattery() / 1000.0;
-                batteryPct = s.batteryRemaining();
-                boolean known = (s.onboardControlSensorsEnabled() & Readiness.PREARM_CHECK_BIT) != 0;
-                readiness = readiness.withPreArm(known,
-                        known && (s.onboardControlSensorsHealth() & Readiness.PREARM_CHECK_BIT) != 0);
+            case GlobalPositionInt.ID -> {
+                tel.position(GlobalPositionInt.decode(f.reader()), loop.nanoTime());
                 publish();
+                maybeReady();
             }
-            case BatteryStatus.ID -> {
-                BatteryStatus b = BatteryStatus.decode(f.reader());
-                consumedMah = b.currentConsumed();
-                if (b.batteryRemaining() >= 0) {
-                    batteryPct = b.batteryRemaining();
-                }
-            }
-            case ExtendedSysState.ID -> landedState = ExtendedSysState.decode(f.reader()).landedState();
-            case EkfStatusReport.ID -> {
-                readiness = readiness.withEkfFlags(EkfStatusReport.decode(f.reader()).flags());
+            case MissionCurrent.ID -> {
+                MissionCurrent mc = MissionCurrent.decode(f.reader());
+                tel.missionCurrent(mc);
                 publish();
+                missions.processMissionCurrent(mc);
             }
-            case GpsRawInt.ID -> {
-                int fix = GpsRawInt.decode(f.reader()).fixType();
-                if (fix != readiness.gpsFixType()) {
-                    readiness = readiness.withGpsFix(fix);
-                    publish();
-                }
-            }
-            case HomePosition.ID -> {
-                HomePosition h = HomePosition.decode(f.reader());
-                homeLat = h.latitude() / 1e7;
-                homeLon = h.longitude() / 1e7;
-                homeAlt = h.altitude() / 1000.0;
-                adoptOrigin(homeLat, homeLon);
+            case MissionItemReached.ID -> {
+                int seq = MissionItemReached.decode(f.reader()).seq();
+                tel.reached(seq);
                 publish();
+                listeners.waypointReached(seq);
             }
-            case MissionCurrent.ID -> onMissionCurrent(MissionCurrent.decode(f.reader()));
-            case MissionItemReached.ID -> onItemReached(MissionItemReached.decode(f.reader()).seq());
             case Statustext.ID -> onStatusText(Statustext.decode(f.reader()));
             case CommandAck.ID -> {
                 CommandAck a = CommandAck.decode(f.reader());
-                if (forUs(a.targetSystem())) {
+                if (forUs(a.targetSystem()) && !missions.processCommandAck(a)) {
                     onCommandAck(a);
                 }
             }
             case ParamValue.ID -> onParamValue(ParamValue.decode(f.reader()));
-            case MissionRequestInt.ID -> {
-                MissionRequestInt m = MissionRequestInt.decode(f.reader());
-                if (forUs(m.targetSystem()) && m.missionType() == MISSION_TYPE_MISSION) {
-                    onMissionRequest(m.seq(), false);
-                }
-            }
-            case MissionRequest.ID -> {
-                MissionRequest m = MissionRequest.decode(f.reader());
-                if (forUs(m.targetSystem()) && m.missionType() == MISSION_TYPE_MISSION) {
-                    onMissionRequest(m.seq(), true);
-                }
-            }
-            case MissionCount.ID -> {
-                MissionCount m = MissionCount.decode(f.reader());
-                if (forUs(m.targetSystem())) {
-                    onMissionCount(m);
-                }
-            }
-            case MissionItemInt.ID -> {
-                MissionItemInt m = MissionItemInt.decode(f.reader());
-                if (forUs(m.targetSystem())) {
-                    onMissionItem(m);
-                }
-            }
-            case org.ardusim.mavlink.messages.MissionItem.ID -> {
-                MissionItemInt m = toInt(org.ardusim.mavlink.messages.MissionItem.decode(f.reader()));
-                if (forUs(m.targetSystem())) {
-                    onMissionItem(m);
-                }
-            }
-            case MissionAck.ID -> {
-                MissionAck m = MissionAck.decode(f.reader());
-                if (forUs(m.targetSystem())) {
-                    onMissionAck(m);
-                }
-            }
             default -> {
+                if (tel.update(f)) {
+                    publish();
+                } else {
+                    missions.onFrame(f);
+                }
             }
         }
     }
@@ -639,20 +493,12 @@ public final class Controller implements Copter, AutoCloseable {
     }
 
     private void onHeartbeat(Heartbeat hb) {
-        lastHeartbeat = Math.max(1, loop.nanoTime()); // 0 means never
-        armed = (hb.baseMode() & MavModeFlag.SAFETY_ARMED) != 0;
-        customMode = hb.customMode();
+        tel.heartbeat(hb, loop.nanoTime());
         changeMode(CopterMode.of(hb.customMode()));
         if (state == ControllerState.CONNECTING || state == ControllerState.LINK_LOST) {
             setState(ControllerState.IDLE);
             LOG.info("{}: vehicle {} up on {}", uav, targetSys, link.describe());
-            for (CopterListener l : listeners) {
-                try {
-                    l.onLinkUp(cfg.uavId());
-                } catch (RuntimeException e) {
-                    LOG.warn("{}: listener failed", uav, e);
-                }
-            }
+            listeners.linkUp();
             requestStreams();
             linkUp.complete(null);
             maybeReady();
@@ -662,115 +508,39 @@ public final class Controller implements Copter, AutoCloseable {
     }
 
     private void changeMode(CopterMode m) {
-        CopterMode prev = mode;
-        if (prev == m && prev != null) {
-            return;
-        }
-        mode = m;
-        for (CopterListener l : listeners) {
-            try {
-                l.onModeChanged(cfg.uavId(), prev, m);
-            } catch (RuntimeException e) {
-                LOG.warn("{}: listener failed", uav, e);
-            }
-        }
-    }
-
-    private void onPosition(GlobalPositionInt p) {
-        lat = p.lat() / 1e7;
-        lon = p.lon() / 1e7;
-        altAmsl = p.alt() / 1000.0;
-        altRel = p.relativeAlt() / 1000.0;
-        vn = p.vx() / 100.0;
-        ve = p.vy() / 100.0;
-        vd = p.vz() / 100.0;
-        heading = p.hdg() == 65535 ? Double.NaN : p.hdg() / 100.0;
-        positionTime = Math.max(1, loop.nanoTime()); // 0 means never
-        adoptOrigin(lat, lon);
-        double[] en = new double[2];
-        geo.toLocal(lat, lon, en);
-        east = en[0];
-        north = en[1];
-        Geo.toUtm(lat, lon, utm);
-        publish();
-        maybeReady();
-    }
-
-    private void adoptOrigin(double la, double lo) {
-        if (Double.isNaN(originLat) && !Double.isNaN(la)) {
-            originLat = la;
-            originLon = lo;
-        }
-        if (geo == null && !Double.isNaN(originLat)) {
-            geo = new Geo(originLat, originLon);
+        CopterMode prev = tel.mode(m);
+        if (prev != m) {
+            listeners.modeChanged(prev, m);
         }
     }
 
     private void maybeReady() {
-        if (state != ControllerState.LINK_LOST && state != ControllerState.CONNECTING && positionTime != 0
+        if (state != ControllerState.LINK_LOST && state != ControllerState.CONNECTING && tel.hasPosition()
                 && !ready.isDone()) {
             ready.complete(null);
         }
     }
 
-    private void onMissionCurrent(MissionCurrent mc) {
-        currentWp = mc.seq();
-        publish();
-        Request r = current;
-        if (r != null && state == ControllerState.MISSION_SET_CURRENT_WAIT && mc.seq() == r.seq) {
-            finish(r, CommandResult.success("current waypoint " + mc.seq()));
-        }
-    }
-
-    private void onItemReached(int seq) {
-        reachedWp = seq;
-        publish();
-        for (CopterListener l : listeners) {
-            try {
-                l.onWaypointReached(cfg.uavId(), seq);
-            } catch (RuntimeException e) {
-                LOG.warn("{}: listener failed", uav, e);
-            }
-        }
-    }
-
     private void onStatusText(Statustext s) {
         String text = s.text().trim();
-        if (text.startsWith("PreArm:")) {
-            readiness = readiness.withPreArmText(text);
+        texts.add(text);
+        if (text.startsWith(PREARM)) {
+            preArmTexts++;
+            tel.preArmText(text);
             publish();
         }
-        texts[(int) (textCount % texts.length)] = text;
-        textCount++;
         LOG.debug("{} says: {}", uav, text);
-        for (CopterListener l : listeners) {
-            try {
-                l.onStatusText(cfg.uavId(), s.severity(), text);
-            } catch (RuntimeException e) {
-                LOG.warn("{}: listener failed", uav, e);
-            }
+        Request r = current;
+        if (r != null && r.refusal != null) {
+            finish(r, CommandResult.of(r.refusal.status(), texts.since(r.textMark)));
         }
-    }
-
-    /** The vehicle's STATUSTEXTs since {@code mark}, joined, or null when none. */
-    private String textsSince(long mark) {
-        long from = Math.max(mark, textCount - texts.length);
-        if (from >= textCount) {
-            return null;
-        }
-        StringBuilder sb = new StringBuilder();
-        for (long i = from; i < textCount; i++) {
-            if (sb.length() > 0) {
-                sb.append("; ");
-            }
-            sb.append(texts[(int) (i % texts.length)]);
-        }
-        return sb.toString();
+        listeners.statusText(s.severity(), text);
     }
 
     private void onCommandAck(CommandAck ack) {
         Request r = current;
-        if (r == null || state != ControllerState.COMMAND_WAIT_ACK || ack.command() != r.command) {
+        if (r == null || state != ControllerState.COMMAND_WAIT_ACK || ack.command() != r.command
+                || r.refusal != null) {
             return;
         }
         if (ack.result() == MavResult.ACCEPTED) {
@@ -788,12 +558,19 @@ public final class Controller implements Copter, AutoCloseable {
             case MavResult.CANCELLED -> CommandResult.Status.CANCELLED;
             default -> CommandResult.Status.FAILED;
         };
-        String why = textsSince(r.textMark);
-        if (why == null) {
-            why = commandName(r.command) + " " + MavResult.name(ack.result()) + " by " + uav + " (mode "
-                    + (mode == null ? customMode : mode) + ")";
+        String why = texts.since(r.textMark);
+        if (why != null || st == CommandResult.Status.UNSUPPORTED) {
+            finish(r, CommandResult.of(st, why != null ? why : refusal(r, ack)));
+            return;
         }
-        finish(r, CommandResult.of(st, why));
+        // ArduPilot queues its STATUSTEXTs and sends the ACK first: give the reason a quarter timeout to follow
+        r.refusal = CommandResult.of(st, refusal(r, ack));
+        armTimer(r, commandTimeoutNanos / 4);
+    }
+
+    private String refusal(Request r, CommandAck ack) {
+        return CommandNames.of(r.command) + " " + MavResult.name(ack.result()) + " by " + uav + " (mode "
+                + tel.modeName() + ")";
     }
 
     private void onParamValue(ParamValue pv) {
@@ -812,149 +589,10 @@ public final class Controller implements Copter, AutoCloseable {
             if (Math.abs(pv.paramValue() - want) <= 1e-5f * Math.max(1f, Math.abs(want))) {
                 finish(r, CommandResult.success(id + "=" + pv.paramValue()));
             } else {
-                String why = textsSince(r.textMark);
+                String why = texts.since(r.textMark);
                 finish(r, CommandResult.of(CommandResult.Status.FAILED, "vehicle kept " + id + "=" + pv.paramValue()
                         + " (asked " + want + ")" + (why == null ? "" : ": " + why)));
             }
-        }
-    }
-
-    private void onMissionRequest(int seq, boolean legacy) {
-        Request r = current;
-        if (r == null || (state != ControllerState.MISSION_UPLOAD_WAIT_REQUEST
-                && state != ControllerState.MISSION_UPLOAD_SENDING_ITEMS)) {
-            return;
-        }
-        if (seq < 0 || seq >= r.count) {
-            send(new MissionAck(targetSys, targetComp, MavMissionResult.OPERATION_CANCELLED, MISSION_TYPE_MISSION));
-            finish(r, CommandResult.of(CommandResult.Status.FAILED, "vehicle requested item " + seq + " of a "
-                    + r.count + "-item mission"));
-            return;
-        }
-        setState(ControllerState.MISSION_UPLOAD_SENDING_ITEMS);
-        r.legacyItems = legacy;
-        r.highestRequested = Math.max(r.highestRequested, seq);
-        r.attempts = 0;
-        sendItem(r, seq);
-        armTimer(r, missionTimeoutNanos);
-    }
-
-    private void sendItem(Request r, int seq) {
-        if (seq < 0) {
-            return;
-        }
-        r.lastSent = seq;
-        MissionItem it = r.items.get(seq);
-        int cur = seq == 0 ? 1 : 0;
-        if (r.legacyItems) {
-            send(new org.ardusim.mavlink.messages.MissionItem(targetSys, targetComp, seq, it.frame(), it.command(),
-                    cur, it.autoContinue() ? 1 : 0, (float) it.param1(), (float) it.param2(), (float) it.param3(),
-                    (float) it.param4(), (float) it.latDeg(), (float) it.lonDeg(), (float) it.altM(),
-                    MISSION_TYPE_MISSION));
-        } else {
-            send(new MissionItemInt(targetSys, targetComp, seq, intFrame(it.frame()), it.command(), cur,
-                    it.autoContinue() ? 1 : 0, (float) it.param1(), (float) it.param2(), (float) it.param3(),
-                    (float) it.param4(), it.latE7(), it.lonE7(), (float) it.altM(), MISSION_TYPE_MISSION));
-        }
-    }
-
-    private static int intFrame(int frame) {
-        return switch (frame) {
-            case MavFrame.GLOBAL -> MavFrame.GLOBAL_INT;
-            case MavFrame.GLOBAL_RELATIVE_ALT -> MavFrame.GLOBAL_RELATIVE_ALT_INT;
-            case MavFrame.GLOBAL_TERRAIN_ALT -> MavFrame.GLOBAL_TERRAIN_ALT_INT;
-            default -> frame;
-        };
-    }
-
-    private static int plainFrame(int frame) {
-        return switch (frame) {
-            case MavFrame.GLOBAL_INT -> MavFrame.GLOBAL;
-            case MavFrame.GLOBAL_RELATIVE_ALT_INT -> MavFrame.GLOBAL_RELATIVE_ALT;
-            case MavFrame.GLOBAL_TERRAIN_ALT_INT -> MavFrame.GLOBAL_TERRAIN_ALT;
-            default -> frame;
-        };
-    }
-
-    private static MissionItemInt toInt(org.ardusim.mavlink.messages.MissionItem m) {
-        return new MissionItemInt(m.targetSystem(), m.targetComponent(), m.seq(), intFrame(m.frame()), m.command(),
-                m.current(), m.autocontinue(), m.param1(), m.param2(), m.param3(), m.param4(),
-                (int) Math.round(m.x() * 1e7), (int) Math.round(m.y() * 1e7), m.z(), m.missionType());
-    }
-
-    private void onMissionAck(MissionAck ack) {
-        Request r = current;
-        if (r == null || ack.missionType() != MISSION_TYPE_MISSION) {
-            return;
-        }
-        boolean upload = state == ControllerState.MISSION_UPLOAD_WAIT_REQUEST
-                || state == ControllerState.MISSION_UPLOAD_SENDING_ITEMS;
-        boolean clear = state == ControllerState.MISSION_CLEAR_WAIT_ACK;
-        boolean download = state == ControllerState.MISSION_DOWNLOAD_WAIT_COUNT
-                || state == ControllerState.MISSION_DOWNLOAD_WAIT_ITEM;
-        if (!upload && !clear && !download) {
-            return;
-        }
-        if (ack.type() == MavMissionResult.ACCEPTED && (clear || upload)) {
-            if (upload && r.count > 0 && r.highestRequested < r.count - 1) {
-                finish(r, CommandResult.of(CommandResult.Status.FAILED, "vehicle accepted the mission after item "
-                        + r.highestRequested + " of " + r.count));
-            } else {
-                finish(r, CommandResult.success(clear ? "mission cleared" : r.count + " items sent"));
-            }
-            return;
-        }
-        if (ack.type() == MavMissionResult.ACCEPTED) {
-            return;
-        }
-        CommandResult.Status st = switch (ack.type()) {
-            case MavMissionResult.DENIED -> CommandResult.Status.DENIED;
-            case MavMissionResult.UNSUPPORTED, MavMissionResult.UNSUPPORTED_FRAME -> CommandResult.Status.UNSUPPORTED;
-            case MavMissionResult.OPERATION_CANCELLED -> CommandResult.Status.CANCELLED;
-            default -> CommandResult.Status.FAILED;
-        };
-        String why = textsSince(r.textMark);
-        String item = upload && r.lastSent >= 0 ? " at item " + r.lastSent : "";
-        finish(r, CommandResult.of(st, "mission rejected: " + MavMissionResult.name(ack.type()) + item
-                + (why == null ? "" : " (" + why + ")")));
-    }
-
-    private void onMissionCount(MissionCount mc) {
-        Request r = current;
-        if (r == null || state != ControllerState.MISSION_DOWNLOAD_WAIT_COUNT
-                || mc.missionType() != MISSION_TYPE_MISSION) {
-            return;
-        }
-        r.count = mc.count();
-        r.received = new MissionItem[r.count];
-        if (r.count == 0) {
-            send(new MissionAck(targetSys, targetComp, MavMissionResult.ACCEPTED, MISSION_TYPE_MISSION));
-            finish(r, CommandResult.success("empty mission"));
-            return;
-        }
-        r.nextSeq = 0;
-        r.attempts = 0;
-        setState(ControllerState.MISSION_DOWNLOAD_WAIT_ITEM);
-        send(new MissionRequestInt(targetSys, targetComp, 0, MISSION_TYPE_MISSION));
-        armTimer(r, missionTimeoutNanos);
-    }
-
-    private void onMissionItem(MissionItemInt m) {
-        Request r = current;
-        if (r == null || state != ControllerState.MISSION_DOWNLOAD_WAIT_ITEM || m.seq() != r.nextSeq
-                || m.missionType() != MISSION_TYPE_MISSION) {
-            return;
-        }
-        r.received[m.seq()] = new MissionItem(m.command(), plainFrame(m.frame()), m.param1(), m.param2(), m.param3(),
-                m.param4(), m.x() / 1e7, m.y() / 1e7, m.z(), m.autocontinue() != 0);
-        r.nextSeq++;
-        r.attempts = 0;
-        if (r.nextSeq == r.count) {
-            send(new MissionAck(targetSys, targetComp, MavMissionResult.ACCEPTED, MISSION_TYPE_MISSION));
-            finish(r, CommandResult.success(r.count + " items received"));
-        } else {
-            send(new MissionRequestInt(targetSys, targetComp, r.nextSeq, MISSION_TYPE_MISSION));
-            armTimer(r, missionTimeoutNanos);
         }
     }
 
@@ -993,7 +631,15 @@ public final class Controller implements Copter, AutoCloseable {
         for (int[] w : wanted) {
             Request r = commandRequest("SET_MESSAGE_INTERVAL " + w[0], MavCmd.SET_MESSAGE_INTERVAL, w[0], w[1]);
             r.internal = true;
-            r.onFailure = res -> streamFallback();
+            int source = w[0] == SysStatus.ID ? Readiness.SYS_STATUS : w[0] == EkfStatusReport.ID ? Readiness.EKF
+                    : w[0] == GpsRawInt.ID ? Readiness.GPS : 0;
+            r.onFailure = res -> {
+                if (source != 0) {
+                    tel.refusedSource(source);
+                    publish();
+                }
+                streamFallback();
+            };
             queue.add(r);
         }
         Request home = commandRequest("REQUEST_MESSAGE HOME_POSITION", MavCmd.REQUEST_MESSAGE, HOME_POSITION_ID);
@@ -1016,44 +662,10 @@ public final class Controller implements Copter, AutoCloseable {
     // ---- telemetry ----------------------------------------------------------------------------------------
 
     private void publish() {
-        boolean up = state == ControllerState.IDLE || state.busy();
-        boolean flying = switch (landedState) {
-            case MavLandedState.IN_AIR, MavLandedState.TAKEOFF, MavLandedState.LANDING -> true;
-            case MavLandedState.ON_GROUND -> false;
-            default -> armed && altRel > 0.3;
-        };
-        double gs = Math.hypot(vn, ve);
-        Telemetry t = new Telemetry(cfg.uavId(), state, up, lat, lon, altAmsl, altRel, east, north, utm[0], utm[1],
-                (int) utm[2], vn, ve, vd, gs, heading, mode, customMode, armed, flying, voltage, batteryPct,
-                consumedMah, currentWp, reachedWp, homeLat, homeLon, homeAlt, lastHeartbeat, positionTime, readiness);
+        Telemetry t = tel.build(state, state == ControllerState.IDLE || state.busy());
         snapshot = t;
         if (!waiters.isEmpty()) {
-            checkWaiters(t);
-        }
-    }
-
-    private void checkWaiters(Telemetry t) {
-        for (int i = waiters.size() - 1; i >= 0; i--) {
-            Waiter w = waiters.get(i);
-            CommandResult res = null;
-            if (w.done.test(t)) {
-                res = CommandResult.success(w.what);
-            } else if (w.abort != null) {
-                String why = w.abort.apply(t);
-                if (why != null) {
-                    res = CommandResult.of(CommandResult.Status.FAILED, w.what + ": " + why);
-                }
-            }
-            if (res != null) {
-                waiters.remove(i);
-                if (w.timer != null) {
-                    w.timer.cancel();
-                }
-                if (!res.ok()) {
-                    LOG.info("{}: {}", uav, res);
-                }
-                w.future.complete(res);
-            }
+            waiters.check(t);
         }
     }
 
@@ -1066,20 +678,7 @@ public final class Controller implements Copter, AutoCloseable {
                         : CommandResult.Status.LINK_LOST, uav + ": " + lastLossReason));
                 return;
             }
-            Waiter w = new Waiter(done, abort, f, what);
-            if (done.test(snapshot)) {
-                f.complete(CommandResult.success(what));
-                return;
-            }
-            waiters.add(w);
-            w.timer = loop.schedule(() -> {
-                if (waiters.remove(w)) {
-                    CommandResult res = CommandResult.of(CommandResult.Status.TIMEOUT, what + " not reached in "
-                            + timeout.toMillis() / 1000.0 + " s");
-                    LOG.info("{}: {}", uav, res);
-                    f.complete(res);
-                }
-            }, timeout.toNanos());
+            waiters.add(done, abort, timeout, what, snapshot).whenComplete((r, e) -> f.complete(r));
         });
         return f;
     }
@@ -1119,16 +718,8 @@ public final class Controller implements Copter, AutoCloseable {
     public CompletableFuture<Void> setOriginAsync(double latDeg, double lonDeg) {
         CompletableFuture<Void> done = new CompletableFuture<>();
         loop.execute(() -> {
-            originLat = latDeg;
-            originLon = lonDeg;
-            geo = new Geo(latDeg, lonDeg);
-            if (positionTime != 0) {
-                double[] en = new double[2];
-                geo.toLocal(lat, lon, en);
-                east = en[0];
-                north = en[1];
-                publish();
-            }
+            tel.origin(latDeg, lonDeg);
+            publish();
             done.complete(null);
         });
         return done;
@@ -1156,14 +747,20 @@ public final class Controller implements Copter, AutoCloseable {
         return r;
     }
 
+    private static Request missionRequest(MissionTransfer.WorkItem work) {
+        Request r = new Request(Kind.MISSION, work.name);
+        r.work = work;
+        return r;
+    }
+
     private CompletableFuture<CommandResult> invalid(String why) {
         LOG.info("{}: invalid request: {}", uav, why);
         return CompletableFuture.completedFuture(CommandResult.of(CommandResult.Status.INVALID, why));
     }
 
     private Supplier<CommandResult> requireGuided(String what) {
-        return () -> mode == CopterMode.GUIDED ? null : CommandResult.of(CommandResult.Status.DENIED,
-                what + " needs GUIDED mode, " + uav + " is in " + (mode == null ? "mode " + customMode : mode));
+        return () -> tel.mode() == CopterMode.GUIDED ? null : CommandResult.of(CommandResult.Status.DENIED,
+                what + " needs GUIDED mode, " + uav + " is in " + tel.modeName());
     }
 
     private CompletableFuture<CommandResult> run(Request r) {
@@ -1201,7 +798,7 @@ public final class Controller implements Copter, AutoCloseable {
         Request r = commandRequest("setMode " + m, MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, m.number());
         r.onSuccess = () -> {
             changeMode(m);
-            customMode = m.number();
+            tel.acceptedMode(m);
             publish();
         };
         return run(r);
@@ -1211,7 +808,7 @@ public final class Controller implements Copter, AutoCloseable {
     public CompletableFuture<CommandResult> armAsync() {
         Request r = commandRequest("arm", MavCmd.COMPONENT_ARM_DISARM, 1);
         r.onSuccess = () -> {
-            armed = true;
+            tel.armed(true);
             publish();
         };
         return run(r);
@@ -1221,7 +818,7 @@ public final class Controller implements Copter, AutoCloseable {
     public CompletableFuture<CommandResult> disarmAsync() {
         Request r = commandRequest("disarm", MavCmd.COMPONENT_ARM_DISARM, 0);
         r.onSuccess = () -> {
-            armed = false;
+            tel.armed(false);
             publish();
         };
         return run(r);
@@ -1243,7 +840,7 @@ public final class Controller implements Copter, AutoCloseable {
         Request r = commandRequest("takeOff " + altitudeRelM + " m", MavCmd.NAV_TAKEOFF, 0, 0, 0, 0, 0, 0,
                 (float) altitudeRelM);
         double target = altitudeRelM - takeOffToleranceM(altitudeRelM);
-        String what = String.format(java.util.Locale.ROOT, "take-off to %.1f m", altitudeRelM);
+        String what = String.format(Locale.ROOT, "take-off to %.1f m", altitudeRelM);
         return run(r).thenCompose(res -> !res.ok() ? CompletableFuture.completedFuture(res)
                 : addWaiter(t -> t.altitudeRelM() >= target, t -> t.mode() != CopterMode.GUIDED
                         ? "mode changed to " + t.mode() : !t.armed() ? "disarmed" : null, cfg.motionTimeout(), what));
@@ -1262,9 +859,7 @@ public final class Controller implements Copter, AutoCloseable {
         if (seq < 0 || seq > 65535) {
             return invalid("waypoint seq out of range: " + seq);
         }
-        Request r = new Request(Kind.SET_CURRENT, "setCurrentWaypoint " + seq);
-        r.seq = seq;
-        return run(r);
+        return run(missionRequest(missions.setCurrent(seq)));
     }
 
     @Override
@@ -1273,7 +868,7 @@ public final class Controller implements Copter, AutoCloseable {
         if (!(Math.abs(latitudeDeg) <= 90) || !(Math.abs(longitudeDeg) <= 180) || Double.isNaN(altitudeRelM)) {
             return invalid("bad target " + latitudeDeg + ", " + longitudeDeg + ", " + altitudeRelM);
         }
-        String what = String.format(java.util.Locale.ROOT, "moveTo %.7f,%.7f,%.1fm", latitudeDeg, longitudeDeg,
+        String what = String.format(Locale.ROOT, "moveTo %.7f,%.7f,%.1fm", latitudeDeg, longitudeDeg,
                 altitudeRelM);
         Request r = new Request(Kind.NO_ACK, what);
         r.messages = new MavlinkMessage[1];
@@ -1320,7 +915,7 @@ public final class Controller implements Copter, AutoCloseable {
 
     @Override
     public CompletableFuture<CommandResult> clearMissionAsync() {
-        return run(new Request(Kind.MISSION_CLEAR, "clearMission"));
+        return run(missionRequest(missions.clear()));
     }
 
     @Override
@@ -1339,9 +934,7 @@ public final class Controller implements Copter, AutoCloseable {
         Request r = commandRequest("setHome", MavCmd.DO_SET_HOME, 0, 0, 0, 0, (float) latitudeDeg,
                 (float) longitudeDeg, (float) altitudeAmslM);
         r.onSuccess = () -> {
-            homeLat = latitudeDeg;
-            homeLon = longitudeDeg;
-            homeAlt = altitudeAmslM;
+            tel.home(latitudeDeg, longitudeDeg, altitudeAmslM);
             publish();
         };
         return run(r);
@@ -1360,7 +953,7 @@ public final class Controller implements Copter, AutoCloseable {
         if (params.length > 7) {
             return invalid("COMMAND_LONG has 7 params, got " + params.length);
         }
-        return run(commandRequest(commandName(command), command, params));
+        return run(commandRequest(CommandNames.of(command), command, params));
     }
 
     @Override
@@ -1429,22 +1022,59 @@ public final class Controller implements Copter, AutoCloseable {
         if (items == null || items.size() > 65535 || items.stream().anyMatch(java.util.Objects::isNull)) {
             return invalid("mission must be a list of at most 65535 non-null items");
         }
-        Request r = new Request(Kind.MISSION_UPLOAD, "sendMission (" + items.size() + " items)");
-        r.items = List.copyOf(items);
-        return run(r);
+        return run(missionRequest(missions.upload(items)));
     }
 
     @Override
     public CompletableFuture<MissionResult> getMissionAsync() {
-        Request r = new Request(Kind.MISSION_DOWNLOAD, "getMission");
-        return run(r).thenApply(res -> new MissionResult(res, res.ok() && r.received != null
-                ? Arrays.asList(r.received) : List.of()));
+        MissionTransfer.Download d = missions.download();
+        return run(missionRequest(d)).thenApply(res -> new MissionResult(res, res.ok() ? d.items() : List.of(),
+                d.floatPositions));
     }
 
     @Override
     public CompletableFuture<CommandResult> waitUntilAsync(Predicate<Telemetry> condition, Duration timeout,
                                                            String what) {
         return addWaiter(condition, null, timeout, what);
+    }
+
+    @Override
+    public CompletableFuture<CommandResult> readyToArmAsync(Duration timeout, boolean runPreArmChecksOnTimeout) {
+        return addWaiter(Telemetry::readyToArm, null, timeout, "ready to arm").thenCompose(res -> {
+            if (res.status() != CommandResult.Status.TIMEOUT) {
+                return CompletableFuture.completedFuture(res);
+            }
+            CompletableFuture<CommandResult> asked = runPreArmChecksOnTimeout && !snapshot.armed()
+                    ? runPreArmChecksAsync() : CompletableFuture.completedFuture(CommandResult.success());
+            return asked.thenApply(checks -> {
+                Telemetry t = snapshot;
+                String why = !t.hasPosition() ? "no position yet" + (t.readiness().ready() ? ""
+                        : ", " + t.readiness().why()) : t.readiness().why();
+                return CommandResult.of(CommandResult.Status.TIMEOUT, String.format(Locale.ROOT,
+                        "%s not ready to arm after %.0f s: %s", uav, timeout.toMillis() / 1000.0, why));
+            });
+        });
+    }
+
+    @Override
+    public CompletableFuture<CommandResult> runPreArmChecksAsync() {
+        long[] mark = new long[2];
+        Request r = commandRequest("RUN_PREARM_CHECKS", RUN_PREARM_CHECKS);
+        r.precheck = () -> {
+            mark[0] = texts.mark();
+            mark[1] = preArmTexts;
+            return null;
+        };
+        // ArduPilot ACKs first and then sends a "PreArm: ..." STATUSTEXT per failing check
+        return run(r).thenCompose(res -> !res.ok() ? CompletableFuture.completedFuture(res)
+                : addWaiter(t -> preArmTexts > mark[1], null, cfg.commandTimeout(), "PreArm report")
+                .thenApply(w -> {
+                    if (!w.ok() && w.status() != CommandResult.Status.TIMEOUT) {
+                        return w;
+                    }
+                    String said = texts.since(mark[0], PREARM);
+                    return CommandResult.success(said != null ? said : "no PreArm failure reported");
+                }));
     }
 
     /**
@@ -1490,26 +1120,5 @@ public final class Controller implements Copter, AutoCloseable {
     @Override
     public String toString() {
         return uav + " [" + state + "] on " + link.describe();
-    }
-
-    // ---- names ------------------------------------------------------------------------------------------
-
-    static String commandName(int command) {
-        String n = COMMAND_NAMES.get(command);
-        return n != null ? n : "MAV_CMD " + command;
-    }
-
-    private static Map<Integer, String> commandNames() {
-        Map<Integer, String> m = new HashMap<>();
-        for (Field f : MavCmd.class.getFields()) {
-            if (Modifier.isStatic(f.getModifiers()) && f.getType() == int.class) {
-                try {
-                    m.put(f.getInt(null), f.getName());
-                } catch (IllegalAccessException e) {
-                    throw new IllegalStateException(e);
-                }
-            }
-        }
-        return Map.copyOf(m);
     }
 }

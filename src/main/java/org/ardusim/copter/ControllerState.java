@@ -10,7 +10,10 @@ public enum ControllerState {
     CONNECTING,
     /** Connected, nothing in flight: the next queued request starts here. */
     IDLE,
-    /** Simple command: COMMAND_LONG sent, waiting for its COMMAND_ACK (resent with confirmation+1). */
+    /**
+     * Simple command: COMMAND_LONG sent, waiting for its COMMAND_ACK (resent with confirmation+1); after a refusal
+     * without a reason yet, a quarter timeout more for the STATUSTEXT ArduPilot sends after its ACK.
+     */
     COMMAND_WAIT_ACK,
     /** Throttle-on kind: a message with no answer (RC override, position/velocity target) is being sent. */
     SENDING_NO_ACK,
@@ -18,17 +21,20 @@ public enum ControllerState {
     PARAM_GET_WAIT_VALUE,
     /** PARAM_SET sent, waiting for the PARAM_VALUE echo. */
     PARAM_SET_WAIT_VALUE,
-    /** MISSION_SET_CURRENT sent, waiting for MISSION_CURRENT with that seq. */
+    /**
+     * Set current: MAV_CMD_DO_SET_MISSION_CURRENT sent, waiting for its COMMAND_ACK; or (a vehicle without that
+     * command) MISSION_SET_CURRENT sent, waiting for MISSION_CURRENT with that seq.
+     */
     MISSION_SET_CURRENT_WAIT,
     /** MISSION_CLEAR_ALL sent, waiting for MISSION_ACK. */
     MISSION_CLEAR_WAIT_ACK,
-    /** Send wp list: MISSION_COUNT sent, waiting for the first MISSION_REQUEST(_INT). */
+    /** Send wp list: MISSION_COUNT sent, waiting for the first MISSION_REQUEST(_INT) (ArduCopter 4.7: the former). */
     MISSION_UPLOAD_WAIT_REQUEST,
-    /** Send wp list: answering item requests, waiting for the next request or the final MISSION_ACK. */
+    /** Send wp list: answering each request with MISSION_ITEM_INT, waiting for the next or the final MISSION_ACK. */
     MISSION_UPLOAD_SENDING_ITEMS,
     /** Get wp list: MISSION_REQUEST_LIST sent, waiting for MISSION_COUNT. */
     MISSION_DOWNLOAD_WAIT_COUNT,
-    /** Get wp list: MISSION_REQUEST_INT(seq) sent, waiting for that MISSION_ITEM(_INT). */
+    /** Get wp list: MISSION_REQUEST_INT(seq) sent, waiting for that MISSION_ITEM_INT (or a legacy MISSION_ITEM). */
     MISSION_DOWNLOAD_WAIT_ITEM,
     /** Heartbeats stopped or the socket closed: everything pending failed; reconnecting. */
     LINK_LOST,

@@ -59,6 +59,30 @@ public interface Copter {
         }
     }
 
+    // ---- readiness --------------------------------------------------------------------------------------
+
+    /**
+     * Waits until the vehicle says it is ready to arm ({@link Telemetry#readyToArm}: pre-arm checks passing, EKF
+     * using an absolute position, GPS fix, a position received): SUCCESS at once when it already is. After
+     * {@code timeout}, TIMEOUT with the reason ({@link Readiness#why}), e.g. {@code UAV 2 not ready to arm after
+     * 60 s: EKF not using GPS (flags 0x25): PreArm: Need Position Estimate}; when {@code runPreArmChecksOnTimeout}
+     * it first asks the vehicle to run its checks ({@link #runPreArmChecksAsync}) so the reason names the check
+     * failing now. LINK_LOST or CANCELLED as any wait.
+     */
+    CompletableFuture<CommandResult> readyToArmAsync(Duration timeout, boolean runPreArmChecksOnTimeout);
+
+    /** {@link #readyToArmAsync(Duration, boolean)}, asking for the pre-arm report on timeout. */
+    default CompletableFuture<CommandResult> readyToArmAsync(Duration timeout) {
+        return readyToArmAsync(timeout, true);
+    }
+
+    /**
+     * MAV_CMD_RUN_PREARM_CHECKS: ArduPilot runs its pre-arm checks and reports each failure as a STATUSTEXT
+     * {@code PreArm: ...}. SUCCESS with those texts as the message, or "no PreArm failure reported" when none
+     * came within the command timeout; BUSY when armed; UNSUPPORTED from a vehicle without the command.
+     */
+    CompletableFuture<CommandResult> runPreArmChecksAsync();
+
     // ---- simple CMD -------------------------------------------------------------------------------------
 
     /** Sets a parameter (PARAM_SET, confirmed by the PARAM_VALUE echo). */
@@ -84,7 +108,10 @@ public interface Copter {
     /** Changes the horizontal speed (MAV_CMD_DO_CHANGE_SPEED). */
     CompletableFuture<CommandResult> setSpeedAsync(double speedMps);
 
-    /** Makes {@code seq} the current mission item (MISSION_SET_CURRENT → MISSION_CURRENT). */
+    /**
+     * Makes {@code seq} the current mission item: MAV_CMD_DO_SET_MISSION_CURRENT → COMMAND_ACK (DENIED when the
+     * vehicle has no such item), or MISSION_SET_CURRENT → MISSION_CURRENT(seq) on a vehicle without the command.
+     */
     CompletableFuture<CommandResult> setCurrentWaypointAsync(int seq);
 
     /**
@@ -251,6 +278,15 @@ public interface Copter {
 
     default CommandResult waitUntil(Predicate<Telemetry> condition, Duration timeout, String what) {
         return await(waitUntilAsync(condition, timeout, what));
+    }
+
+    /** Blocks until ready to arm or {@code timeout} ({@link #readyToArmAsync(Duration)}). */
+    default CommandResult readyToArm(Duration timeout) {
+        return await(readyToArmAsync(timeout));
+    }
+
+    default CommandResult runPreArmChecks() {
+        return await(runPreArmChecksAsync());
     }
 
     /** Blocks on a result future; an interruption gives CANCELLED (and keeps the interrupt flag). */

@@ -9,7 +9,8 @@ import org.ardusim.mission.MissionItem;
 
 /**
  * The usual mission sequence on one UAV, for protocol code (blocking calls, on a protocol thread):
- * {@link #load} (clear, send with ArduPilot's home item 0, verify by download, set current 1),
+ * {@link #load} (clear, send with ArduPilot's home item 0, verify by download, set current 1; the download
+ * matches when each field is as sent or as ArduCopter keeps it, {@link ArduCopterMissionRules}),
  * {@link #start} (what ArduCopter 4.x needs to fly a mission from the ground: GUIDED, arm, MISSION_START,
  * which switches to AUTO), {@link #pause} (BRAKE), {@link #resume} (AUTO), {@link #landIfEnded}, and
  * waypoint-reached events. Items are numbered as the vehicle numbers them: the first item given to
@@ -58,9 +59,11 @@ public final class MissionHelper {
                     + got.items().size() + " items, " + all.size() + " sent");
         }
         for (int i = 1; i < all.size(); i++) {
-            if (!sameOnTheWire(all.get(i), got.items().get(i))) {
+            ArduCopterMissionRules.Difference d = ArduCopterMissionRules.difference(all.get(i), got.items().get(i),
+                    got.floatPositions());
+            if (d != null) {
                 return CommandResult.of(CommandResult.Status.FAILED, "load: verify: item " + i + " differs: sent "
-                        + all.get(i) + ", vehicle holds " + got.items().get(i));
+                        + all.get(i) + ", vehicle holds " + got.items().get(i) + " (" + d + ")");
             }
         }
         r = copter.setCurrentWaypoint(1);
@@ -131,24 +134,5 @@ public final class MissionHelper {
         };
         copter.addListener(l);
         return l;
-    }
-
-    /**
-     * Whether an item read back from the vehicle is the one sent: same command, frame and autocontinue, params
-     * and altitude equal after the float transport (NaN and 0 both mean "default"), position within the 1e-7
-     * degree rounding of MISSION_ITEM_INT.
-     */
-    static boolean sameOnTheWire(MissionItem a, MissionItem b) {
-        return a.command() == b.command() && a.frame() == b.frame() && a.autoContinue() == b.autoContinue()
-                && close(a.param1(), b.param1()) && close(a.param2(), b.param2()) && close(a.param3(), b.param3())
-                && close(a.param4(), b.param4()) && Math.abs(a.latDeg() - b.latDeg()) < 2e-7
-                && Math.abs(a.lonDeg() - b.lonDeg()) < 2e-7 && close(a.altM(), b.altM());
-    }
-
-    private static boolean close(double a, double b) {
-        if (Double.isNaN(a) || Double.isNaN(b)) {
-            return Double.isNaN(a) == Double.isNaN(b) || a == 0 || b == 0;
-        }
-        return Math.abs(a - b) <= 1e-3 * Math.max(1, Math.abs(a));
     }
 }

@@ -31,6 +31,8 @@ import org.ardusim.mavlink.CopterMode;
  * @param batteryPercent     remaining charge, -1 unknown
  * @param batteryConsumedMah charge consumed, -1 unknown
  * @param currentWaypoint    current mission item (MISSION_CURRENT), -1 unknown
+ * @param missionState       MISSION_CURRENT's mission_state (MAVLink MISSION_STATE: 1 no mission, 2 not started,
+ *                           3 paused, 4 active, 5 complete), -1 unknown (not sent, or 0 from an old vehicle)
  * @param lastReachedWaypoint last MISSION_ITEM_REACHED seq, -1 none
  * @param homeLatitudeDeg    home latitude (HOME_POSITION)
  * @param homeLongitudeDeg   home longitude
@@ -44,7 +46,8 @@ public record Telemetry(int uavId, ControllerState state, boolean linkUp, double
                         double utmEastingM, double utmNorthingM, int utmZone, double velocityNorthMps,
                         double velocityEastMps, double velocityDownMps, double groundSpeedMps, double headingDeg,
                         CopterMode mode, long customMode, boolean armed, boolean flying, double batteryVoltageV,
-                        int batteryPercent, int batteryConsumedMah, int currentWaypoint, int lastReachedWaypoint,
+                        int batteryPercent, int batteryConsumedMah, int currentWaypoint, int missionState,
+                        int lastReachedWaypoint,
                         double homeLatitudeDeg, double homeLongitudeDeg, double homeAltitudeAmslM,
                         long lastHeartbeatNanos, long positionNanos, Readiness readiness) {
 
@@ -52,7 +55,17 @@ public record Telemetry(int uavId, ControllerState state, boolean linkUp, double
     public static Telemetry initial(int uavId) {
         double n = Double.NaN;
         return new Telemetry(uavId, ControllerState.CONNECTING, false, n, n, n, n, n, n, n, n, 0, n, n, n, n, n, null,
-                -1, false, false, n, -1, -1, -1, -1, n, n, n, 0, 0, Readiness.UNKNOWN);
+                -1, false, false, n, -1, -1, -1, -1, -1, n, n, n, 0, 0, Readiness.UNKNOWN);
+    }
+
+    /** MISSION_STATE_ACTIVE. */
+    public static final int MISSION_ACTIVE = 4;
+    /** MISSION_STATE_COMPLETE: ArduCopter ran its last item (and says so again after landing). */
+    public static final int MISSION_COMPLETE = 5;
+
+    /** True when the vehicle reports its mission complete (MISSION_CURRENT mission_state). */
+    public boolean missionComplete() {
+        return missionState == MISSION_COMPLETE;
     }
 
     /** True once a position arrived. */

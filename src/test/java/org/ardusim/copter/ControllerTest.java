@@ -125,7 +125,7 @@ class ControllerTest {
         assertThat(c.state()).isEqualTo(ControllerState.IDLE);
         assertThat(c.readyAsync()).isCompleted();
         assertThat(v.commands(MavCmd.SET_MESSAGE_INTERVAL)).extracting(CommandLong::param1)
-                .containsExactly(33f, 1f, 147f, 245f, 42f);
+                .containsExactly(33f, 1f, 147f, 245f, 42f, 24f, 193f);
         assertThat(v.commands(MavCmd.SET_MESSAGE_INTERVAL).get(0).param2()).isEqualTo(200_000f);
         assertThat(v.commands(MavCmd.REQUEST_MESSAGE)).hasSize(1);
         assertThat(states).containsSubsequence(ControllerState.IDLE, ControllerState.COMMAND_WAIT_ACK,
@@ -155,7 +155,7 @@ class ControllerTest {
         v.commandResults.put(MavCmd.SET_MESSAGE_INTERVAL, MavResult.UNSUPPORTED);
         v.heartbeat();
         loop.runPending();
-        assertThat(v.got(org.ardusim.mavlink.messages.RequestDataStream.class)).hasSize(3);
+        assertThat(v.got(org.ardusim.mavlink.messages.RequestDataStream.class)).hasSize(4);
     }
 
     @Test
@@ -186,8 +186,22 @@ class ControllerTest {
         v.commandResults.put(MavCmd.NAV_TAKEOFF, MavResult.FAILED);
         CompletableFuture<CommandResult> f = c.takeOffAsync(10);
         loop.runPending();
+        assertThat(f).as("waiting for a reason to follow the ACK").isNotDone();
+        advance(300);
         assertThat(done(f).status()).isEqualTo(Status.FAILED);
         assertThat(done(f).message()).contains("NAV_TAKEOFF", "FAILED", "UAV 3", "GUIDED");
+        assertThat(states).containsExactly(ControllerState.COMMAND_WAIT_ACK, ControllerState.IDLE);
+    }
+
+    @Test
+    void aReasonArrivingJustAfterTheRefusalIsKept() {
+        connect();
+        v.textsAfterAck = true;
+        v.commandResults.put(MavCmd.COMPONENT_ARM_DISARM, MavResult.FAILED);
+        v.commandTexts.put(MavCmd.COMPONENT_ARM_DISARM, "PreArm: Need Position Estimate");
+        CompletableFuture<CommandResult> f = c.armAsync();
+        loop.runPending();
+        assertThat(done(f)).hasToString("FAILED: PreArm: Need Position Estimate");
     }
 
     @Test
@@ -282,6 +296,7 @@ class ControllerTest {
         v.commandResults.put(MavCmd.COMPONENT_ARM_DISARM, MavResult.TEMPORARILY_REJECTED);
         CompletableFuture<CommandResult> f = c.armAsync();
         loop.runPending();
+        advance(300);
         assertThat(done(f).status()).isEqualTo(Status.BUSY);
     }
 
@@ -455,18 +470,41 @@ class ControllerTest {
     }
 
     @Test
-    void missionUploadAnswersLegacyRequestsWithLegacyItems() {
+    void missionUploadAnswersLegacyRequestsWithIntegerItems() {
         connect();
         v.missions = false;
         CompletableFuture<CommandResult> f = c.sendMissionAsync(square().subList(0, 2));
         loop.runPending();
         v.send(new MissionRequest(255, 190, 0, 0));
         loop.runPending();
-        assertThat(v.got(org.ardusim.mavlink.messages.MissionItem.class)).hasSize(1);
+        assertThat(v.got(MissionItemInt.class)).hasSize(1);
         v.send(new MissionRequest(255, 190, 1, 0));
         v.send(new org.ardusim.mavlink.messages.MissionAck(255, 190, MavMissionResult.ACCEPTED, 0));
         loop.runPending();
         assertThat(done(f).ok()).isTrue();
+        assertThat(v.got(org.ardusim.mavlink.messages.MissionItem.class)).isEmpty();
+    }
+
+    @Test
+    void aMissionReadBackFromArduCopterStorageVerifies() {
+        connect();
+        v.legacyRequests = true;
+        v.arduCopterStorage = true;
+        List<MissionItem> sent = List.of(MissionItem.home(LAT, LON, 10), MissionItem.takeoff(10),
+                MissionItem.waypoint(39.4833511, LON, 10).withParams(0, 2, 0, 0), MissionItem.changeSpeed(4),
+                MissionItem.returnToLaunch());
+        CompletableFuture<CommandResult> up = c.sendMissionAsync(sent);
+        CompletableFuture<MissionResult> down = c.getMissionAsync();
+        loop.runPending();
+        assertThat(done(up).ok()).isTrue();
+        assertThat(v.stored.get(2).param2()).as("ArduCopter dropped the acceptance radius").isZero();
+        assertThat(v.got(MissionRequestInt.class)).as("downloaded with MISSION_REQUEST_INT").hasSize(5);
+        List<MissionItem> held = done(down).items();
+        for (int i = 1; i < sent.size(); i++) {
+            assertThat(ArduCopterMissionRules.difference(sent.get(i), held.get(i), false)).as("item %d", i).isNull();
+        }
+        assertThat(held.get(2).param2()).isZero();
+        assertThat(held.get(3).frame()).isZero();
     }
 
     @Test
@@ -517,7 +555,8 @@ class ControllerTest {
         assertThat(r.ok()).isTrue();
         assertThat(r.items()).hasSize(5);
         for (int i = 0; i < 5; i++) {
-            assertThat(MissionHelper.sameOnTheWire(r.items().get(i), square().get(i))).as("item %d", i).isTrue();
+            assertThat(ArduCopterMissionRules.difference(square().get(i), r.items().get(i), r.floatPositions()))
+                    .as("item %d", i).isNull();
         }
         assertThat(v.got(MissionRequestInt.class)).extracting(MissionRequestInt::seq).containsExactly(0, 1, 2, 3, 4);
         assertThat(v.got(org.ardusim.mavlink.messages.MissionAck.class)).last()
@@ -675,6 +714,107 @@ class ControllerTest {
         assertThat(done(late).status()).isEqualTo(Status.CANCELLED);
         assertThat(c.state()).isEqualTo(ControllerState.CLOSED);
         assertThat(loop.pendingTimers()).isZero();
+    }
+
+    static final int EKF_GOOD = Readiness.EKF_ATTITUDE | Readiness.EKF_VELOCITY_HORIZ | Readiness.EKF_POS_HORIZ_ABS;
+    static final int EKF_CONST_POS = Readiness.EKF_ATTITUDE | Readiness.EKF_VELOCITY_HORIZ
+            | Readiness.EKF_CONST_POS_MODE;
+
+    @Test
+    void readyToArmWaitsForEverySourceToSayReady() {
+        connect();
+        CompletableFuture<CommandResult> f = c.readyToArmAsync(Duration.ofSeconds(60));
+        loop.runPending();
+        v.readiness(true, EKF_CONST_POS, 3);
+        loop.runPending();
+        assertThat(f).isNotDone();
+        v.readiness(false, EKF_GOOD, 3);
+        loop.runPending();
+        assertThat(f).isNotDone();
+        v.readiness(true, EKF_GOOD, 3);
+        loop.runPending();
+        assertThat(done(f).ok()).isTrue();
+        assertThat(c.telemetry().readyToArm()).isTrue();
+        assertThat(v.commands(Controller.RUN_PREARM_CHECKS)).isEmpty();
+    }
+
+    @Test
+    void readyToArmTimesOutNamingWhyWithTheVehiclesFreshPreArmReport() {
+        connect();
+        v.textsAfterAck = true;
+        v.commandResults.put(Controller.RUN_PREARM_CHECKS, MavResult.ACCEPTED);
+        v.commandTexts.put(Controller.RUN_PREARM_CHECKS, "PreArm: Need Position Estimate");
+        v.readiness(false, EKF_CONST_POS, 3);
+        CompletableFuture<CommandResult> f = c.readyToArmAsync(Duration.ofSeconds(30));
+        loop.runPending();
+        advance(29_900);
+        assertThat(f).isNotDone();
+        advance(200);
+        assertThat(done(f).status()).isEqualTo(Status.TIMEOUT);
+        assertThat(done(f).message()).isEqualTo("UAV 3 not ready to arm after 30 s: EKF not using GPS (flags 0x83), "
+                + "pre-arm checks failing: PreArm: Need Position Estimate");
+        assertThat(v.commands(Controller.RUN_PREARM_CHECKS)).hasSize(1);
+    }
+
+    @Test
+    void readyToArmCanTimeOutWithoutAskingTheVehicle() {
+        connect();
+        v.readiness(true, EKF_GOOD, 1);
+        CompletableFuture<CommandResult> f = c.readyToArmAsync(Duration.ofSeconds(5), false);
+        loop.runPending();
+        advance(5100);
+        assertThat(done(f).message()).endsWith("not ready to arm after 5 s: GPS fix 1");
+        assertThat(v.commands(Controller.RUN_PREARM_CHECKS)).isEmpty();
+    }
+
+    @Test
+    void readyToArmFailsAtOnceWhenTheLinkGoes() {
+        connect();
+        CompletableFuture<CommandResult> f = c.readyToArmAsync(Duration.ofSeconds(60));
+        loop.runPending();
+        pair.a().cut();
+        loop.runPending();
+        assertThat(done(f).status()).isEqualTo(Status.LINK_LOST);
+    }
+
+    @Test
+    void runPreArmChecksSaysWhenNoFailureIsReported() {
+        connect();
+        v.commandResults.put(Controller.RUN_PREARM_CHECKS, MavResult.ACCEPTED);
+        CompletableFuture<CommandResult> f = c.runPreArmChecksAsync();
+        loop.runPending();
+        assertThat(f).isNotDone();
+        advance(1100);
+        assertThat(done(f)).hasToString("SUCCESS: no PreArm failure reported");
+    }
+
+    @Test
+    void runPreArmChecksOnAVehicleWithoutTheCommandIsUnsupported() {
+        connect();
+        v.commandResults.put(Controller.RUN_PREARM_CHECKS, MavResult.UNSUPPORTED);
+        CompletableFuture<CommandResult> f = c.runPreArmChecksAsync();
+        loop.runPending();
+        assertThat(done(f).status()).isEqualTo(Status.UNSUPPORTED);
+    }
+
+    @Test
+    void setCurrentWaypointUsesTheAcknowledgedCommandWhenTheVehicleKnowsIt() {
+        connect();
+        v.commandResults.put(MissionTransfer.DO_SET_MISSION_CURRENT, MavResult.ACCEPTED);
+        CompletableFuture<CommandResult> f = c.setCurrentWaypointAsync(1);
+        loop.runPending();
+        assertThat(done(f).ok()).isTrue();
+        assertThat(v.got(org.ardusim.mavlink.messages.MissionSetCurrent.class)).isEmpty();
+        assertThat(states).containsExactly(ControllerState.MISSION_SET_CURRENT_WAIT, ControllerState.IDLE);
+    }
+
+    @Test
+    void missionCurrentStateReachesTheSnapshot() {
+        connect();
+        v.send(new org.ardusim.mavlink.messages.MissionCurrent(4, 4, Telemetry.MISSION_COMPLETE, 1));
+        loop.runPending();
+        assertThat(c.telemetry().currentWaypoint()).isEqualTo(4);
+        assertThat(c.telemetry().missionComplete()).isTrue();
     }
 
     @Test

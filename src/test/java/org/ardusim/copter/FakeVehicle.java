@@ -24,13 +24,16 @@ import org.ardusim.mavlink.MavlinkMessage;
 import org.ardusim.mavlink.MavlinkParser;
 import org.ardusim.mavlink.messages.CommandAck;
 import org.ardusim.mavlink.messages.CommandLong;
+import org.ardusim.mavlink.messages.EkfStatusReport;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
+import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
 import org.ardusim.mavlink.messages.MissionAck;
 import org.ardusim.mavlink.messages.MissionClearAll;
 import org.ardusim.mavlink.messages.MissionCount;
 import org.ardusim.mavlink.messages.MissionCurrent;
 import org.ardusim.mavlink.messages.MissionItemInt;
+import org.ardusim.mavlink.messages.MissionRequest;
 import org.ardusim.mavlink.messages.MissionRequestInt;
 import org.ardusim.mavlink.messages.MissionRequestList;
 import org.ardusim.mavlink.messages.MissionSetCurrent;
@@ -38,6 +41,8 @@ import org.ardusim.mavlink.messages.ParamRequestRead;
 import org.ardusim.mavlink.messages.ParamSet;
 import org.ardusim.mavlink.messages.ParamValue;
 import org.ardusim.mavlink.messages.Statustext;
+import org.ardusim.mavlink.messages.SysStatus;
+import org.ardusim.mission.MissionItem;
 
 /**
  * A scripted MAVLink peer on the far end of an in-memory link: records what the Controller sends and
@@ -48,7 +53,7 @@ final class FakeVehicle implements LinkHandler {
     final List<MavlinkMessage> received = new ArrayList<>();
     /** COMMAND_LONG id → MAV_RESULT to answer; absent = stay silent. */
     final Map<Integer, Integer> commandResults = new HashMap<>();
-    /** COMMAND_LONG id → STATUSTEXT sent just before the ACK. */
+    /** COMMAND_LONG id → STATUSTEXT sent just before the ACK (after it when {@link #textsAfterAck}). */
     final Map<Integer, String> commandTexts = new HashMap<>();
     final Map<String, Float> params = new HashMap<>();
     final Set<String> readOnlyParams = new HashSet<>();
@@ -60,6 +65,12 @@ final class FakeVehicle implements LinkHandler {
     int rejectItem = -1;
     int rejectResult = MavMissionResult.INVALID_PARAM1;
     int dropItemRequestsOnce = -1;
+    /** Ask for items with the legacy MISSION_REQUEST, as ArduCopter 4.7 does. */
+    boolean legacyRequests;
+    /** Send a command's STATUSTEXT after its COMMAND_ACK, as ArduPilot (whose texts are queued) does. */
+    boolean textsAfterAck;
+    /** Store items as ArduCopter does ({@link ArduCopterMissionRules}), item 0 being the vehicle's home. */
+    boolean arduCopterStorage;
     private int uploadCount;
     private final MavlinkEncoder enc = new MavlinkEncoder(1, 1);
     private final MavlinkParser parser = new MavlinkParser(this::onFrame);
@@ -69,6 +80,7 @@ final class FakeVehicle implements LinkHandler {
         this.link = link;
         commandResults.put(MavCmd.SET_MESSAGE_INTERVAL, MavResult.ACCEPTED);
         commandResults.put(MavCmd.REQUEST_MESSAGE, MavResult.ACCEPTED);
+        commandResults.put(MissionTransfer.DO_SET_MISSION_CURRENT, MavResult.UNSUPPORTED);
         link.open(this);
     }
 
@@ -104,6 +116,31 @@ final class FakeVehicle implements LinkHandler {
         send(new Statustext(MavSeverity.CRITICAL, text, 0, 0));
     }
 
+    /** What ArduPilot publishes about being ready to arm: SYS_STATUS pre-arm bit, EKF flags, GPS fix. */
+    void readiness(boolean preArmHealthy, int ekfFlags, int gpsFix) {
+        long bit = Readiness.PREARM_CHECK_BIT;
+        send(new SysStatus(bit, bit, preArmHealthy ? bit : 0, 0, 12600, 0, 100, 0, 0, 0, 0, 0, 0, 0, 0, 0));
+        send(new EkfStatusReport(ekfFlags, 0, 0, 0, 0, 0, 0));
+        send(new GpsRawInt(0, gpsFix, 0, 0, 0, 0, 0, 0, 0, 10, 0, 0, 0, 0, 0, 0));
+    }
+
+    private void requestItem(int seq) {
+        send(legacyRequests ? new MissionRequest(255, 190, seq, 0) : new MissionRequestInt(255, 190, seq, 0));
+    }
+
+    private MissionItemInt store(MissionItemInt it) {
+        if (!arduCopterStorage) {
+            return it;
+        }
+        if (it.seq() == 0) {
+            return new MissionItemInt(255, 190, 0, 0, 16, 0, 1, 0, 0, 0, 0, 394820000, -3460000, 10, 0);
+        }
+        MissionItem kept = ArduCopterMissionRules.kept(MissionTransfer.fromWire(it)).orElseThrow();
+        return new MissionItemInt(255, 190, it.seq(), kept.frame(), kept.command(), 0, 1, (float) kept.param1(),
+                (float) kept.param2(), (float) kept.param3(), (float) kept.param4(), kept.latE7(), kept.lonE7(),
+                (float) kept.altM(), 0);
+    }
+
     <T> List<T> got(Class<T> type) {
         List<T> out = new ArrayList<>();
         for (MavlinkMessage m : received) {
@@ -132,7 +169,7 @@ final class FakeVehicle implements LinkHandler {
             Integer res = commandResults.get(c.command());
             if (res != null) {
                 String t = commandTexts.get(c.command());
-                if (t != null) {
+                if (t != null && !textsAfterAck) {
                     statustext(t);
                 }
                 if (res == MavResult.ACCEPTED && c.command() == MavCmd.DO_SET_MODE) {
@@ -141,6 +178,9 @@ final class FakeVehicle implements LinkHandler {
                     armed = c.param1() == 1f;
                 }
                 send(new CommandAck(c.command(), res, 0, 0, 255, 190));
+                if (t != null && textsAfterAck) {
+                    statustext(t);
+                }
             }
         } else if (m instanceof ParamRequestRead r) {
             Float v = params.get(r.paramId());
@@ -160,7 +200,7 @@ final class FakeVehicle implements LinkHandler {
             if (c.count() == 0) {
                 send(new MissionAck(255, 190, MavMissionResult.ACCEPTED, 0));
             } else {
-                send(new MissionRequestInt(255, 190, 0, 0));
+                requestItem(0);
             }
         } else if (missions && m instanceof MissionItemInt it) {
             if (it.seq() == rejectItem) {
@@ -168,14 +208,14 @@ final class FakeVehicle implements LinkHandler {
                 return;
             }
             if (it.seq() == stored.size()) {
-                stored.add(it);
+                stored.add(store(it));
             }
             if (stored.size() == uploadCount) {
                 send(new MissionAck(255, 190, MavMissionResult.ACCEPTED, 0));
             } else if (dropItemRequestsOnce == stored.size()) {
                 dropItemRequestsOnce = -1;
             } else {
-                send(new MissionRequestInt(255, 190, stored.size(), 0));
+                requestItem(stored.size());
             }
         } else if (missions && m instanceof MissionRequestList) {
             send(new MissionCount(255, 190, stored.size(), 0));

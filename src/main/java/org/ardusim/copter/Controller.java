@@ -4,10 +4,8 @@ import java.nio.ByteBuffer;
 import java.time.Duration;
 import java.util.ArrayDeque;
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
@@ -26,8 +24,6 @@ import org.ardusim.mavlink.MavCmd;
 import org.ardusim.mavlink.MavDataStream;
 import org.ardusim.mavlink.MavFrame;
 import org.ardusim.mavlink.MavModeFlag;
-import org.ardusim.mavlink.MavParamType;
-import org.ardusim.mavlink.MavResult;
 import org.ardusim.mavlink.MavState;
 import org.ardusim.mavlink.MavType;
 import org.ardusim.mavlink.MavlinkEncoder;
@@ -44,10 +40,7 @@ import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
 import org.ardusim.mavlink.messages.MissionCurrent;
 import org.ardusim.mavlink.messages.MissionItemReached;
-import org.ardusim.mavlink.messages.ParamRequestRead;
-import org.ardusim.mavlink.messages.ParamSet;
 import org.ardusim.mavlink.messages.ParamValue;
-import org.ardusim.mavlink.messages.RcChannelsOverride;
 import org.ardusim.mavlink.messages.RequestDataStream;
 import org.ardusim.mavlink.messages.SetPositionTargetGlobalInt;
 import org.ardusim.mavlink.messages.SetPositionTargetLocalNed;
@@ -75,11 +68,11 @@ public final class Controller implements Copter, AutoCloseable {
     private static final int AUTOPILOT_COMPONENT = 1;
     private static final int TYPE_MASK_POSITION_ONLY = 0x0DF8;
     private static final int TYPE_MASK_VELOCITY_ONLY = 0x0DC7;
-    private static final int RC_IGNORE = 65535;
     private static final int HOME_POSITION_ID = 242;
     private static final String PREARM = "PreArm:";
 
-    private enum Kind { COMMAND, NO_ACK, PARAM_GET, PARAM_SET, MISSION }
+    /** Throttle-on (a message without answer), or a work item of a sub-protocol (command, parameter, mission). */
+    private enum Kind { NO_ACK, WORK }
 
     /** One queued or in-flight request; loop-confined after submission. */
     private static final class Request {
@@ -90,21 +83,12 @@ public final class Controller implements Copter, AutoCloseable {
         Supplier<CommandResult> precheck;
         Runnable onSuccess;
         Consumer<CommandResult> onFailure;
-        int attempts;
         long textMark;
-        // COMMAND
-        int command;
-        float[] params;
-        /** Refused by a COMMAND_ACK that came before the vehicle's reason: waiting briefly for its STATUSTEXT. */
-        CommandResult refusal;
-        // NO_ACK
-        MavlinkMessage[] messages;
-        // PARAM_*
-        String paramId;
-        float paramValue;
-        double value = Double.NaN;
-        // MISSION
-        MissionTransfer.WorkItem work;
+        // NO_ACK: built when it starts (after the precheck)
+        Supplier<MavlinkMessage> message;
+        // WORK
+        Transfer owner;
+        Transfer.WorkItem work;
 
         Request(Kind kind, String name) {
             this.kind = kind;
@@ -122,11 +106,12 @@ public final class Controller implements Copter, AutoCloseable {
     private final ArrayDeque<Request> queue = new ArrayDeque<>();
     private final Waiters waiters;
     private final CopterListeners listeners;
-    private final Map<String, Integer> paramTypes = new HashMap<>();
     private final StatusTexts texts = new StatusTexts();
     private final TelemetryState tel;
+    private final CommandTransfer commands;
+    private final ParamTransfer params;
     private final MissionTransfer missions;
-    private final long commandTimeoutNanos;
+    private final RcOverride rc;
     private final long heartbeatPeriodNanos;
 
     private volatile ControllerState state = ControllerState.CONNECTING;
@@ -135,10 +120,7 @@ public final class Controller implements Copter, AutoCloseable {
     private volatile CompletableFuture<Void> linkUp = new CompletableFuture<>();
     private boolean started;
     private Request current;
-    private Cancellable requestTimer;
     private Cancellable tick;
-    private Cancellable rcTimer;
-    private int[] rcOverride;
     private int targetSys;
     private int targetComp = AUTOPILOT_COMPONENT;
     private long preArmTexts;
@@ -153,17 +135,20 @@ public final class Controller implements Copter, AutoCloseable {
         this.targetSys = config.targetSysId();
         this.parser = new MavlinkParser(this::onFrame);
         this.encoder = new MavlinkEncoder(config.gcsSysId(), config.gcsCompId());
-        this.commandTimeoutNanos = config.commandTimeout().toNanos();
         this.heartbeatPeriodNanos = config.heartbeatPeriod().toNanos();
         this.waiters = new Waiters(loop, uav);
         this.listeners = new CopterListeners(config.uavId());
         this.tel = new TelemetryState(config.uavId(), config.originLatDeg(), config.originLonDeg());
-        this.missions = new MissionTransfer(loop, new MissionHost(), config);
+        WorkHost host = new WorkHost();
+        this.commands = new CommandTransfer(loop, host, config);
+        this.params = new ParamTransfer(loop, host, config);
+        this.missions = new MissionTransfer(loop, host, config);
+        this.rc = new RcOverride(loop, config.rcRefresh().toNanos(), this::send, () -> targetSys, () -> targetComp);
         this.snapshot = Telemetry.initial(config.uavId());
     }
 
-    /** What the mission sub-protocol sees of its Controller. */
-    private final class MissionHost implements MissionTransfer.Host {
+    /** What the sub-protocols see of their Controller. */
+    private final class WorkHost implements Transfer.Host {
         @Override
         public void send(MavlinkMessage m) {
             Controller.this.send(m);
@@ -176,7 +161,7 @@ public final class Controller implements Copter, AutoCloseable {
 
         @Override
         public void finished(CommandResult result) {
-            if (current != null && current.kind == Kind.MISSION) {
+            if (current != null && current.kind == Kind.WORK) {
                 finish(current, result);
             }
         }
@@ -194,6 +179,11 @@ public final class Controller implements Copter, AutoCloseable {
         @Override
         public int targetComponent() {
             return targetComp;
+        }
+
+        @Override
+        public String who() {
+            return uav + " (mode " + tel.modeName() + ")";
         }
     }
 
@@ -272,77 +262,18 @@ public final class Controller implements Copter, AutoCloseable {
             }
         }
         current = r;
-        r.attempts = 0;
         r.textMark = texts.mark();
-        switch (r.kind) {
-            case COMMAND -> {
-                setState(ControllerState.COMMAND_WAIT_ACK);
-                sendCommandLong(r);
-                armTimer(r, commandTimeoutNanos);
-            }
-            case NO_ACK -> {
-                setState(ControllerState.SENDING_NO_ACK);
-                for (MavlinkMessage m : r.messages) {
-                    send(m);
-                }
-                finish(r, CommandResult.success("sent"));
-            }
-            case PARAM_GET -> {
-                setState(ControllerState.PARAM_GET_WAIT_VALUE);
-                send(new ParamRequestRead(targetSys, targetComp, r.paramId, -1));
-                armTimer(r, commandTimeoutNanos);
-            }
-            case PARAM_SET -> {
-                setState(ControllerState.PARAM_SET_WAIT_VALUE);
-                sendParamSet(r);
-                armTimer(r, commandTimeoutNanos);
-            }
-            case MISSION -> missions.start(r.work);
+        if (r.kind == Kind.WORK) {
+            r.owner.start(r.work);
+        } else {
+            setState(ControllerState.SENDING_NO_ACK);
+            send(r.message.get());
+            finish(r, CommandResult.success("sent"));
         }
-    }
-
-    private void armTimer(Request r, long nanos) {
-        if (requestTimer != null) {
-            requestTimer.cancel();
-        }
-        requestTimer = loop.schedule(() -> onTimeout(r), nanos);
-    }
-
-    /** A command's or parameter's answer did not come in time: resend, or give up. */
-    private void onTimeout(Request r) {
-        if (r != current) {
-            return;
-        }
-        if (r.refusal != null) {
-            finish(r, r.refusal); // the vehicle gave no reason for its refusal
-            return;
-        }
-        if (r.attempts >= cfg.commandRetries()) {
-            String waited = state == ControllerState.COMMAND_WAIT_ACK ? "COMMAND_ACK"
-                    : "PARAM_VALUE (unknown parameter?)";
-            finish(r, CommandResult.of(CommandResult.Status.TIMEOUT, "no " + waited + " for " + r.name + " after "
-                    + (cfg.commandRetries() + 1) + " attempts"));
-            return;
-        }
-        r.attempts++;
-        LOG.debug("{}: {} timed out in {}, attempt {}", uav, r.name, state, r.attempts + 1);
-        switch (state) {
-            case COMMAND_WAIT_ACK -> sendCommandLong(r);
-            case PARAM_GET_WAIT_VALUE -> send(new ParamRequestRead(targetSys, targetComp, r.paramId, -1));
-            case PARAM_SET_WAIT_VALUE -> sendParamSet(r);
-            default -> {
-                return;
-            }
-        }
-        armTimer(r, commandTimeoutNanos);
     }
 
     /** Ends the in-flight request and starts the next one. */
     private void finish(Request r, CommandResult result) {
-        if (requestTimer != null) {
-            requestTimer.cancel();
-            requestTimer = null;
-        }
         if (current == r) {
             current = null;
             if (state.busy()) {
@@ -411,10 +342,8 @@ public final class Controller implements Copter, AutoCloseable {
     }
 
     private void failAll(CommandResult result) {
-        if (requestTimer != null) {
-            requestTimer.cancel();
-            requestTimer = null;
-        }
+        commands.cancel();
+        params.cancel();
         missions.cancel();
         Request r = current;
         current = null;
@@ -473,10 +402,10 @@ public final class Controller implements Copter, AutoCloseable {
             case CommandAck.ID -> {
                 CommandAck a = CommandAck.decode(f.reader());
                 if (forUs(a.targetSystem()) && !missions.processCommandAck(a)) {
-                    onCommandAck(a);
+                    commands.processCommandAck(a);
                 }
             }
-            case ParamValue.ID -> onParamValue(ParamValue.decode(f.reader()));
+            case ParamValue.ID -> params.processParamValue(ParamValue.decode(f.reader()));
             default -> {
                 if (tel.update(f)) {
                     publish();
@@ -530,70 +459,8 @@ public final class Controller implements Copter, AutoCloseable {
             publish();
         }
         LOG.debug("{} says: {}", uav, text);
-        Request r = current;
-        if (r != null && r.refusal != null) {
-            finish(r, CommandResult.of(r.refusal.status(), texts.since(r.textMark)));
-        }
+        commands.processStatusText();
         listeners.statusText(s.severity(), text);
-    }
-
-    private void onCommandAck(CommandAck ack) {
-        Request r = current;
-        if (r == null || state != ControllerState.COMMAND_WAIT_ACK || ack.command() != r.command
-                || r.refusal != null) {
-            return;
-        }
-        if (ack.result() == MavResult.ACCEPTED) {
-            finish(r, CommandResult.success());
-            return;
-        }
-        if (ack.result() == MavResult.IN_PROGRESS) {
-            armTimer(r, 3 * commandTimeoutNanos);
-            return;
-        }
-        CommandResult.Status st = switch (ack.result()) {
-            case MavResult.TEMPORARILY_REJECTED -> CommandResult.Status.BUSY;
-            case MavResult.DENIED -> CommandResult.Status.DENIED;
-            case MavResult.UNSUPPORTED -> CommandResult.Status.UNSUPPORTED;
-            case MavResult.CANCELLED -> CommandResult.Status.CANCELLED;
-            default -> CommandResult.Status.FAILED;
-        };
-        String why = texts.since(r.textMark);
-        if (why != null || st == CommandResult.Status.UNSUPPORTED) {
-            finish(r, CommandResult.of(st, why != null ? why : refusal(r, ack)));
-            return;
-        }
-        // ArduPilot queues its STATUSTEXTs and sends the ACK first: give the reason a quarter timeout to follow
-        r.refusal = CommandResult.of(st, refusal(r, ack));
-        armTimer(r, commandTimeoutNanos / 4);
-    }
-
-    private String refusal(Request r, CommandAck ack) {
-        return CommandNames.of(r.command) + " " + MavResult.name(ack.result()) + " by " + uav + " (mode "
-                + tel.modeName() + ")";
-    }
-
-    private void onParamValue(ParamValue pv) {
-        String id = pv.paramId().trim();
-        paramTypes.put(id, pv.paramType());
-        Request r = current;
-        if (r == null || !id.equals(r.paramId)) {
-            return;
-        }
-        if (state == ControllerState.PARAM_GET_WAIT_VALUE) {
-            r.value = pv.paramValue();
-            finish(r, CommandResult.success(id + "=" + pv.paramValue()));
-        } else if (state == ControllerState.PARAM_SET_WAIT_VALUE) {
-            r.value = pv.paramValue();
-            float want = r.paramValue;
-            if (Math.abs(pv.paramValue() - want) <= 1e-5f * Math.max(1f, Math.abs(want))) {
-                finish(r, CommandResult.success(id + "=" + pv.paramValue()));
-            } else {
-                String why = texts.since(r.textMark);
-                finish(r, CommandResult.of(CommandResult.Status.FAILED, "vehicle kept " + id + "=" + pv.paramValue()
-                        + " (asked " + want + ")" + (why == null ? "" : ": " + why)));
-            }
-        }
     }
 
     // ---- sending ----------------------------------------------------------------------------------------
@@ -608,17 +475,6 @@ public final class Controller implements Copter, AutoCloseable {
 
     private void sendHeartbeat() {
         send(new Heartbeat(MavType.GCS, MavAutopilot.INVALID, 0, 0, MavState.ACTIVE, 3));
-    }
-
-    private void sendCommandLong(Request r) {
-        float[] p = r.params;
-        send(new CommandLong(targetSys, targetComp, r.command, Math.min(255, r.attempts), p[0], p[1], p[2], p[3], p[4],
-                p[5], p[6]));
-    }
-
-    private void sendParamSet(Request r) {
-        Integer type = paramTypes.get(r.paramId);
-        send(new ParamSet(targetSys, targetComp, r.paramId, r.paramValue, type == null ? MavParamType.REAL32 : type));
     }
 
     /** Streams we need: SET_MESSAGE_INTERVAL each; REQUEST_DATA_STREAM once if the vehicle does not know it. */
@@ -740,16 +596,21 @@ public final class Controller implements Copter, AutoCloseable {
         return link;
     }
 
-    private Request commandRequest(String name, int command, float... params) {
-        Request r = new Request(Kind.COMMAND, name);
-        r.command = command;
-        r.params = Arrays.copyOf(params, 7);
+    private Request commandRequest(String name, int command, float... p) {
+        return work(commands, commands.command(name, command, p));
+    }
+
+    private static Request work(Transfer owner, Transfer.WorkItem work) {
+        Request r = new Request(Kind.WORK, work.name);
+        r.owner = owner;
+        r.work = work;
         return r;
     }
 
-    private static Request missionRequest(MissionTransfer.WorkItem work) {
-        Request r = new Request(Kind.MISSION, work.name);
-        r.work = work;
+    private static Request noAck(String name, Supplier<CommandResult> precheck, Supplier<MavlinkMessage> message) {
+        Request r = new Request(Kind.NO_ACK, name);
+        r.precheck = precheck;
+        r.message = message;
         return r;
     }
 
@@ -773,10 +634,7 @@ public final class Controller implements Copter, AutoCloseable {
         if (name == null || name.isBlank() || name.length() > 16) {
             return invalid("parameter name must have 1 to 16 characters: " + name);
         }
-        Request r = new Request(Kind.PARAM_SET, "setParam " + name);
-        r.paramId = name.trim();
-        r.paramValue = (float) value;
-        return run(r);
+        return run(work(params, params.set(name.trim(), (float) value)));
     }
 
     @Override
@@ -785,9 +643,8 @@ public final class Controller implements Copter, AutoCloseable {
             return CompletableFuture.completedFuture(new ParamResult(CommandResult.of(CommandResult.Status.INVALID,
                     "parameter name must have 1 to 16 characters: " + name), String.valueOf(name), Double.NaN));
         }
-        Request r = new Request(Kind.PARAM_GET, "getParam " + name);
-        r.paramId = name.trim();
-        return run(r).thenApply(res -> new ParamResult(res, r.paramId, res.ok() ? r.value : Double.NaN));
+        ParamTransfer.Param p = params.get(name.trim());
+        return run(work(params, p)).thenApply(res -> new ParamResult(res, p.id, res.ok() ? p.value : Double.NaN));
     }
 
     @Override
@@ -859,7 +716,7 @@ public final class Controller implements Copter, AutoCloseable {
         if (seq < 0 || seq > 65535) {
             return invalid("waypoint seq out of range: " + seq);
         }
-        return run(missionRequest(missions.setCurrent(seq)));
+        return run(work(missions, missions.setCurrent(seq)));
     }
 
     @Override
@@ -870,19 +727,10 @@ public final class Controller implements Copter, AutoCloseable {
         }
         String what = String.format(Locale.ROOT, "moveTo %.7f,%.7f,%.1fm", latitudeDeg, longitudeDeg,
                 altitudeRelM);
-        Request r = new Request(Kind.NO_ACK, what);
-        r.messages = new MavlinkMessage[1];
-        Supplier<CommandResult> guided = requireGuided("moveTo");
-        r.precheck = () -> {
-            CommandResult bad = guided.get();
-            if (bad == null) {
-                r.messages[0] = new SetPositionTargetGlobalInt(0, targetSys, targetComp,
-                        MavFrame.GLOBAL_RELATIVE_ALT_INT, TYPE_MASK_POSITION_ONLY, (int) Math.round(latitudeDeg * 1e7),
-                        (int) Math.round(longitudeDeg * 1e7), (float) altitudeRelM, 0, 0, 0, 0, 0, 0, 0, 0);
-            }
-            return bad;
-        };
-        CompletableFuture<CommandResult> sent = run(r);
+        CompletableFuture<CommandResult> sent = run(noAck(what, requireGuided("moveTo"),
+                () -> new SetPositionTargetGlobalInt(0, targetSys, targetComp, MavFrame.GLOBAL_RELATIVE_ALT_INT,
+                        TYPE_MASK_POSITION_ONLY, (int) Math.round(latitudeDeg * 1e7),
+                        (int) Math.round(longitudeDeg * 1e7), (float) altitudeRelM, 0, 0, 0, 0, 0, 0, 0, 0)));
         if (!untilReached) {
             return sent;
         }
@@ -898,24 +746,14 @@ public final class Controller implements Copter, AutoCloseable {
         if (Double.isNaN(northMps) || Double.isNaN(eastMps) || Double.isNaN(downMps)) {
             return invalid("velocity has NaN");
         }
-        Request r = new Request(Kind.NO_ACK, "moveVelocity");
-        r.messages = new MavlinkMessage[1];
-        Supplier<CommandResult> guided = requireGuided("moveVelocity");
-        r.precheck = () -> {
-            CommandResult bad = guided.get();
-            if (bad == null) {
-                r.messages[0] = new SetPositionTargetLocalNed(0, targetSys, targetComp, MavFrame.LOCAL_NED,
-                        TYPE_MASK_VELOCITY_ONLY, 0, 0, 0, (float) northMps, (float) eastMps, (float) downMps, 0, 0, 0,
-                        0, 0);
-            }
-            return bad;
-        };
-        return run(r);
+        return run(noAck("moveVelocity", requireGuided("moveVelocity"), () -> new SetPositionTargetLocalNed(0,
+                targetSys, targetComp, MavFrame.LOCAL_NED, TYPE_MASK_VELOCITY_ONLY, 0, 0, 0, (float) northMps,
+                (float) eastMps, (float) downMps, 0, 0, 0, 0, 0)));
     }
 
     @Override
     public CompletableFuture<CommandResult> clearMissionAsync() {
-        return run(missionRequest(missions.clear()));
+        return run(work(missions, missions.clear()));
     }
 
     @Override
@@ -958,63 +796,19 @@ public final class Controller implements Copter, AutoCloseable {
 
     @Override
     public CompletableFuture<CommandResult> setThrottleAsync(int pwm) {
-        return overrideRcAsync(RC_IGNORE, RC_IGNORE, pwm);
+        return overrideRcAsync(RcOverride.IGNORE, RcOverride.IGNORE, pwm);
     }
 
     @Override
     public CompletableFuture<CommandResult> overrideRcAsync(int... channelsPwm) {
-        if (channelsPwm.length == 0 || channelsPwm.length > 8) {
-            return invalid("RC override takes 1 to 8 channels");
-        }
-        for (int v : channelsPwm) {
-            if (v != 0 && v != RC_IGNORE && (v < 800 || v > 2200)) {
-                return invalid("RC value " + v + " outside 800..2200 (0 release, 65535 ignore)");
-            }
-        }
-        int[] ch = new int[8];
-        Arrays.fill(ch, RC_IGNORE);
-        System.arraycopy(channelsPwm, 0, ch, 0, channelsPwm.length);
-        Request r = new Request(Kind.NO_ACK, "overrideRc " + Arrays.toString(channelsPwm));
-        r.messages = new MavlinkMessage[1];
-        r.precheck = () -> {
-            rcOverride = ch;
-            r.messages[0] = rcMessage(ch);
-            if (rcTimer == null) {
-                rcTimer = loop.schedule(this::refreshRc, cfg.rcRefresh().toNanos());
-            }
-            return null;
-        };
-        return run(r);
-    }
-
-    private RcChannelsOverride rcMessage(int[] c) {
-        return new RcChannelsOverride(targetSys, targetComp, c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], 0, 0, 0,
-                0, 0, 0, 0, 0, 0, 0);
-    }
-
-    private void refreshRc() {
-        rcTimer = null;
-        if (rcOverride == null || state == ControllerState.CLOSED) {
-            return;
-        }
-        send(rcMessage(rcOverride));
-        rcTimer = loop.schedule(this::refreshRc, cfg.rcRefresh().toNanos());
+        String bad = RcOverride.invalid(channelsPwm);
+        int[] ch = channelsPwm.clone();
+        return bad != null ? invalid(bad) : run(noAck("overrideRc " + Arrays.toString(ch), null, () -> rc.hold(ch)));
     }
 
     @Override
     public CompletableFuture<CommandResult> releaseRcAsync() {
-        Request r = new Request(Kind.NO_ACK, "releaseRc");
-        r.messages = new MavlinkMessage[1];
-        r.precheck = () -> {
-            rcOverride = null;
-            if (rcTimer != null) {
-                rcTimer.cancel();
-                rcTimer = null;
-            }
-            r.messages[0] = rcMessage(new int[8]);
-            return null;
-        };
-        return run(r);
+        return run(noAck("releaseRc", null, rc::release));
     }
 
     @Override
@@ -1022,13 +816,13 @@ public final class Controller implements Copter, AutoCloseable {
         if (items == null || items.size() > 65535 || items.stream().anyMatch(java.util.Objects::isNull)) {
             return invalid("mission must be a list of at most 65535 non-null items");
         }
-        return run(missionRequest(missions.upload(items)));
+        return run(work(missions, missions.upload(items)));
     }
 
     @Override
     public CompletableFuture<MissionResult> getMissionAsync() {
         MissionTransfer.Download d = missions.download();
-        return run(missionRequest(d)).thenApply(res -> new MissionResult(res, res.ok() ? d.items() : List.of(),
+        return run(work(missions, d)).thenApply(res -> new MissionResult(res, res.ok() ? d.items() : List.of(),
                 d.floatPositions));
     }
 
@@ -1089,11 +883,10 @@ public final class Controller implements Copter, AutoCloseable {
                 if (state != ControllerState.CLOSED) {
                     setState(ControllerState.CLOSED);
                     failAll(CommandResult.of(CommandResult.Status.CANCELLED, uav + " controller closed"));
-                    for (Cancellable c : new Cancellable[] {tick, rcTimer}) {
-                        if (c != null) {
-                            c.cancel();
-                        }
+                    if (tick != null) {
+                        tick.cancel();
                     }
+                    rc.stop();
                     ready.completeExceptionally(new IllegalStateException(uav + " controller closed"));
                     linkUp.completeExceptionally(new IllegalStateException(uav + " controller closed"));
                     link.close();

@@ -2,13 +2,11 @@ package org.ardusim.copter;
 
 import java.util.Arrays;
 import java.util.List;
-import org.ardusim.link.Cancellable;
 import org.ardusim.link.EventLoop;
 import org.ardusim.mavlink.MavFrame;
 import org.ardusim.mavlink.MavMissionResult;
 import org.ardusim.mavlink.MavResult;
 import org.ardusim.mavlink.MavlinkFrame;
-import org.ardusim.mavlink.MavlinkMessage;
 import org.ardusim.mavlink.messages.CommandAck;
 import org.ardusim.mavlink.messages.CommandLong;
 import org.ardusim.mavlink.messages.MissionAck;
@@ -41,44 +39,20 @@ import org.ardusim.mission.MissionItem;
  * <p>Loop-confined: every method runs on the Controller's loop, and its timer is a timer of that loop (a
  * {@code ManualLoop} in tests: a fake clock, with a recording {@link Host} instead of a link).
  */
-final class MissionTransfer {
+final class MissionTransfer extends Transfer {
     /** MAV_MISSION_TYPE_MISSION. */
     static final int MISSION = 0;
     /** MAV_CMD_DO_SET_MISSION_CURRENT (not in MavCmd yet). */
     static final int DO_SET_MISSION_CURRENT = 224;
 
-    /** What a work item needs from its owner. */
-    interface Host {
-        /** Sends one message to the vehicle. */
-        void send(MavlinkMessage m);
-
-        /** The running work item moved to {@code state}. */
-        void enter(ControllerState state);
-
-        /** The running work item ended with {@code result} (its last message already sent). */
-        void finished(CommandResult result);
-
-        /** The STATUSTEXTs the vehicle sent since the work item started, joined, or null. */
-        String vehicleTexts();
-
-        int targetSystem();
-
-        int targetComponent();
-    }
-
-    private final EventLoop loop;
-    private final Host host;
     private final int gcsSysId;
     private final long stepNanos;
     private final int stepRetries;
     private final long currentNanos;
     private final int currentRetries;
-    private WorkItem running;
-    private Cancellable timer;
 
     MissionTransfer(EventLoop loop, Host host, ControllerConfig cfg) {
-        this.loop = loop;
-        this.host = host;
+        super(loop, host);
         this.gcsSysId = cfg.gcsSysId();
         this.stepNanos = cfg.missionTimeout().toNanos();
         this.stepRetries = cfg.missionRetries();
@@ -103,27 +77,6 @@ final class MissionTransfer {
         return new SetCurrent(seq);
     }
 
-    /** Starts {@code w}: it sends its first message and enters its first state. */
-    void start(WorkItem w) {
-        if (running != null) {
-            throw new IllegalStateException("mission work item " + running.name + " still running");
-        }
-        running = w;
-        w.attempts = 0;
-        w.start();
-    }
-
-    /** The work item in flight, or null. */
-    WorkItem running() {
-        return running;
-    }
-
-    /** Drops the work item in flight without a word to the vehicle (link lost, closed). */
-    void cancel() {
-        stopTimer();
-        running = null;
-    }
-
     /**
      * Hands a mission-protocol frame to the running work item; true when the frame is one of this protocol's
      * messages (whether or not a work item wanted it).
@@ -132,33 +85,33 @@ final class MissionTransfer {
         int id = f.msgId();
         if (id == MissionRequestInt.ID) {
             MissionRequestInt m = MissionRequestInt.decode(f.reader());
-            if (forUs(m.targetSystem(), m.missionType()) && running != null) {
-                running.processMissionRequest(m.seq(), false);
+            if (forUs(m.targetSystem(), m.missionType()) && running() != null) {
+                mission().processMissionRequest(m.seq(), false);
             }
         } else if (id == MissionRequest.ID) {
             MissionRequest m = MissionRequest.decode(f.reader());
-            if (forUs(m.targetSystem(), m.missionType()) && running != null) {
-                running.processMissionRequest(m.seq(), true);
+            if (forUs(m.targetSystem(), m.missionType()) && running() != null) {
+                mission().processMissionRequest(m.seq(), true);
             }
         } else if (id == MissionCount.ID) {
             MissionCount m = MissionCount.decode(f.reader());
-            if (forUs(m.targetSystem(), m.missionType()) && running != null) {
-                running.processMissionCount(m.count());
+            if (forUs(m.targetSystem(), m.missionType()) && running() != null) {
+                mission().processMissionCount(m.count());
             }
         } else if (id == MissionItemInt.ID) {
             MissionItemInt m = MissionItemInt.decode(f.reader());
-            if (forUs(m.targetSystem(), m.missionType()) && running != null) {
-                running.processMissionItem(m, false);
+            if (forUs(m.targetSystem(), m.missionType()) && running() != null) {
+                mission().processMissionItem(m, false);
             }
         } else if (id == org.ardusim.mavlink.messages.MissionItem.ID) {
             org.ardusim.mavlink.messages.MissionItem m = org.ardusim.mavlink.messages.MissionItem.decode(f.reader());
-            if (forUs(m.targetSystem(), m.missionType()) && running != null) {
-                running.processMissionItem(fromFloat(m), true);
+            if (forUs(m.targetSystem(), m.missionType()) && running() != null) {
+                mission().processMissionItem(fromFloat(m), true);
             }
         } else if (id == MissionAck.ID) {
             MissionAck m = MissionAck.decode(f.reader());
-            if (forUs(m.targetSystem(), m.missionType()) && running != null) {
-                running.processMissionAck(m.type());
+            if (forUs(m.targetSystem(), m.missionType()) && running() != null) {
+                mission().processMissionAck(m.type());
             }
         } else {
             return false;
@@ -168,49 +121,23 @@ final class MissionTransfer {
 
     /** MISSION_CURRENT (also telemetry, which the Controller keeps). */
     void processMissionCurrent(MissionCurrent mc) {
-        if (running != null) {
-            running.processMissionCurrent(mc.seq());
+        if (running() != null) {
+            mission().processMissionCurrent(mc.seq());
         }
     }
 
     /** A COMMAND_ACK; true when the running work item was waiting for it. */
     boolean processCommandAck(CommandAck a) {
-        return running != null && running.processCommandAck(a);
+        return running() != null && mission().processCommandAck(a);
+    }
+
+    private Mission mission() {
+        return (Mission) running();
     }
 
     /** Answers addressed to us, or broadcast (0), of the mission type: another GCS's transfer must not drive ours. */
     private boolean forUs(int targetSystem, int missionType) {
         return (targetSystem == 0 || targetSystem == gcsSysId) && missionType == MISSION;
-    }
-
-    private void send(MavlinkMessage m) {
-        host.send(m);
-    }
-
-    private void armTimer(WorkItem w, long nanos) {
-        stopTimer();
-        timer = loop.schedule(() -> {
-            timer = null;
-            if (running == w) {
-                w.processTimeout();
-            }
-        }, nanos);
-    }
-
-    private void stopTimer() {
-        if (timer != null) {
-            timer.cancel();
-            timer = null;
-        }
-    }
-
-    private void end(WorkItem w, CommandResult result) {
-        if (running != w) {
-            return;
-        }
-        stopTimer();
-        running = null;
-        host.finished(result);
     }
 
     private static CommandResult.Status statusOf(int missionResult) {
@@ -264,17 +191,11 @@ final class MissionTransfer {
 
     // ---- work items -------------------------------------------------------------------------------------
 
-    /** One transfer: its state is one of the Controller's mission states. Handlers ignore what they do not expect. */
-    abstract class WorkItem {
-        final String name;
-        ControllerState state;
-        int attempts;
-
-        WorkItem(String name) {
-            this.name = name;
+    /** A mission work item: the mission messages it may react to. */
+    abstract class Mission extends WorkItem {
+        Mission(String name) {
+            super(name);
         }
-
-        abstract void start();
 
         void processMissionRequest(int seq, boolean legacy) {
         }
@@ -295,40 +216,19 @@ final class MissionTransfer {
             return false;
         }
 
-        /** The step's answer did not come: resend, or give up after the retries. */
-        abstract void processTimeout();
-
-        final void enter(ControllerState next) {
-            state = next;
-            host.enter(next);
-        }
-
-        final void finish(CommandResult result) {
-            end(this, result);
-        }
-
-        /**
-         * True when the retries are used up: then it has ended with TIMEOUT, after telling the vehicle to reset its
-         * side of a transfer when {@code cancel}. Else counts one more attempt.
-         */
-        final boolean exhausted(int retries, String waitedFor, boolean cancel) {
-            if (attempts >= retries) {
-                if (cancel) {
-                    cancelOnVehicle();
-                }
-                finish(CommandResult.of(CommandResult.Status.TIMEOUT, "no " + waitedFor + " for " + name + " after "
-                        + (retries + 1) + " attempts"));
-                return true;
-            }
-            attempts++;
-            return false;
-        }
-
         /** A refusal in a MISSION_ACK, with the vehicle's own words when it sent any. */
         final CommandResult refused(int result, String where) {
             String why = host.vehicleTexts();
             return CommandResult.of(statusOf(result), "mission rejected: " + MavMissionResult.name(result) + where
                     + (why == null ? "" : " (" + why + ")"));
+        }
+
+        /** Gives up after the retries (then tells the vehicle to reset its side when {@code cancel}). */
+        final boolean exhausted(int retries, String waitedFor, boolean cancel) {
+            if (cancel && attempts >= retries) {
+                cancelOnVehicle();
+            }
+            return exhausted(retries, waitedFor);
         }
 
         final void cancelOnVehicle() {
@@ -338,7 +238,7 @@ final class MissionTransfer {
     }
 
     /** Send wp list: MISSION_COUNT, then one MISSION_ITEM_INT per request, until the vehicle's MISSION_ACK. */
-    final class Upload extends WorkItem {
+    final class Upload extends Mission {
         final List<MissionItem> items;
         int lastSent = -1;
         int highestRequested = -1;
@@ -414,7 +314,7 @@ final class MissionTransfer {
     }
 
     /** Get wp list: MISSION_REQUEST_LIST, MISSION_COUNT, one MISSION_REQUEST_INT per item, then MISSION_ACK. */
-    final class Download extends WorkItem {
+    final class Download extends Mission {
         private MissionItem[] received = new MissionItem[0];
         private int next;
         /** Some item came as a float MISSION_ITEM: its position is only float32-exact. */
@@ -502,7 +402,7 @@ final class MissionTransfer {
     }
 
     /** MISSION_CLEAR_ALL, until its MISSION_ACK. */
-    final class Clear extends WorkItem {
+    final class Clear extends Mission {
         Clear() {
             super("clearMission");
         }
@@ -533,7 +433,7 @@ final class MissionTransfer {
      * Makes {@code seq} current: MAV_CMD_DO_SET_MISSION_CURRENT until its COMMAND_ACK; a vehicle that does not
      * know it gets MISSION_SET_CURRENT, confirmed by a MISSION_CURRENT carrying that seq.
      */
-    final class SetCurrent extends WorkItem {
+    final class SetCurrent extends Mission {
         final int seq;
         /** Using MISSION_SET_CURRENT (the vehicle answered the command UNSUPPORTED). */
         boolean legacy;

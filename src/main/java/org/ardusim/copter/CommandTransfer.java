@@ -4,12 +4,14 @@ import java.util.Arrays;
 import org.ardusim.link.EventLoop;
 import org.ardusim.mavlink.MavResult;
 import org.ardusim.mavlink.messages.CommandAck;
+import org.ardusim.mavlink.messages.CommandInt;
 import org.ardusim.mavlink.messages.CommandLong;
 
 /**
  * The simple-command sub-protocol (MAVLink command service, after MAVSDK's command sender): COMMAND_LONG until its
  * COMMAND_ACK, resent with {@code confirmation} + 1 on each timeout; IN_PROGRESS waits three timeouts more without
- * resending. A refusal carries the vehicle's STATUSTEXT; ArduPilot queues its texts and sends the ACK first, so a
+ * resending. A command with a position goes as COMMAND_INT (latitude and longitude in 1e-7 degree and a frame:
+ * ArduPilot would multiply COMMAND_LONG's float params 5 and 6 by 1e7 in float, some 0.2 m off). A refusal carries the vehicle's STATUSTEXT; ArduPilot queues its texts and sends the ACK first, so a
  * refusal without a text yet waits a quarter timeout for one (still in COMMAND_WAIT_ACK).
  */
 final class CommandTransfer extends Transfer {
@@ -24,7 +26,13 @@ final class CommandTransfer extends Transfer {
 
     /** A command of up to 7 params (missing ones 0), named {@code name} in messages. */
     Command command(String name, int command, float... params) {
-        return new Command(name, command, Arrays.copyOf(params, 7));
+        return new Command(name, command, Arrays.copyOf(params, 7), -1, 0, 0);
+    }
+
+    /** A command with a position, as COMMAND_INT: params 1..4, then {@code frame}, degrees × 1e7 and z. */
+    Command commandInt(String name, int command, int frame, float p1, float p2, float p3, float p4, int latE7,
+                       int lonE7, float z) {
+        return new Command(name, command, new float[] {p1, p2, p3, p4, 0, 0, z}, frame, latE7, lonE7);
     }
 
     /** A COMMAND_ACK; true when the running command was waiting for it. */
@@ -43,13 +51,20 @@ final class CommandTransfer extends Transfer {
     final class Command extends WorkItem {
         final int command;
         private final float[] p;
+        /** COMMAND_INT frame, or -1 for COMMAND_LONG. */
+        private final int frame;
+        private final int x;
+        private final int y;
         /** Refused by an ACK that came before the vehicle's reason. */
         private CommandResult refusal;
 
-        Command(String name, int command, float[] params) {
+        Command(String name, int command, float[] params, int frame, int x, int y) {
             super(name);
             this.command = command;
             this.p = params;
+            this.frame = frame;
+            this.x = x;
+            this.y = y;
         }
 
         @Override
@@ -60,6 +75,11 @@ final class CommandTransfer extends Transfer {
         }
 
         private void sendCommand() {
+            if (frame >= 0) {
+                send(new CommandInt(host.targetSystem(), host.targetComponent(), frame, command, 0, 0, p[0], p[1],
+                        p[2], p[3], x, y, p[6]));
+                return;
+            }
             send(new CommandLong(host.targetSystem(), host.targetComponent(), command, Math.min(255, attempts), p[0],
                     p[1], p[2], p[3], p[4], p[5], p[6]));
         }

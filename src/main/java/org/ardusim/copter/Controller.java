@@ -769,8 +769,11 @@ public final class Controller implements Copter, AutoCloseable {
     @Override
     public CompletableFuture<CommandResult> setHomeAsync(double latitudeDeg, double longitudeDeg,
                                                          double altitudeAmslM) {
-        Request r = commandRequest("setHome", MavCmd.DO_SET_HOME, 0, 0, 0, 0, (float) latitudeDeg,
-                (float) longitudeDeg, (float) altitudeAmslM);
+        if (!(Math.abs(latitudeDeg) <= 90) || !(Math.abs(longitudeDeg) <= 180) || Double.isNaN(altitudeAmslM)) {
+            return invalid("bad home " + latitudeDeg + ", " + longitudeDeg + ", " + altitudeAmslM);
+        }
+        Request r = work(commands, commands.commandInt("setHome", MavCmd.DO_SET_HOME, MavFrame.GLOBAL, 0, 0, 0,
+                0, (int) Math.round(latitudeDeg * 1e7), (int) Math.round(longitudeDeg * 1e7), (float) altitudeAmslM));
         r.onSuccess = () -> {
             tel.home(latitudeDeg, longitudeDeg, altitudeAmslM);
             publish();

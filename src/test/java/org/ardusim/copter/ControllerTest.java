@@ -809,6 +809,19 @@ class ControllerTest {
     }
 
     @Test
+    void setHomeGoesAsCommandIntWithExactCoordinates() {
+        connect();
+        v.commandResults.put(MavCmd.DO_SET_HOME, MavResult.ACCEPTED);
+        CompletableFuture<CommandResult> f = c.setHomeAsync(39.4833511, -0.3460001, 12.5);
+        loop.runPending();
+        assertThat(done(f).ok()).isTrue();
+        org.ardusim.mavlink.messages.CommandInt ci = v.got(org.ardusim.mavlink.messages.CommandInt.class).get(0);
+        assertThat(new int[] {ci.x(), ci.y(), ci.frame()}).containsExactly(394833511, -3460001, 0);
+        assertThat(ci.z()).isEqualTo(12.5f);
+        assertThat(c.telemetry().homeLatitudeDeg()).isEqualTo(39.4833511);
+    }
+
+    @Test
     void missionCurrentStateReachesTheSnapshot() {
         connect();
         v.send(new org.ardusim.mavlink.messages.MissionCurrent(4, 4, Telemetry.MISSION_COMPLETE, 1));

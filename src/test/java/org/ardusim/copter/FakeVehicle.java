@@ -23,6 +23,7 @@ import org.ardusim.mavlink.MavlinkFrame;
 import org.ardusim.mavlink.MavlinkMessage;
 import org.ardusim.mavlink.MavlinkParser;
 import org.ardusim.mavlink.messages.CommandAck;
+import org.ardusim.mavlink.messages.CommandInt;
 import org.ardusim.mavlink.messages.CommandLong;
 import org.ardusim.mavlink.messages.EkfStatusReport;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
@@ -165,7 +166,12 @@ final class FakeVehicle implements LinkHandler {
     private void onFrame(MavlinkFrame f) {
         MavlinkMessage m = f.decode();
         received.add(m);
-        if (m instanceof CommandLong c) {
+        if (m instanceof CommandInt ci) {
+            Integer res = commandResults.get(ci.command());
+            if (res != null) {
+                send(new CommandAck(ci.command(), res, 0, 0, 255, 190));
+            }
+        } else if (m instanceof CommandLong c) {
             Integer res = commandResults.get(c.command());
             if (res != null) {
                 String t = commandTexts.get(c.command());

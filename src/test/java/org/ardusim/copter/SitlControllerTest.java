@@ -1,7 +1,6 @@
 package org.ardusim.copter;
 
 import static org.assertj.core.api.Assertions.assertThat;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.net.InetAddress;
@@ -32,6 +31,7 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.condition.EnabledIf;
 
 /**
  * The Controller against one real ArduCopter SITL, in the order a run uses it: readiness (not ready while SITL
@@ -40,6 +40,8 @@ import org.junit.jupiter.api.Timeout;
  * without a binary ({@code ARDUSIM_SITL} or {@code sitl/arducopter}). Ports 30000–32999 (the copter range).
  */
 @Tag("sitl")
+@EnabledIf(value = "hasBinary", disabledReason = "no SITL binary: set ARDUSIM_SITL=/path/to/arducopter (or put it at "
+        + "sitl/arducopter) to run the Controller against ArduCopter SITL")
 @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
 @Timeout(value = 240, unit = TimeUnit.SECONDS)
 class SitlControllerTest {
@@ -51,16 +53,18 @@ class SitlControllerTest {
     static Controller c;
     static final List<String> texts = new ArrayList<>();
 
+    static boolean hasBinary() {
+        try {
+            SitlBinary.locate(null, null, System.getenv(), Path.of("."));
+            return true;
+        } catch (SitlException e) {
+            return false;
+        }
+    }
+
     @BeforeAll
     static void startSitl() throws Exception {
-        Path bin;
-        try {
-            bin = SitlBinary.locate(null, null, System.getenv(), Path.of("."));
-        } catch (SitlException e) {
-            assumeTrue(false, "no SITL binary: set " + SitlBinary.ENV + "=/path/to/arducopter (or put it at "
-                    + "sitl/arducopter) to run the Controller against ArduCopter SITL");
-            return;
-        }
+        Path bin = SitlBinary.locate(null, null, System.getenv(), Path.of("."));
         List<Path> defaults = new ArrayList<>();
         Path autotest = bin.getParent().resolve("../../../Tools/autotest/default_params/copter.parm").normalize();
         if (Files.isRegularFile(autotest)) {

@@ -382,9 +382,10 @@ public final class Controller implements Copter, AutoCloseable {
                 }
             }
             case GlobalPositionInt.ID -> {
-                tel.position(GlobalPositionInt.decode(f.reader()), loop.nanoTime());
-                publish();
-                maybeReady();
+                if (tel.position(GlobalPositionInt.decode(f.reader()), loop.nanoTime())) {
+                    publish();
+                    maybeReady();
+                }
             }
             case MissionCurrent.ID -> {
                 MissionCurrent mc = MissionCurrent.decode(f.reader());
@@ -847,8 +848,10 @@ public final class Controller implements Copter, AutoCloseable {
                 Telemetry t = snapshot;
                 String why = !t.hasPosition() ? "no position yet" + (t.readiness().ready() ? ""
                         : ", " + t.readiness().why()) : t.readiness().why();
+                double s = timeout.toMillis() / 1000.0;
                 return CommandResult.of(CommandResult.Status.TIMEOUT, String.format(Locale.ROOT,
-                        "%s not ready to arm after %.0f s: %s", uav, timeout.toMillis() / 1000.0, why));
+                        s >= 10 ? "%s not ready to arm after %.0f s: %s" : "%s not ready to arm after %.1f s: %s", uav,
+                        s, why));
             });
         });
     }

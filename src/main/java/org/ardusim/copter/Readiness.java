@@ -64,7 +64,7 @@ public record Readiness(boolean sysStatusSeen, boolean preArmKnown, boolean preA
             return "ready";
         }
         if (!sysStatusSeen && ekfFlags < 0 && gpsFixType < 0) {
-            return "no SYS_STATUS, EKF or GPS report yet";
+            return "no SYS_STATUS, EKF or GPS report yet" + (preArmText == null ? "" : ": " + preArmText);
         }
         StringBuilder sb = new StringBuilder();
         if (gpsFixType >= 0 && gpsFixType < GPS_FIX_3D) {

@@ -32,7 +32,9 @@ import org.ardusim.mavlink.CopterMode;
  * @param batteryConsumedMah charge consumed, -1 unknown
  * @param currentWaypoint    current mission item (MISSION_CURRENT), -1 unknown
  * @param missionState       MISSION_CURRENT's mission_state (MAVLink MISSION_STATE: 1 no mission, 2 not started,
- *                           3 paused, 4 active, 5 complete), -1 unknown (not sent, or 0 from an old vehicle)
+ *                           3 active, 4 paused, 5 complete), -1 unknown (not sent, or 0 from an old vehicle).
+ *                           ArduCopter 4.7 resets its mission when it disarms: after an AUTO mission that ends
+ *                           with LAND it reports seq 1, active, not complete
  * @param lastReachedWaypoint last MISSION_ITEM_REACHED seq, -1 none
  * @param homeLatitudeDeg    home latitude (HOME_POSITION)
  * @param homeLongitudeDeg   home longitude
@@ -59,7 +61,7 @@ public record Telemetry(int uavId, ControllerState state, boolean linkUp, double
     }
 
     /** MISSION_STATE_ACTIVE. */
-    public static final int MISSION_ACTIVE = 4;
+    public static final int MISSION_ACTIVE = 3;
     /** MISSION_STATE_COMPLETE: ArduCopter ran its last item (and says so again after landing). */
     public static final int MISSION_COMPLETE = 5;
 

@@ -98,7 +98,14 @@ final class TelemetryState {
         return positionTime != 0;
     }
 
-    void position(GlobalPositionInt p, long nowNanos) {
+    /**
+     * A GLOBAL_POSITION_INT; false (and ignored) when it is at 0, 0: ArduPilot sends zeros until its EKF has a
+     * position, and the origin and "first position" must not come from those.
+     */
+    boolean position(GlobalPositionInt p, long nowNanos) {
+        if (p.lat() == 0 && p.lon() == 0) {
+            return false;
+        }
         lat = p.lat() / 1e7;
         lon = p.lon() / 1e7;
         altAmsl = p.alt() / 1000.0;
@@ -111,6 +118,7 @@ final class TelemetryState {
         adoptOrigin(lat, lon);
         toLocal();
         Geo.toUtm(lat, lon, utm);
+        return true;
     }
 
     /** Moves the origin of local metres. */
@@ -191,7 +199,9 @@ final class TelemetryState {
             case GpsRawInt.ID -> readiness = readiness.withGpsFix(GpsRawInt.decode(f.reader()).fixType());
             case HomePosition.ID -> {
                 HomePosition h = HomePosition.decode(f.reader());
-                home(h.latitude() / 1e7, h.longitude() / 1e7, h.altitude() / 1000.0);
+                if (h.latitude() != 0 || h.longitude() != 0) { // zeros: home not set yet
+                    home(h.latitude() / 1e7, h.longitude() / 1e7, h.altitude() / 1000.0);
+                }
             }
             default -> {
                 return false;

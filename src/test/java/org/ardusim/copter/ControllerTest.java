@@ -763,7 +763,7 @@ class ControllerTest {
         CompletableFuture<CommandResult> f = c.readyToArmAsync(Duration.ofSeconds(5), false);
         loop.runPending();
         advance(5100);
-        assertThat(done(f).message()).endsWith("not ready to arm after 5 s: GPS fix 1");
+        assertThat(done(f).message()).endsWith("not ready to arm after 5.0 s: GPS fix 1");
         assertThat(v.commands(Controller.RUN_PREARM_CHECKS)).isEmpty();
     }
 
@@ -819,6 +819,20 @@ class ControllerTest {
         assertThat(new int[] {ci.x(), ci.y(), ci.frame()}).containsExactly(394833511, -3460001, 0);
         assertThat(ci.z()).isEqualTo(12.5f);
         assertThat(c.telemetry().homeLatitudeDeg()).isEqualTo(39.4833511);
+    }
+
+    @Test
+    void zeroPositionsBeforeTheEkfHasOneAreNotAPosition() {
+        v.heartbeat();
+        v.position(0, 0, 0);
+        loop.runPending();
+        assertThat(c.state()).isEqualTo(ControllerState.IDLE);
+        assertThat(c.readyAsync()).isNotDone();
+        assertThat(c.telemetry().hasPosition()).isFalse();
+        v.position(LAT, LON, 0);
+        loop.runPending();
+        assertThat(c.readyAsync()).isDone();
+        assertThat(c.telemetry().localEastM()).as("origin at the first real position").isZero();
     }
 
     @Test

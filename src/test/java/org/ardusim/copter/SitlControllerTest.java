@@ -125,8 +125,10 @@ class SitlControllerTest {
         assertThat(c.telemetry().readyToArm()).as("not ready at boot").isFalse();
         CommandResult early = c.readyToArm(Duration.ofMillis(300));
         assertThat(early.status()).isEqualTo(Status.TIMEOUT);
-        assertThat(early.message()).contains("not ready to arm after");
+        assertThat(early.message()).contains("not ready to arm after 0.3 s: ")
+                .as("the vehicle's own pre-arm report, asked for on timeout").contains("PreArm: ");
         CommandResult arm = c.arm();
+        System.out.println("MEASURE early wait: " + early + " | early arm: " + arm + " | why " + c.telemetry().readiness());
         assertThat(arm.ok()).as("SITL refuses to arm before it is ready: %s", arm).isFalse();
         assertThat(arm.message()).as("the refusal carries SITL's reason").containsAnyOf("PreArm", "Arm");
     }
@@ -134,10 +136,13 @@ class SitlControllerTest {
     @Test
     @Order(2)
     void readinessWaitsUntilSitlWouldArm() {
+        long t0 = System.nanoTime();
         CommandResult r = c.readyToArm(Duration.ofSeconds(150));
+        System.out.println("MEASURE ready after " + (System.nanoTime() - t0) / 1e9 + " s wall: " + r + " " + c.telemetry().readiness());
         assertThat(r.ok()).as("%s", r).isTrue();
         assertThat(c.setMode(CopterMode.GUIDED).ok()).isTrue();
         CommandResult arm = c.arm();
+        System.out.println("MEASURE arm at readiness: " + arm);
         assertThat(arm.ok()).as("SITL arms at once when readiness says so: %s", arm).isTrue();
         assertThat(c.disarm().ok()).isTrue();
     }
@@ -233,5 +238,27 @@ class SitlControllerTest {
         assertThat(c.land().ok()).isTrue();
         CommandResult down = c.waitUntil(t -> !t.armed(), Duration.ofSeconds(90), "landed and disarmed");
         assertThat(down.ok()).as("%s", down).isTrue();
+    }
+
+    @Test
+    @Order(8)
+    void aLoadedMissionFliesInAutoToComplete() {
+        MissionHelper helper = new MissionHelper(c);
+        double n = 20 / 111_000.0;
+        double lat = c.telemetry().latitudeDeg();
+        double lon = c.telemetry().longitudeDeg();
+        double north0 = c.telemetry().localNorthM();
+        assertThat(Math.abs(c.telemetry().localEastM())).as("local metres from the real home, not from 0,0")
+                .isLessThan(100);
+        CommandResult r = helper.load(List.of(MissionItem.takeoff(8), MissionItem.changeSpeed(4),
+                MissionItem.waypoint(lat + n, lon, 8).withParams(1, 2, 0, 0), MissionItem.land(lat + n, lon)));
+        assertThat(r.ok()).as("%s", r).isTrue();
+        r = helper.start();
+        assertThat(r.ok()).as("%s", r).isTrue();
+        assertThat(c.telemetry().mode()).isEqualTo(CopterMode.AUTO);
+        CommandResult done = c.waitUntil(t -> !t.armed() && t.lastReachedWaypoint() >= 3, Duration.ofSeconds(120),
+                "waypoint 3 reached, landed and disarmed");
+        assertThat(done.ok()).as("%s", done).isTrue();
+        assertThat(c.telemetry().localNorthM() - north0).as("flew 20 m north").isBetween(15.0, 25.0);
     }
 }

@@ -195,6 +195,24 @@ class FleetIntegrationTest {
     }
 
     @Test
+    void readinessWaitsForTheEmbeddedVehicleGpsLockThenArmingWorks() throws Exception {
+        try (Fleet late = Fleet.start(FleetConfig.of(1).withBasePort(0).withSpeedup(10).withGpsLockDelayS(20));
+             Controller c = new Controller(TcpClientLink.localhost(loop, late.port(0)),
+                     ControllerConfig.defaults(0)).start()) {
+            assertThat(c.awaitLinkUp(READY)).isTrue();
+            CommandResult early = c.readyToArm(Duration.ofMillis(200));
+            assertThat(early.status()).as("%s", early).isEqualTo(Status.TIMEOUT);
+            assertThat(c.telemetry().readyToArm()).isFalse();
+            CommandResult ready = c.readyToArm(READY);
+            assertThat(ready.ok()).as("%s", ready).isTrue();
+            assertThat(c.setMode(CopterMode.GUIDED).ok()).isTrue();
+            CommandResult arm = c.arm();
+            assertThat(arm.ok()).as("armable once ready: %s", arm).isTrue();
+            assertThat(c.disarm().ok()).isTrue();
+        }
+    }
+
+    @Test
     void beforeGpsLockGuidedAndArmingAreRefusedWithTheVehicleReason() throws Exception {
         try (Fleet noGps = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(1e6));
              Controller c = new Controller(TcpClientLink.localhost(loop, noGps.port(0)),

@@ -37,7 +37,8 @@ import org.junit.jupiter.api.condition.EnabledIf;
  * The Controller against one real ArduCopter SITL, in the order a run uses it: readiness (not ready while SITL
  * refuses to arm, ready when it arms), parameters of each type, a mission of every item the project writes
  * uploaded, read back and verified, set-current, then GUIDED, arm, take-off, goto and land. Skipped, saying why,
- * without a binary ({@code ARDUSIM_SITL} or {@code sitl/arducopter}). Ports 30000–32999 (the copter range).
+ * without a binary ({@code ARDUSIM_SITL} or {@code sitl/arducopter}). Ports 30000–32999 (the copter range); SITL
+ * runs at {@code --speedup 3} unless {@code -Dardusim.sitl.speedup=K}.
  */
 @Tag("sitl")
 @EnabledIf(value = "hasBinary", disabledReason = "no SITL binary: set ARDUSIM_SITL=/path/to/arducopter (or put it at "
@@ -71,7 +72,7 @@ class SitlControllerTest {
             defaults.add(autotest);
         }
         defaults.add(Path.of("sitl", "copter.parm").toAbsolutePath());
-        SitlOptions o = SitlOptions.of(bin, 1).withBasePort(freeBase()).withDefaults(defaults).withSpeedup(3)
+        SitlOptions o = SitlOptions.of(bin, 1).withBasePort(freeBase()).withDefaults(defaults).withSpeedup(Double.parseDouble(System.getProperty("ardusim.sitl.speedup", "3")))
                 .withHomes(List.of(new SitlHome(HOME_LAT, HOME_LON, 10, 0)));
         sitl = SitlLauncher.start(o);
         loop = new NioLoop("sitl-controller-test");
@@ -128,7 +129,6 @@ class SitlControllerTest {
         assertThat(early.message()).contains("not ready to arm after 0.3 s: ")
                 .as("the vehicle's own pre-arm report, asked for on timeout").contains("PreArm: ");
         CommandResult arm = c.arm();
-        System.out.println("MEASURE early wait: " + early + " | early arm: " + arm + " | why " + c.telemetry().readiness());
         assertThat(arm.ok()).as("SITL refuses to arm before it is ready: %s", arm).isFalse();
         assertThat(arm.message()).as("the refusal carries SITL's reason").containsAnyOf("PreArm", "Arm");
     }
@@ -136,13 +136,10 @@ class SitlControllerTest {
     @Test
     @Order(2)
     void readinessWaitsUntilSitlWouldArm() {
-        long t0 = System.nanoTime();
         CommandResult r = c.readyToArm(Duration.ofSeconds(150));
-        System.out.println("MEASURE ready after " + (System.nanoTime() - t0) / 1e9 + " s wall: " + r + " " + c.telemetry().readiness());
         assertThat(r.ok()).as("%s", r).isTrue();
         assertThat(c.setMode(CopterMode.GUIDED).ok()).isTrue();
         CommandResult arm = c.arm();
-        System.out.println("MEASURE arm at readiness: " + arm);
         assertThat(arm.ok()).as("SITL arms at once when readiness says so: %s", arm).isTrue();
         assertThat(c.disarm().ok()).isTrue();
     }
@@ -199,6 +196,11 @@ class SitlControllerTest {
         assertThat(wp.param2()).as("ArduCopter drops the acceptance radius").isZero();
         assertThat(wp.latE7()).as("position exact to 1e-7 degree").isEqualTo(items.get(2).latE7());
         assertThat(got.items().get(4).altM()).as("altitude in whole cm").isEqualTo((double) (1234 * 0.01f));
+        synchronized (texts) {
+            assertThat(texts).contains("Flight plan received")
+                    .as("items went as MISSION_ITEM_INT").doesNotContain("got MISSION_ITEM; GCS should send "
+                            + "MISSION_ITEM_INT");
+        }
         for (int i = 1; i <= items.size(); i++) {
             assertThat(ArduCopterMissionRules.kept(items.get(i - 1))).as("rules of item %d", i)
                     .contains(got.items().get(i));
@@ -242,7 +244,7 @@ class SitlControllerTest {
 
     @Test
     @Order(8)
-    void aLoadedMissionFliesInAutoToComplete() {
+    void aLoadedMissionFliesInAutoToItsLandingAndDisarms() {
         MissionHelper helper = new MissionHelper(c);
         double n = 20 / 111_000.0;
         double lat = c.telemetry().latitudeDeg();

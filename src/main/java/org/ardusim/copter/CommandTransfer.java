@@ -11,8 +11,9 @@ import org.ardusim.mavlink.messages.CommandLong;
  * The simple-command sub-protocol (MAVLink command service, after MAVSDK's command sender): COMMAND_LONG until its
  * COMMAND_ACK, resent with {@code confirmation} + 1 on each timeout; IN_PROGRESS waits three timeouts more without
  * resending. A command with a position goes as COMMAND_INT (latitude and longitude in 1e-7 degree and a frame:
- * ArduPilot would multiply COMMAND_LONG's float params 5 and 6 by 1e7 in float, some 0.2 m off). A refusal carries the vehicle's STATUSTEXT; ArduPilot queues its texts and sends the ACK first, so a
- * refusal without a text yet waits a quarter timeout for one (still in COMMAND_WAIT_ACK).
+ * ArduPilot would multiply COMMAND_LONG's float params 5 and 6 by 1e7 in float, some 0.2 m off). A refusal
+ * carries the vehicle's STATUSTEXT; ArduPilot queues its texts and sends the ACK first, so a refusal without a
+ * text yet waits a quarter timeout for one (still in COMMAND_WAIT_ACK).
  */
 final class CommandTransfer extends Transfer {
     private final long timeoutNanos;

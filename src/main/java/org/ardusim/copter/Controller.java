@@ -21,7 +21,6 @@ import org.ardusim.link.LinkHandler;
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mavlink.MavAutopilot;
 import org.ardusim.mavlink.MavCmd;
-import org.ardusim.mavlink.MavDataStream;
 import org.ardusim.mavlink.MavFrame;
 import org.ardusim.mavlink.MavModeFlag;
 import org.ardusim.mavlink.MavState;
@@ -30,22 +29,16 @@ import org.ardusim.mavlink.MavlinkEncoder;
 import org.ardusim.mavlink.MavlinkFrame;
 import org.ardusim.mavlink.MavlinkMessage;
 import org.ardusim.mavlink.MavlinkParser;
-import org.ardusim.mavlink.messages.BatteryStatus;
 import org.ardusim.mavlink.messages.CommandAck;
 import org.ardusim.mavlink.messages.CommandLong;
-import org.ardusim.mavlink.messages.EkfStatusReport;
-import org.ardusim.mavlink.messages.ExtendedSysState;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
-import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
 import org.ardusim.mavlink.messages.MissionCurrent;
 import org.ardusim.mavlink.messages.MissionItemReached;
 import org.ardusim.mavlink.messages.ParamValue;
-import org.ardusim.mavlink.messages.RequestDataStream;
 import org.ardusim.mavlink.messages.SetPositionTargetGlobalInt;
 import org.ardusim.mavlink.messages.SetPositionTargetLocalNed;
 import org.ardusim.mavlink.messages.Statustext;
-import org.ardusim.mavlink.messages.SysStatus;
 import org.ardusim.mission.MissionItem;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -481,39 +474,25 @@ public final class Controller implements Copter, AutoCloseable {
     /** Streams we need: SET_MESSAGE_INTERVAL each; REQUEST_DATA_STREAM once if the vehicle does not know it. */
     private void requestStreams() {
         streamFallbackSent = false;
-        int posUs = cfg.positionIntervalMs() * 1000;
-        int[][] wanted = {{GlobalPositionInt.ID, posUs}, {SysStatus.ID, 1_000_000}, {BatteryStatus.ID, 1_000_000},
-            {ExtendedSysState.ID, 1_000_000}, {MissionCurrent.ID, 1_000_000}, {GpsRawInt.ID, 1_000_000},
-            {EkfStatusReport.ID, 1_000_000}};
-        for (int[] w : wanted) {
-            Request r = commandRequest("SET_MESSAGE_INTERVAL " + w[0], MavCmd.SET_MESSAGE_INTERVAL, w[0], w[1]);
+        for (Streams.Wanted w : Streams.wanted(cfg.positionIntervalMs())) {
+            Request r = commandRequest("SET_MESSAGE_INTERVAL " + w.msgId(), MavCmd.SET_MESSAGE_INTERVAL, w.msgId(),
+                    w.intervalUs());
             r.internal = true;
-            int source = w[0] == SysStatus.ID ? Readiness.SYS_STATUS : w[0] == EkfStatusReport.ID ? Readiness.EKF
-                    : w[0] == GpsRawInt.ID ? Readiness.GPS : 0;
             r.onFailure = res -> {
-                if (source != 0) {
-                    tel.refusedSource(source);
+                if (w.readinessSource() != 0) {
+                    tel.refusedSource(w.readinessSource());
                     publish();
                 }
-                streamFallback();
+                if (!streamFallbackSent) {
+                    streamFallbackSent = true;
+                    Streams.fallback(targetSys, targetComp, cfg.positionIntervalMs()).forEach(this::send);
+                }
             };
             queue.add(r);
         }
         Request home = commandRequest("REQUEST_MESSAGE HOME_POSITION", MavCmd.REQUEST_MESSAGE, HOME_POSITION_ID);
         home.internal = true;
         queue.add(home);
-    }
-
-    private void streamFallback() {
-        if (streamFallbackSent) {
-            return;
-        }
-        streamFallbackSent = true;
-        int posHz = Math.max(1, 1000 / Math.max(1, cfg.positionIntervalMs()));
-        send(new RequestDataStream(targetSys, targetComp, MavDataStream.POSITION, posHz, 1));
-        send(new RequestDataStream(targetSys, targetComp, MavDataStream.EXTENDED_STATUS, 1, 1));
-        send(new RequestDataStream(targetSys, targetComp, MavDataStream.EXTRA1, 1, 1));
-        send(new RequestDataStream(targetSys, targetComp, MavDataStream.EXTRA3, 1, 1));
     }
 
     // ---- telemetry ----------------------------------------------------------------------------------------
@@ -845,9 +824,7 @@ public final class Controller implements Copter, AutoCloseable {
             CompletableFuture<CommandResult> asked = runPreArmChecksOnTimeout && !snapshot.armed()
                     ? runPreArmChecksAsync() : CompletableFuture.completedFuture(CommandResult.success());
             return asked.thenApply(checks -> {
-                Telemetry t = snapshot;
-                String why = !t.hasPosition() ? "no position yet" + (t.readiness().ready() ? ""
-                        : ", " + t.readiness().why()) : t.readiness().why();
+                String why = snapshot.whyNotReadyToArm();
                 double s = timeout.toMillis() / 1000.0;
                 return CommandResult.of(CommandResult.Status.TIMEOUT, String.format(Locale.ROOT,
                         s >= 10 ? "%s not ready to arm after %.0f s: %s" : "%s not ready to arm after %.1f s: %s", uav,

@@ -83,6 +83,17 @@ public record Telemetry(int uavId, ControllerState state, boolean linkUp, double
         return hasPosition() && readiness.ready();
     }
 
+    /**
+     * Why it is not {@link #readyToArm} in a few words, for a progress line or an error ("no position yet, GPS fix
+     * 1", "EKF not using GPS (flags 0xa7): PreArm: Need Position Estimate"); "ready" when it is.
+     */
+    public String whyNotReadyToArm() {
+        if (hasPosition()) {
+            return readiness.why();
+        }
+        return "no position yet" + (readiness.ready() ? "" : ", " + readiness.why());
+    }
+
     /** True once HOME_POSITION arrived. */
     public boolean hasHome() {
         return !Double.isNaN(homeLatitudeDeg);

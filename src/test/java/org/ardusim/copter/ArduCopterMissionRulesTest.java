@@ -185,7 +185,8 @@ class ArduCopterMissionRulesTest {
         assertThat(ArduCopterMissionRules.difference(sent, MissionItem.waypoint(0, 0, 10), false).field())
                 .isEqualTo("command");
         MissionItem absolute = new MissionItem(22, MavFrame.GLOBAL, 0, 0, 0, 0, 0, 0, 10, true);
-        assertThat(ArduCopterMissionRules.difference(sent, absolute, false)).hasToString("frame sent 3, vehicle holds 0");
+        assertThat(ArduCopterMissionRules.difference(sent, absolute, false))
+                .hasToString("frame sent 3, vehicle holds 0");
     }
 
     @Test

@@ -829,6 +829,7 @@ class ControllerTest {
         assertThat(c.state()).isEqualTo(ControllerState.IDLE);
         assertThat(c.readyAsync()).isNotDone();
         assertThat(c.telemetry().hasPosition()).isFalse();
+        assertThat(c.telemetry().whyNotReadyToArm()).isEqualTo("no position yet, no SYS_STATUS, EKF or GPS report yet");
         v.position(LAT, LON, 0);
         loop.runPending();
         assertThat(c.readyAsync()).isDone();

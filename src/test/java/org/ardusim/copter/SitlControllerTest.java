@@ -72,7 +72,8 @@ class SitlControllerTest {
             defaults.add(autotest);
         }
         defaults.add(Path.of("sitl", "copter.parm").toAbsolutePath());
-        SitlOptions o = SitlOptions.of(bin, 1).withBasePort(freeBase()).withDefaults(defaults).withSpeedup(Double.parseDouble(System.getProperty("ardusim.sitl.speedup", "3")))
+        double speedup = Double.parseDouble(System.getProperty("ardusim.sitl.speedup", "3"));
+        SitlOptions o = SitlOptions.of(bin, 1).withBasePort(freeBase()).withDefaults(defaults).withSpeedup(speedup)
                 .withHomes(List.of(new SitlHome(HOME_LAT, HOME_LON, 10, 0)));
         sitl = SitlLauncher.start(o);
         loop = new NioLoop("sitl-controller-test");

@@ -55,10 +55,9 @@ import org.ardusim.mavlink.messages.SystemTime;
 import org.ardusim.mavlink.messages.Timesync;
 import org.ardusim.mavlink.messages.VfrHud;
 import org.ardusim.vehicle.dynamics.Multicopter;
+import org.ardusim.vehicle.mission.MissionConversion;
 import org.ardusim.vehicle.mission.MissionItem;
 import org.ardusim.vehicle.mode.Mode;
-import org.ardusim.vehicle.mode.ModeAuto;
-import org.ardusim.vehicle.mode.ModeGuided;
 import org.ardusim.vehicle.net.Connection;
 import org.ardusim.vehicle.param.ParamDef;
 import org.ardusim.vehicle.param.ParamTable;
@@ -74,20 +73,21 @@ final class GcsProtocol {
             S_EKF = 11, S_EXT_SYS_STATE = 12, S_RC_CHANNELS = 13, S_AUTOPILOT_VERSION = 14, S_COUNT = 15;
     static final int[] MSG_ID = {0, 1, 2, 24, 30, 33, 32, 74, 42, 147, 242, 193, 245, 65, 148};
     private static final ParamTable PT = Vehicle.PARAMS;
-    private static final int SR_EXT_STAT = PT.require("SR0_EXT_STAT");
-    private static final int SR_EXTRA1 = PT.require("SR0_EXTRA1");
-    private static final int SR_EXTRA2 = PT.require("SR0_EXTRA2");
-    private static final int SR_EXTRA3 = PT.require("SR0_EXTRA3");
-    private static final int SR_POSITION = PT.require("SR0_POSITION");
-    private static final int SR_RC_CHAN = PT.require("SR0_RC_CHAN");
-    private static final int SR_RAW_SENS = PT.require("SR0_RAW_SENS");
-    /** The SR0 parameter that rates each telemetry kind, -1 for none. */
+    private static final int SR_EXT_STAT = PT.require("MAV1_EXT_STAT");
+    private static final int SR_EXTRA1 = PT.require("MAV1_EXTRA1");
+    private static final int SR_EXTRA2 = PT.require("MAV1_EXTRA2");
+    private static final int SR_EXTRA3 = PT.require("MAV1_EXTRA3");
+    private static final int SR_POSITION = PT.require("MAV1_POSITION");
+    private static final int SR_RC_CHAN = PT.require("MAV1_RC_CHAN");
+    private static final int SR_RAW_SENS = PT.require("MAV1_RAW_SENS");
+    /** The MAV1_ stream-rate parameter that rates each telemetry kind, -1 for none. */
     private static final int[] GROUP = {-1, SR_EXT_STAT, SR_EXTRA3, SR_EXT_STAT, SR_EXTRA1, SR_POSITION, SR_POSITION,
         SR_EXTRA2, SR_EXT_STAT, SR_EXTRA3, -1, SR_EXTRA3, SR_EXTRA3, SR_RC_CHAN, -1};
     private static final long NO_OVERRIDE = Long.MIN_VALUE;
     private static final float FORCE = MavCmd.ARM_DISARM_FORCE;
-    private static final double UPLOAD_TIMEOUT_S = 1.5;
-    private static final int UPLOAD_RETRIES = 5;
+    /** ArduPilot's MissionItemProtocol: the request is repeated after 1 s, the upload dropped 8 s after the last item. */
+    private static final double UPLOAD_REPEAT_S = 1.0;
+    private static final double UPLOAD_TIMEOUT_S = 8.0;
     private static final long SW_VERSION = 0x04070000L;
     private static final byte[] GIT_HASH = "90700977".getBytes(StandardCharsets.US_ASCII);
     private static final long SENSORS = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x400 | 0x800 | 0x1000 | 0x2000 | 0x4000
@@ -106,10 +106,12 @@ final class GcsProtocol {
     private Connection upLink;
     private int upCount;
     private int upExpected;
-    private boolean upInt = true;
+    private int upSys, upComp;
     private final List<MissionItem> upItems = new ArrayList<>();
-    private double upLastS;
-    private int upRetries;
+    private double upLastRequestS;
+    private double upLastReceiveS;
+    private boolean itemWarningSent;
+    private boolean requestWarningSent;
 
     GcsProtocol(Vehicle v) {
         this.v = v;
@@ -188,7 +190,8 @@ final class GcsProtocol {
             if (forMe(r.targetSystem())) {
                 int i = r.paramIndex() >= 0 ? r.paramIndex() : PT.indexOf(r.paramId());
                 if (i >= 0 && i < PT.size()) {
-                    c.send(paramValue(i, r.paramIndex() >= 0 ? null : r.paramId()));
+                    // as GCS_Param.cpp: a read by name answers with index -1 (65535 on the wire)
+                    c.send(paramValue(i, r.paramIndex() >= 0 ? i : PARAM_INDEX_NONE));
                 }
             }
         } else if (m instanceof ParamSet) {
@@ -250,19 +253,12 @@ final class GcsProtocol {
                     return MavResult.UNSUPPORTED;
                 }
                 return setMode(CopterMode.of((long) p2), (long) p2);
-            case MavCmd.NAV_TAKEOFF: {
-                Mode m = v.modes().current();
-                if (!(m instanceof ModeGuided)) {
-                    v.statustext(MavSeverity.WARNING, "Takeoff: only in GUIDED");
-                    return MavResult.FAILED;
+            case MavCmd.NAV_TAKEOFF:
+                // ArduCopter: COMMAND_INT must use a relative frame; FAILED (no text) when the mode refuses
+                if (isInt && frame != MavFrame.GLOBAL_RELATIVE_ALT && frame != MavFrame.GLOBAL_RELATIVE_ALT_INT) {
+                    return MavResult.DENIED;
                 }
-                String r = ((ModeGuided) m).takeoff(p7);
-                if (r != null) {
-                    v.statustext(MavSeverity.WARNING, "Takeoff failed: " + r);
-                    return MavResult.FAILED;
-                }
-                return MavResult.ACCEPTED;
-            }
+                return v.modes().current().doUserTakeoff(p7, p3 == 0) ? MavResult.ACCEPTED : MavResult.FAILED;
             case MavCmd.NAV_LAND:
                 return setMode(CopterMode.LAND, CopterMode.LAND.number());
             case MavCmd.NAV_RETURN_TO_LAUNCH:
@@ -274,7 +270,8 @@ final class GcsProtocol {
                 return setMode(CopterMode.AUTO, CopterMode.AUTO.number());
             }
             case MavCmd.DO_REPOSITION: {
-                if (!(v.modes().current() instanceof ModeGuided)) {
+                // as ArduCopter: outside a guided-type mode only with the change-mode flag, then GUIDED first
+                if (!v.modes().current().inGuidedMode()) {
                     if (((int) p2 & 1) == 0) {
                         return MavResult.DENIED;
                     }
@@ -282,19 +279,19 @@ final class GcsProtocol {
                         return MavResult.FAILED;
                     }
                 }
-                ModeGuided g = (ModeGuided) v.modes().current();
+                Mode g = v.modes().current();
                 int lat = isInt ? xE7 : Math.round(p5 * 1e7f);
                 int lon = isInt ? yE7 : Math.round(p6 * 1e7f);
                 double x = lat == 0 && lon == 0 ? v.target().px : v.northOf(lat);
                 double y = lat == 0 && lon == 0 ? v.target().py : v.eastOf(lon);
                 double z = Float.isNaN(p7) ? v.target().pz : v.zOf(frame, p7);
                 if (p1 > 0) {
-                    v.changeSpeed(1, p1);
+                    g.setSpeedXY(p1);
                 }
-                return g.setPosition(x, y, z) ? MavResult.ACCEPTED : MavResult.FAILED;
+                return g.setDestination(x, y, z) ? MavResult.ACCEPTED : MavResult.FAILED;
             }
             case MavCmd.DO_CHANGE_SPEED:
-                return v.changeSpeed(p1, p2) ? MavResult.ACCEPTED : MavResult.DENIED;
+                return changeSpeed(p1, p2);
             case MavCmd.CONDITION_YAW:
                 if (!v.modes().current().isAutopilot()) {
                     return MavResult.DENIED;
@@ -361,22 +358,31 @@ final class GcsProtocol {
         return v.setMode(mode) == null ? MavResult.ACCEPTED : MavResult.FAILED;
     }
 
+    /** MAV_CMD_DO_CHANGE_SPEED as ArduCopter: a speed above 0, type 0/1 horizontal, 2 climb, 3 descent. */
+    private int changeSpeed(float type, float speedMps) {
+        if (!(speedMps > 0) || type < 0 || type > 3) {
+            return MavResult.DENIED;
+        }
+        Mode m = v.modes().current();
+        boolean ok = type == 2 ? m.setSpeedUp(speedMps) : type == 3 ? m.setSpeedDown(speedMps) : m.setSpeedXY(speedMps);
+        return ok ? MavResult.ACCEPTED : MavResult.FAILED;
+    }
+
     private static final int POS_IGNORE = 0b111;
     private static final int VEL_IGNORE = 0b111000;
     private static final int YAW_IGNORE = 1 << 10;
 
     private void positionTargetGlobal(SetPositionTargetGlobalInt p) {
-        Mode m = v.modes().current();
-        if (!(m instanceof ModeGuided)) {
+        Mode g = v.modes().current();
+        if (!g.inGuidedMode()) {
             return;
         }
-        ModeGuided g = (ModeGuided) m;
         int mask = p.typeMask();
         if ((mask & POS_IGNORE) == 0) {
             double x = v.northOf(p.latInt());
             double y = v.eastOf(p.lonInt());
             double z = v.zOf(p.coordinateFrame(), p.alt());
-            g.setPosition(x, y, z);
+            g.setDestination(x, y, z);
         } else if ((mask & VEL_IGNORE) == 0) {
             g.setVelocity(p.vx(), p.vy(), -p.vz());
         }
@@ -386,11 +392,10 @@ final class GcsProtocol {
     }
 
     private void positionTargetLocal(SetPositionTargetLocalNed p) {
-        Mode m = v.modes().current();
-        if (!(m instanceof ModeGuided)) {
+        Mode g = v.modes().current();
+        if (!g.inGuidedMode()) {
             return;
         }
-        ModeGuided g = (ModeGuided) m;
         int mask = p.typeMask();
         int f = p.coordinateFrame();
         Multicopter b = v.body();
@@ -403,7 +408,7 @@ final class GcsProtocol {
             double x = offset ? b.x + rx : rx;
             double y = offset ? b.y + ry : ry;
             double z = offset ? b.z - p.z() : -p.z();
-            g.setPosition(x, y, z);
+            g.setDestination(x, y, z);
         } else if ((mask & VEL_IGNORE) == 0) {
             double vx = body ? p.vx() * Math.cos(h) - p.vy() * Math.sin(h) : p.vx();
             double vy = body ? p.vx() * Math.sin(h) + p.vy() * Math.cos(h) : p.vy();
@@ -416,16 +421,19 @@ final class GcsProtocol {
 
     // ---------------------------------------------------------------- parameters
 
-    ParamValue paramValue(int i, String asName) {
+    /** The param_index of a PARAM_VALUE that answers a name or a PARAM_SET (ArduPilot sends -1 as uint16). */
+    static final int PARAM_INDEX_NONE = 65535;
+
+    /** PARAM_VALUE of parameter i, reported with {@code index} ({@link #PARAM_INDEX_NONE} for answers to a name). */
+    ParamValue paramValue(int i, int index) {
         ParamDef d = PT.def(i);
-        return new ParamValue(asName != null ? asName : d.name(), v.params[i], d.type(), PT.size(), i);
+        return new ParamValue(d.name(), v.params[i], d.type(), PT.size(), index);
     }
 
     private void paramSet(String name, float value) {
         int i = PT.indexOf(name);
-        if (i < 0) {
-            v.statustext(MavSeverity.WARNING, "Param set: unknown parameter " + name);
-            return;
+        if (i < 0 || Float.isNaN(value) || Float.isInfinite(value)) {
+            return; // as ArduPilot: an unknown name, NaN or infinity is ignored without an answer
         }
         ParamDef d = PT.def(i);
         float val = value;
@@ -437,11 +445,11 @@ final class GcsProtocol {
                     d.name(), fmt(value), fmt(d.min()), fmt(d.max()), fmt(v.params[i])));
         } else if (!Float.isNaN(val) && !Float.isInfinite(val)) {
             v.params[i] = val;
-            if (d.name().startsWith("SR0_")) {
+            if (d.name().startsWith("MAV1_")) {
                 streamsDirty = true;
             }
         }
-        ParamValue pv = paramValue(i, name.equals(d.name()) ? null : name);
+        ParamValue pv = paramValue(i, PARAM_INDEX_NONE);
         for (int k = 0; k < v.links.size(); k++) {
             v.links.get(k).send(pv);
         }
@@ -529,7 +537,7 @@ final class GcsProtocol {
                 Connection c = links.get(i);
                 int sent = 0;
                 while (c.paramCursor >= 0 && sent < 40 && c.free() > 8 * 1024) {
-                    c.send(paramValue(c.paramCursor, null));
+                    c.send(paramValue(c.paramCursor, c.paramCursor));
                     sent++;
                     if (++c.paramCursor >= PT.size()) {
                         c.paramCursor = -1;
@@ -585,19 +593,18 @@ final class GcsProtocol {
         Multicopter b = v.body();
         switch (k) {
             case S_HEARTBEAT: {
+                // as ArduCopter's base_mode(): GUIDED_ENABLED while the position controller runs, never AUTO_ENABLED
                 Mode m = v.modes().current();
                 int base = MavModeFlag.CUSTOM_MODE_ENABLED | MavModeFlag.STABILIZE_ENABLED | MavModeFlag.MANUAL_INPUT_ENABLED;
-                if (m.isAutopilot()) {
+                if (m.runsPositionController()) {
                     base |= MavModeFlag.GUIDED_ENABLED;
-                }
-                if (m.id() == CopterMode.AUTO) {
-                    base |= MavModeFlag.AUTO_ENABLED;
                 }
                 if (v.armed()) {
                     base |= MavModeFlag.SAFETY_ARMED;
                 }
+                // vehicle_system_status(): CRITICAL in a failsafe, STANDBY while landed, ACTIVE in the air
                 int status = v.rcFailsafe() || v.battFailsafe() ? MavState.CRITICAL
-                        : v.armed() ? MavState.ACTIVE : MavState.STANDBY;
+                        : v.landed() ? MavState.STANDBY : MavState.ACTIVE;
                 return new Heartbeat(2, 3, base, m.id().number(), status, 3);
             }
             case S_SYS_STATUS: {
@@ -644,12 +651,8 @@ final class GcsProtocol {
                 return new VfrHud((float) Math.hypot(ax, ay), (float) b.groundSpeed(), (int) Math.round(b.yawDeg) % 360,
                         thr, (float) (v.originAltM() + b.z), (float) b.vz);
             }
-            case S_MISSION_CURRENT: {
-                int total = Math.max(0, v.mission().size() - 1);
-                boolean inAuto = v.modes().current().id() == CopterMode.AUTO;
-                int state = total == 0 ? 1 : inAuto ? 3 : 2;
-                return new MissionCurrent(v.missionRunner().reported(), total, state, inAuto ? 1 : 0);
-            }
+            case S_MISSION_CURRENT:
+                return missionCurrent(v.missionRunner().reported());
             case S_BATTERY_STATUS: {
                 java.util.Arrays.fill(voltages, 65535);
                 voltages[0] = (int) Math.round(v.battery().voltageV() * 1000);
@@ -667,17 +670,10 @@ final class GcsProtocol {
                 return new EkfStatusReport(flags, 0.02f, 0.01f, 0.01f, 0.02f, 0, 0);
             }
             case S_EXT_SYS_STATE: {
+                // ArduCopter's landed_state(): the land detector first, then the mode's landing and take-off
                 Mode m = v.modes().current();
-                int ls;
-                if (!v.armed() || v.landed()) {
-                    ls = MavLandedState.ON_GROUND;
-                } else if (m.isTakingOff()) {
-                    ls = MavLandedState.TAKEOFF;
-                } else if (m.id() == CopterMode.LAND || (b.vz < -0.2 && v.target().vz < -0.2 && b.z < 5)) {
-                    ls = MavLandedState.LANDING;
-                } else {
-                    ls = MavLandedState.IN_AIR;
-                }
+                int ls = v.landed() ? MavLandedState.ON_GROUND : m.isLanding() ? MavLandedState.LANDING
+                        : m.isTakingOff() ? MavLandedState.TAKEOFF : MavLandedState.IN_AIR;
                 return new ExtendedSysState(0, ls);
             }
             case S_RC_CHANNELS: {
@@ -697,6 +693,25 @@ final class GcsProtocol {
             }
         }
     }
+
+    /** MISSION_CURRENT as ArduPilot's send_mission_current: mission_state from AP_Mission's state. */
+    private MissionCurrent missionCurrent(int seq) {
+        int total = Math.max(0, v.mission().size() - 1);
+        int state;
+        if (total == 0) {
+            state = MISSION_STATE_NO_MISSION;
+        } else {
+            switch (v.missionRunner().state()) {
+                case RUNNING: state = MISSION_STATE_ACTIVE; break;
+                case COMPLETE: state = MISSION_STATE_COMPLETE; break;
+                default: state = MISSION_STATE_NOT_STARTED; break;
+            }
+        }
+        return new MissionCurrent(seq, total, state, v.modes().current().id() == CopterMode.AUTO ? 1 : 0);
+    }
+
+    private static final int MISSION_STATE_NO_MISSION = 1, MISSION_STATE_NOT_STARTED = 2, MISSION_STATE_ACTIVE = 3,
+            MISSION_STATE_COMPLETE = 5;
 
     private int latE7(Multicopter b) {
         return (int) Math.round(v.latDeg(b.x) * 1e7);
@@ -725,18 +740,29 @@ final class GcsProtocol {
                 c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, mc.missionType()));
                 return;
             }
-            if (mc.count() == 0) {
+            if (upLink != null) {
+                // an upload is in progress: its own GCS may restart it, another one is refused
+                if (c.peerSys() != upSys || c.peerComp() != upComp) {
+                    c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+                    return;
+                }
                 upLink = null;
+            }
+            if (mc.count() == 0) {
                 v.installMission(List.of(v.homeItem()));
+                c.send(new Statustext(MavSeverity.INFO, "Flight plan received", 0, 0));
                 c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
                 return;
             }
             upLink = c;
+            upSys = c.peerSys();
+            upComp = c.peerComp();
             upCount = mc.count();
             upExpected = 0;
-            upInt = true;
             upItems.clear();
-            upRetries = 0;
+            upLastReceiveS = v.timeS();
+            itemWarningSent = false;
+            requestWarningSent = false;
             requestItem();
         } else if (m instanceof MissionItemInt) {
             MissionItemInt it = (MissionItemInt) m;
@@ -786,139 +812,141 @@ final class GcsProtocol {
                 c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, r.missionType()));
                 return;
             }
+            if (upLink != null && (c.peerSys() != upSys || c.peerComp() != upComp)) {
+                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+                return;
+            }
             upLink = null;
-            v.installMission(List.of(v.homeItem()));
+            v.clearMission();
             c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
         } else if (m instanceof MissionSetCurrent) {
             MissionSetCurrent s = (MissionSetCurrent) m;
             if (!forMe(s.targetSystem())) {
                 return;
             }
+            // as ArduPilot: answered with MISSION_CURRENT carrying the asked seq (even 0), nothing when refused
             if (v.missionRunner().setCurrent(s.seq())) {
-                if (v.modes().current() instanceof ModeAuto) {
-                    ((ModeAuto) v.modes().current()).restartAt(s.seq());
-                }
-            } else {
-                v.statustext(MavSeverity.WARNING, "Mission: invalid item " + s.seq());
+                v.modes().current().missionCurrentChanged(Math.max(1, s.seq()));
+                c.send(missionCurrent(s.seq()));
             }
-            broadcast(build(S_MISSION_CURRENT));
         }
         // MISSION_ACK from the GCS closes a download: nothing to do (downloads are stateless)
     }
 
     private void guidedItem(Connection c, int current, int frame, int latE7, int lonE7, float alt) {
-        Mode m = v.modes().current();
-        if (!(m instanceof ModeGuided)) {
+        Mode g = v.modes().current();
+        if (!g.inGuidedMode()) {
             c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, 0));
             return;
         }
-        ModeGuided g = (ModeGuided) m;
         boolean ok;
         if (current == 3) {
-            ok = g.setAltitude(v.zOf(frame, alt));
+            ok = g.setDestinationAltitude(v.zOf(frame, alt));
         } else {
             double x = latE7 == 0 && lonE7 == 0 ? v.target().px : v.northOf(latE7);
             double y = latE7 == 0 && lonE7 == 0 ? v.target().py : v.eastOf(lonE7);
-            ok = g.setPosition(x, y, v.zOf(frame, alt));
+            ok = g.setDestination(x, y, v.zOf(frame, alt));
         }
         c.send(new MissionAck(c.peerSys(), c.peerComp(), ok ? MavMissionResult.ACCEPTED : MavMissionResult.ERROR, 0));
     }
 
     private void receiveItem(Connection c, int seq, int missionType, MissionItem item, boolean isInt) {
-        if (c != upLink || missionType != 0) {
-            // no upload in progress on this link: ArduPilot answers with an error
-            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, missionType));
+        if (missionType != 0) {
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, missionType));
             return;
         }
-        if (!isInt) {
-            upInt = false;
+        if (!isInt && !itemWarningSent) {
+            itemWarningSent = true;
+            v.statustext(MavSeverity.WARNING, "got MISSION_ITEM; GCS should send MISSION_ITEM_INT");
+        }
+        if (upLink == null) {
+            // no upload in progress: ArduPilot answers with an error
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, 0));
+            return;
         }
         if (seq != upExpected) {
-            if (seq >= upCount) {
-                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, 0));
-            }
-            requestItem();
+            // as ArduPilot: refused, the upload goes on (the request is repeated after a second)
+            upLink.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, 0));
             return;
         }
-        int bad = validate(item);
+        if (c.peerSys() != upSys || c.peerComp() != upComp) {
+            upLink.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+            return;
+        }
+        int bad = MissionConversion.validate(item);
         if (bad != MavMissionResult.ACCEPTED) {
-            c.send(new MissionAck(c.peerSys(), c.peerComp(), bad, 0));
+            upLink.send(new MissionAck(c.peerSys(), c.peerComp(), bad, 0));
             upLink = null;
             return;
         }
-        upItems.add(item);
+        upItems.add(MissionConversion.stored(item));
         upExpected++;
-        upRetries = 0;
+        upLastReceiveS = v.timeS();
         if (upExpected >= upCount) {
+            Connection link = upLink;
             upLink = null;
             v.installMission(new ArrayList<>(upItems));
-            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
+            link.send(new Statustext(MavSeverity.INFO, "Flight plan received", 0, 0));
+            link.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
         } else {
             requestItem();
         }
     }
 
-    private static int validate(MissionItem it) {
-        if (it.seq() == 0) {
-            return MavMissionResult.ACCEPTED; // home: replaced anyway
-        }
-        if (!MissionItem.isSupported(it.command())) {
-            return MavMissionResult.UNSUPPORTED;
-        }
-        if (it.isNav()) {
-            int f = it.frame();
-            if (f != MavFrame.GLOBAL && f != MavFrame.GLOBAL_INT && f != MavFrame.GLOBAL_RELATIVE_ALT
-                    && f != MavFrame.GLOBAL_RELATIVE_ALT_INT && f != MavFrame.GLOBAL_TERRAIN_ALT
-                    && f != MavFrame.GLOBAL_TERRAIN_ALT_INT && f != MavFrame.MISSION) {
-                return MavMissionResult.UNSUPPORTED_FRAME;
-            }
-            if (Math.abs(it.latE7()) > 900_000_000) {
-                return MavMissionResult.INVALID_PARAM5_X;
-            }
-            if (Math.abs(it.lonE7()) > 1_800_000_000L) {
-                return MavMissionResult.INVALID_PARAM6_Y;
-            }
-        }
-        return MavMissionResult.ACCEPTED;
-    }
-
+    /** Asks for the next item with MISSION_REQUEST, as ArduPilot 4.7 does whatever the GCS sends. */
     private void requestItem() {
         if (upLink == null) {
             return;
         }
-        if (upInt) {
-            upLink.send(new MissionRequestInt(upLink.peerSys(), upLink.peerComp(), upExpected, 0));
-        } else {
-            upLink.send(new MissionRequest(upLink.peerSys(), upLink.peerComp(), upExpected, 0));
-        }
-        upLastS = v.timeS();
+        upLink.send(new MissionRequest(upSys, upComp, upExpected, 0));
+        upLastRequestS = v.timeS();
     }
 
     private void missionUploadTimeout() {
-        if (upLink == null || v.timeS() - upLastS < UPLOAD_TIMEOUT_S) {
+        if (upLink == null) {
             return;
         }
-        if (++upRetries > UPLOAD_RETRIES) {
-            upLink.send(new MissionAck(upLink.peerSys(), upLink.peerComp(), MavMissionResult.OPERATION_CANCELLED, 0));
-            v.statustext(MavSeverity.WARNING, "Mission upload timed out");
+        double now = v.timeS();
+        if (now - upLastReceiveS > UPLOAD_TIMEOUT_S) {
+            upLink.send(new MissionAck(upSys, upComp, MavMissionResult.OPERATION_CANCELLED, 0));
+            upLink.send(new Statustext(MavSeverity.WARNING, "Mission upload timeout", 0, 0));
             upLink = null;
             return;
         }
-        requestItem();
+        if (now - upLastRequestS > UPLOAD_REPEAT_S) {
+            requestItem();
+        }
     }
 
     private void sendItem(Connection c, int seq, int missionType, boolean asInt) {
         List<MissionItem> mission = v.mission();
-        if (missionType != 0 || seq < 0 || seq >= mission.size()) {
+        if (missionType != 0) {
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, missionType));
+            return;
+        }
+        if (asInt && upLink != null) {
+            // someone is uploading: ArduPilot refuses downloads until it is done
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+            return;
+        }
+        if (seq < 0 || seq >= mission.size()) {
+            if (asInt) {
+                c.send(new MissionCount(c.peerSys(), c.peerComp(), mission.size(), 0));
+            }
             c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, missionType));
             return;
         }
         MissionItem it = seq == 0 ? v.homeItem() : mission.get(seq);
-        int current = seq == v.missionRunner().reported() ? 1 : 0;
+        // ArduPilot's rule, literally: current = 1 when the item's command id equals the current nav item's index
+        int current = it.command() == v.missionRunner().currentNavIndex() ? 1 : 0;
         if (asInt) {
             c.send(new MissionItemInt(c.peerSys(), c.peerComp(), seq, it.frame(), it.command(), current, it.autocontinue(), it.param1(),
                     it.param2(), it.param3(), it.param4(), it.latE7(), it.lonE7(), it.altM(), 0));
         } else {
+            if (!requestWarningSent) {
+                requestWarningSent = true;
+                v.statustext(MavSeverity.WARNING, "got MISSION_REQUEST; use MISSION_REQUEST_INT!");
+            }
             c.send(new org.ardusim.mavlink.messages.MissionItem(c.peerSys(), c.peerComp(), seq, it.frame(), it.command(), current,
                     it.autocontinue(), it.param1(), it.param2(), it.param3(), it.param4(), (float) (it.latE7() / 1e7),
                     (float) (it.lonE7() / 1e7), it.altM(), 0));

@@ -15,7 +15,6 @@ import org.ardusim.vehicle.dynamics.Wind;
 import org.ardusim.vehicle.mission.MissionItem;
 import org.ardusim.vehicle.mission.MissionRunner;
 import org.ardusim.vehicle.mode.Mode;
-import org.ardusim.vehicle.mode.ModeAuto;
 import org.ardusim.vehicle.mode.ModeSwitcher;
 import org.ardusim.vehicle.net.Connection;
 import org.ardusim.vehicle.net.LinkListener;
@@ -66,9 +65,6 @@ public final class Vehicle implements LinkListener {
     public static final int P_FS_THR_ENABLE = PARAMS.require("FS_THR_ENABLE");
     public static final int P_FS_THR_VALUE = PARAMS.require("FS_THR_VALUE");
     public static final int P_FS_OPTIONS = PARAMS.require("FS_OPTIONS");
-    public static final int P_FS_BATT_ENABLE = PARAMS.require("FS_BATT_ENABLE");
-    public static final int P_FS_BATT_MAH = PARAMS.require("FS_BATT_MAH");
-    public static final int P_FS_BATT_VOLTAGE = PARAMS.require("FS_BATT_VOLTAGE");
     public static final int P_BATT_CAPACITY = PARAMS.require("BATT_CAPACITY");
     public static final int P_BATT_LOW_MAH = PARAMS.require("BATT_LOW_MAH");
     public static final int P_BATT_LOW_VOLT = PARAMS.require("BATT_LOW_VOLT");
@@ -127,6 +123,8 @@ public final class Vehicle implements LinkListener {
     private double homeX, homeY, homeZ;
     private double homeHeadingDeg;
     private double speedOverrideMps = -1;
+    private double climbOverrideMps = -1;
+    private double descentOverrideMps = -1;
     private boolean rtlSpeed;
     private boolean missionSpeed;
     private double yawWantDeg = Double.NaN;
@@ -396,11 +394,11 @@ public final class Vehicle implements LinkListener {
         if (!battFailsafe && armed) {
             double capMah = capacityMah();
             double remaining = capMah - battery.consumedMah();
-            double mahLimit = param(P_FS_BATT_MAH) > 0 ? param(P_FS_BATT_MAH) : param(P_BATT_LOW_MAH);
-            double voltLimit = param(P_FS_BATT_VOLTAGE) > 0 ? param(P_FS_BATT_VOLTAGE) : param(P_BATT_LOW_VOLT);
+            double mahLimit = param(P_BATT_LOW_MAH);
+            double voltLimit = param(P_BATT_LOW_VOLT);
             battLowVoltS = voltLimit > 0 && battery.voltageV() < voltLimit ? battLowVoltS + dt : 0;
             boolean low = (mahLimit > 0 && remaining < mahLimit) || battLowVoltS > param(P_BATT_LOW_TIMER);
-            int action = (int) (param(P_FS_BATT_ENABLE) > 0 ? param(P_FS_BATT_ENABLE) : param(P_BATT_FS_LOW_ACT));
+            int action = (int) param(P_BATT_FS_LOW_ACT);
             if (low) {
                 battFailsafe = true;
                 statustext(MavSeverity.CRITICAL, String.format(java.util.Locale.ROOT,
@@ -589,6 +587,8 @@ public final class Vehicle implements LinkListener {
         missionSpeed = on;
         if (!on) {
             speedOverrideMps = -1;
+            climbOverrideMps = -1;
+            descentOverrideMps = -1;
         }
     }
 
@@ -613,11 +613,11 @@ public final class Vehicle implements LinkListener {
     }
 
     public double climbSpeed() {
-        return param(P_WPNAV_SPEED_UP) / 100.0;
+        return climbOverrideMps > 0 ? climbOverrideMps : param(P_WPNAV_SPEED_UP) / 100.0;
     }
 
     public double descentSpeed() {
-        return param(P_WPNAV_SPEED_DN) / 100.0;
+        return descentOverrideMps > 0 ? descentOverrideMps : param(P_WPNAV_SPEED_DN) / 100.0;
     }
 
     public double heightAboveGround() {
@@ -682,8 +682,9 @@ public final class Vehicle implements LinkListener {
         gcs.missionCurrentChanged(seq);
     }
 
+    /** The mission ran out of items (ArduCopter sends no text for it; MISSION_CURRENT says COMPLETE). */
     public void missionComplete() {
-        statustext(MavSeverity.INFO, "Mission complete");
+        gcs.missionCurrentChanged(runner.reported());
     }
 
     /** DO commands of a running mission. */
@@ -704,13 +705,34 @@ public final class Vehicle implements LinkListener {
         }
     }
 
-    /** DO_CHANGE_SPEED: speed type 0/1 (air/ground) sets the horizontal navigation speed; -1 or 0 leaves it. */
+    /** DO_CHANGE_SPEED in a mission: speed type 0/1 (air/ground) sets the horizontal speed, 2/3 climb/descent. */
     boolean changeSpeed(float type, float speedMps) {
-        if (speedMps <= 0 || (type != 0 && type != 1)) {
-            return speedMps <= 0 || type == 2 || type == 3;
+        if (!(speedMps > 0)) {
+            return false;
         }
-        speedOverrideMps = Math.max(0.2, Math.min(speedMps, 50));
+        if (type == 0 || type == 1) {
+            overrideSpeedXY(speedMps);
+        } else if (type == 2) {
+            overrideSpeedUp(speedMps);
+        } else if (type == 3) {
+            overrideSpeedDown(speedMps);
+        }
         return true;
+    }
+
+    /** The navigation speed until the mode is left (the modes' {@code setSpeedXY} hooks). */
+    public void overrideSpeedXY(double speedMps) {
+        speedOverrideMps = Math.max(0.2, Math.min(speedMps, 50));
+    }
+
+    /** The climb speed of navigation until the mode is left. */
+    public void overrideSpeedUp(double speedMps) {
+        climbOverrideMps = Math.max(0.1, Math.min(speedMps, 10));
+    }
+
+    /** The descent speed of navigation until the mode is left. */
+    public void overrideSpeedDown(double speedMps) {
+        descentOverrideMps = Math.max(0.1, Math.min(speedMps, 5));
     }
 
     void conditionYaw(double angleDeg, boolean relative, double dir) {
@@ -756,6 +778,13 @@ public final class Vehicle implements LinkListener {
         return mission;
     }
 
+    /** MISSION_CLEAR_ALL: only home is left and the mission is stopped. */
+    void clearMission() {
+        mission = new ArrayList<>(List.of(homeItem()));
+        runner.clear(mission);
+        modes.current().missionReplaced();
+    }
+
     /** Installs an uploaded mission (item 0 replaced by home). */
     void installMission(List<MissionItem> items) {
         List<MissionItem> m = new ArrayList<>(items.size());
@@ -764,14 +793,8 @@ public final class Vehicle implements LinkListener {
             m.add(items.get(i).withSeq(i));
         }
         mission = m;
-        int cur = runner.reported();
         runner.load(mission);
-        if (cur > 0 && cur < mission.size()) {
-            runner.setCurrent(cur);
-        }
-        if (modes.current() instanceof ModeAuto) {
-            ((ModeAuto) modes.current()).restartAt(runner.current());
-        }
+        modes.current().missionReplaced();
     }
 
     ModeSwitcher modes() {
@@ -790,9 +813,10 @@ public final class Vehicle implements LinkListener {
     /** Called by the switcher after a successful change. */
     public void onModeChanged(Mode old, Mode now) {
         clearYawOverride();
-        if (old.id() == CopterMode.AUTO) {
-            speedOverrideMps = -1;
-        }
+        // as ArduCopter, every mode starts from the parameters' speeds (its init re-initialises the navigation)
+        speedOverrideMps = -1;
+        climbOverrideMps = -1;
+        descentOverrideMps = -1;
         gcs.heartbeatNow();
     }
 

@@ -23,7 +23,7 @@ public record MissionItem(int seq, int frame, int command, int autocontinue, flo
     /** Commands the vehicle accepts in a mission upload. */
     public static boolean isSupported(int c) {
         return isNavCommand(c) || c == MavCmd.DO_CHANGE_SPEED || c == MavCmd.DO_JUMP || c == MavCmd.DO_SET_HOME
-                || c == MavCmd.CONDITION_YAW || c == MavCmd.CONDITION_DELAY || c == MavCmd.DO_SET_MODE;
+                || c == MavCmd.CONDITION_YAW || c == MavCmd.CONDITION_DELAY;
     }
 
     public MissionItem withSeq(int s) {

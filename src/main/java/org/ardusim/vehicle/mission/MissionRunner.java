@@ -16,17 +16,55 @@ public final class MissionRunner {
         void runDo(MissionItem item);
     }
 
+    /** AP_Mission's mission state: what MISSION_CURRENT's mission_state reports. */
+    public enum State { STOPPED, RUNNING, COMPLETE }
+
     private List<MissionItem> items = List.of();
+    private State state = State.STOPPED;
     private int[] jumpCounts = new int[0];
     private int current = 1;
     private boolean touched;
 
-    /** Installs a new mission (index 0 = home); resets the jump counters and the current item to 1. */
+    /**
+     * Installs a new mission (index 0 = home) and resets the jump counters. As ArduPilot over an upload, the mission
+     * state and the current item are kept (the current item falls back to 1 when the new mission is shorter).
+     */
     public void load(List<MissionItem> mission) {
         items = List.copyOf(mission);
         jumpCounts = new int[items.size()];
+        if (current >= items.size()) {
+            current = 1;
+            touched = false;
+        }
+    }
+
+    /** MISSION_CLEAR_ALL: no items but home, stopped, no current item. */
+    public void clear(List<MissionItem> homeOnly) {
+        items = List.copyOf(homeOnly);
+        jumpCounts = new int[items.size()];
         current = 1;
         touched = false;
+        state = State.STOPPED;
+    }
+
+    public State state() {
+        return state;
+    }
+
+    /** AUTO was left: a running mission stops (a complete one stays complete). */
+    public void stop() {
+        if (state == State.RUNNING) {
+            state = State.STOPPED;
+        }
+    }
+
+    /** AUTO resumes where the mission stopped, or from the start when it was complete or never started. */
+    public int resumeFrom() {
+        if (state == State.COMPLETE) {
+            jumpCounts = new int[items.size()];
+            return 1;
+        }
+        return current;
     }
 
     /**
@@ -37,17 +75,31 @@ public final class MissionRunner {
         return touched ? current : 0;
     }
 
+    /** AP_Mission's current navigation index: 65535 ("none") before the mission first started. */
+    public int currentNavIndex() {
+        return touched ? current : 65535;
+    }
+
     public int current() {
         return current;
     }
 
-    /** MISSION_SET_CURRENT: false when out of range. */
+    /**
+     * MISSION_SET_CURRENT: false when out of range or there is no mission. 0 restarts at 1 (ArduPilot: "completely
+     * restart"); a mission that is not running becomes stopped there, so that AUTO resumes at that item.
+     */
     public boolean setCurrent(int seq) {
-        if (seq < 1 || seq >= items.size()) {
+        if (seq < 0 || seq >= items.size() || items.size() <= 1) {
             return false;
         }
-        current = seq;
+        if (seq == 0 || state == State.COMPLETE) {
+            jumpCounts = new int[items.size()];
+        }
+        current = Math.max(1, seq);
         touched = true;
+        if (state != State.RUNNING) {
+            state = State.STOPPED;
+        }
         return true;
     }
 
@@ -72,8 +124,10 @@ public final class MissionRunner {
     public boolean startFrom(int from, Executor ex) {
         int seq = resolve(from, true);
         if (seq < 0) {
+            state = State.COMPLETE;
             return false;
         }
+        state = State.RUNNING;
         current = seq;
         touched = true;
         ex.startNav(items.get(seq));

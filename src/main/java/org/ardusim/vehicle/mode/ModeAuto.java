@@ -78,6 +78,7 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
         wp.stop();
         rtl.stop();
         v.withMissionSpeed(false);
+        v.missionRunner().stop();
         started = false;
     }
 
@@ -89,6 +90,34 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
         if (started) {
             begin(seq);
         }
+    }
+
+    @Override
+    public void missionCurrentChanged(int seq) {
+        restartAt(seq);
+    }
+
+    @Override
+    public void missionReplaced() {
+        restartAt(v.missionRunner().current());
+    }
+
+    @Override
+    public boolean setSpeedXY(double speedMps) {
+        v.overrideSpeedXY(speedMps);
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedUp(double speedMps) {
+        v.overrideSpeedUp(speedMps);
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedDown(double speedMps) {
+        v.overrideSpeedDown(speedMps);
+        return true;
     }
 
     private void begin(int seq) {
@@ -105,7 +134,7 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
             return;
         }
         if (!started) {
-            begin(v.missionRunner().current());
+            begin(v.missionRunner().resumeFrom());
         }
         if (completeNow) {
             completeNow = false;

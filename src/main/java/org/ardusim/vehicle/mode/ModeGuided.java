@@ -112,45 +112,50 @@ public final class ModeGuided extends Mode {
         }
     }
 
-    /** NAV_TAKEOFF to {@code altM} above home; null when started, else why not. */
-    public String takeoff(double altM) {
-        if (!v.armed()) {
-            return "not armed";
-        }
-        if (!v.landed()) {
-            return "already flying";
-        }
+    @Override
+    protected boolean hasUserTakeoff(boolean mustNavigate) {
+        return true;
+    }
+
+    /** The climb of MAV_CMD_NAV_TAKEOFF to {@code altM} above home, straight up from where the vehicle stands. */
+    @Override
+    protected boolean doUserTakeoffStart(double altM) {
         v.setLanded(false);
         v.target().resetTo(v.body());
         tx = v.body().x;
         ty = v.body().y;
         tz = v.homeZ() + Math.max(altM, 1.0);
         sub = SubMode.TAKEOFF;
-        return null;
+        return true;
     }
 
-    /** A position target (local metres, z up from the local origin); false when landed or disarmed. */
-    public boolean setPosition(double x, double y, double z) {
-        if (!v.armed() || v.landed()) {
-            return false;
-        }
+    @Override
+    public boolean inGuidedMode() {
+        return true;
+    }
+
+    /**
+     * A position target (local metres, z up from the local origin). Accepted whatever the vehicle does, as
+     * ArduCopter's {@code set_destination}: on the ground it is kept but not flown (a take-off comes first).
+     */
+    @Override
+    public boolean setDestination(double x, double y, double z) {
         if (sub == SubMode.VELOCITY) {
             v.target().ax = v.target().ay = 0;
         }
         tx = x;
         ty = y;
         tz = z;
-        if (sub != SubMode.TAKEOFF) {
-            sub = SubMode.POS;
-        } else {
-            // ArduCopter accepts a destination during take-off and flies to it once at altitude
+        if (v.armed() && !v.landed()) {
+            // a destination during take-off replaces the take-off (flown in 3-D from where the vehicle is)
             sub = SubMode.POS;
         }
         return true;
     }
 
     /** Changes only the altitude of the current position target (MISSION_ITEM current = 3). */
-    public boolean setAltitude(double z) {
+    @Override
+    public boolean setDestinationAltitude(double z) {
         if (!v.armed() || v.landed()) {
             return false;
         }
@@ -162,7 +167,8 @@ public final class ModeGuided extends Mode {
         return true;
     }
 
-    /** A velocity target (m/s north, east, up). */
+    /** A velocity target (m/s north, east, up); ignored on the ground, as ArduCopter's landed velocity control. */
+    @Override
     public boolean setVelocity(double vx, double vy, double vz) {
         if (!v.armed() || v.landed()) {
             return false;
@@ -172,6 +178,24 @@ public final class ModeGuided extends Mode {
         wvz = vz;
         velocityAgeS = 0;
         sub = SubMode.VELOCITY;
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedXY(double speedMps) {
+        v.overrideSpeedXY(speedMps);
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedUp(double speedMps) {
+        v.overrideSpeedUp(speedMps);
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedDown(double speedMps) {
+        v.overrideSpeedDown(speedMps);
         return true;
     }
 

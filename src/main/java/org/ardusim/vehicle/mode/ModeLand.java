@@ -34,6 +34,11 @@ public final class ModeLand extends Mode {
     }
 
     @Override
+    public boolean isLanding() {
+        return true;
+    }
+
+    @Override
     public boolean allowsArming() {
         return false;
     }

@@ -76,6 +76,11 @@ public final class ModeLoiter extends Mode {
     }
 
     @Override
+    public boolean runsPositionController() {
+        return true;
+    }
+
+    @Override
     public boolean usesPilotThrottle() {
         return true;
     }

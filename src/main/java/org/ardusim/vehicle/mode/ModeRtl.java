@@ -46,6 +46,24 @@ public final class ModeRtl extends Mode {
     }
 
     @Override
+    public boolean setSpeedXY(double speedMps) {
+        v.overrideSpeedXY(speedMps);
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedUp(double speedMps) {
+        v.overrideSpeedUp(speedMps);
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedDown(double speedMps) {
+        v.overrideSpeedDown(speedMps);
+        return true;
+    }
+
+    @Override
     public String state() {
         return STATES[rtl.state().ordinal()];
     }

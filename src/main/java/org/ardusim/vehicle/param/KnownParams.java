@@ -1,7 +1,6 @@
 package org.ardusim.vehicle.param;
 
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
 
 /** The parameters the embedded vehicle acts on: declared once here with range, unit and doc. */
@@ -12,13 +11,11 @@ final class KnownParams {
     private static final int F = 9;
     private static final float BIG = 1e9f;
 
-    static final Map<String, String> ALIASES = Map.of("SYSID_THISMAV", "MAV_SYSID");
-
     /** Parameters whose default here differs on purpose from what SITL reported (none yet). */
     static final Set<String> OWN_DEFAULTS = Set.of();
 
     static final List<ParamDef> ALL = List.of(
-            p("MAV_SYSID", 1, 1, 255, "", "MAVLink system id of this vehicle (alias SYSID_THISMAV); set per vehicle to i+1", I16),
+            p("MAV_SYSID", 1, 1, 255, "", "MAVLink system id of this vehicle (ArduPilot before 4.7: SYSID_THISMAV); set per vehicle to i+1", I16),
             p("WPNAV_SPEED", 1000, 10, 2000, "cm/s", "Horizontal speed of waypoint navigation (AUTO, GUIDED legs, RTL return)", F),
             p("WPNAV_SPEED_UP", 250, 10, 1000, "cm/s", "Maximum climb rate in navigated modes (take-off, waypoints)", F),
             p("WPNAV_SPEED_DN", 150, 10, 500, "cm/s", "Maximum descent rate in navigated modes; LAND above LAND_ALT_LOW when LAND_SPEED_HIGH is 0", F),
@@ -56,9 +53,6 @@ final class KnownParams {
             p("FS_THR_ENABLE", 1, 0, 7, "", "Radio failsafe action: 0 off, 1 RTL, 2 continue AUTO, 3 LAND, 4/5 RTL, 6 LAND, 7 BRAKE then LAND", I8),
             p("FS_THR_VALUE", 975, 910, 1100, "PWM", "Throttle PWM below which the radio is considered lost", I16),
             p("FS_OPTIONS", 16, 0, 127, "", "Failsafe options bitmask (bit 0: continue AUTO on radio failsafe)", I32),
-            p("FS_BATT_ENABLE", 0, 0, 3, "", "Battery failsafe action (ArduCopter 3.x name; 4.x BATT_FS_LOW_ACT): 0 none, 1 LAND, 2 RTL, 3 SmartRTL (RTL)", I8),
-            p("FS_BATT_MAH", 0, 0, BIG, "mAh", "Battery failsafe when remaining capacity falls below this (0 = off; 4.x BATT_LOW_MAH)", F),
-            p("FS_BATT_VOLTAGE", 0, 0, 100, "V", "Battery failsafe when voltage falls below this for BATT_LOW_TIMER (0 = off)", F),
             p("BATT_CAPACITY", 3300, 0, BIG, "mAh", "Battery capacity", I32),
             p("BATT_LOW_MAH", 0, 0, BIG, "mAh", "Remaining capacity that triggers BATT_FS_LOW_ACT (0 = off)", F),
             p("BATT_LOW_VOLT", 10.5f, 0, 100, "V", "Voltage that triggers BATT_FS_LOW_ACT after BATT_LOW_TIMER", F),
@@ -79,15 +73,15 @@ final class KnownParams {
             p("SIM_WIND_TURB", 0, 0, 10, "m/s", "Simulated wind turbulence amplitude", F),
             p("SIM_RC_FAIL", 0, 0, 2, "", "Simulated radio failure: 0 none, 1 no pulses, 2 throttle at 950", I8),
             p("SIM_SPEEDUP", 1, 0, 1000, "", "Reported speed-up (the fleet's speed-up is set at start)", F),
-            p("SR0_RAW_SENS", 0, 0, 50, "Hz", "Stream rate of RAW_SENSORS to the GCS link", I16),
-            p("SR0_EXT_STAT", 0, 0, 50, "Hz", "Stream rate of SYS_STATUS, GPS_RAW_INT, MISSION_CURRENT", I16),
-            p("SR0_RC_CHAN", 0, 0, 50, "Hz", "Stream rate of RC_CHANNELS", I16),
-            p("SR0_POSITION", 0, 0, 50, "Hz", "Stream rate of GLOBAL_POSITION_INT, LOCAL_POSITION_NED", I16),
-            p("SR0_EXTRA1", 0, 0, 50, "Hz", "Stream rate of ATTITUDE", I16),
-            p("SR0_EXTRA2", 0, 0, 50, "Hz", "Stream rate of VFR_HUD", I16),
-            p("SR0_EXTRA3", 0, 0, 50, "Hz", "Stream rate of SYSTEM_TIME, BATTERY_STATUS, EKF_STATUS_REPORT, EXTENDED_SYS_STATE", I16),
-            p("SR0_PARAMS", 0, 0, 50, "Hz", "Stream rate of parameters (the list is sent as fast as the link allows)", I16),
-            p("SR0_ADSB", 0, 0, 50, "Hz", "Stream rate of ADSB (nothing is sent)", I16));
+            p("MAV1_RAW_SENS", 0, 0, 50, "Hz", "Stream rate of RAW_SENSORS to the GCS link (ArduPilot 3.x-4.6: SR0_RAW_SENS)", I16),
+            p("MAV1_EXT_STAT", 0, 0, 50, "Hz", "Stream rate of SYS_STATUS, GPS_RAW_INT, MISSION_CURRENT", I16),
+            p("MAV1_RC_CHAN", 0, 0, 50, "Hz", "Stream rate of RC_CHANNELS", I16),
+            p("MAV1_POSITION", 0, 0, 50, "Hz", "Stream rate of GLOBAL_POSITION_INT, LOCAL_POSITION_NED", I16),
+            p("MAV1_EXTRA1", 0, 0, 50, "Hz", "Stream rate of ATTITUDE", I16),
+            p("MAV1_EXTRA2", 0, 0, 50, "Hz", "Stream rate of VFR_HUD", I16),
+            p("MAV1_EXTRA3", 0, 0, 50, "Hz", "Stream rate of SYSTEM_TIME, BATTERY_STATUS, EKF_STATUS_REPORT, EXTENDED_SYS_STATE", I16),
+            p("MAV1_PARAMS", 0, 0, 50, "Hz", "Stream rate of parameters (the list is sent as fast as the link allows)", I16),
+            p("MAV1_ADSB", 0, 0, 50, "Hz", "Stream rate of ADSB (nothing is sent)", I16));
 
     private static ParamDef p(String name, float def, float min, float max, String unit, String doc, int type) {
         return new ParamDef(name, def, min, max, unit, doc, type, true);

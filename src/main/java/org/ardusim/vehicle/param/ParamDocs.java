@@ -13,10 +13,10 @@ public final class ParamDocs {
         b.append("Generated from `org.ardusim.vehicle.param.ParamTable` by `ParamDocsTest` "
                 + "(regenerate: `mvn -o test -Dtest=ParamDocsTest -Dardusim.regen=true`). Do not edit by hand.\n\n");
         b.append("Every vehicle serves ").append(t.size()).append(" parameters: the full list ArduCopter SITL 4.7 "
-                + "reports at boot, with its values as defaults, so a ground station's full download looks like SITL's, "
-                + "plus the SR0_* stream rates and the battery failsafe names of ArduCopter 3.x. "
-                + "`SYSID_THISMAV` is an alias of `MAV_SYSID` (read and write either). "
-                + "PARAM_SET outside the range is refused: the old value is echoed in PARAM_VALUE.\n\n");
+                + "reports at boot, with its values as defaults, so a ground station's full download looks like SITL's. "
+                + "Names are 4.7's: `MAV_SYSID` (no `SYSID_THISMAV`), `MAV1_*` stream rates (no `SR0_*`). "
+                + "PARAM_SET outside the range of a parameter the vehicle acts on is refused: the old value is echoed in "
+                + "PARAM_VALUE (ArduPilot stores any value).\n\n");
         b.append("## Parameters the vehicle acts on\n\n| name | default | range | unit | meaning |\n|---|---|---|---|---|\n");
         for (ParamDef d : t.all()) {
             if (d.effective()) {

@@ -19,7 +19,7 @@ import java.util.Map;
  * {@code sitl-param-defaults.csv}, what that SITL reported at boot) overlaid with {@link KnownParams}, which
  * adds range, unit and doc for the parameters the embedded vehicle acts on (and a few SITL does not list, such
  * as the SR0_* stream rates).
- * {@code SYSID_THISMAV} is an alias of {@code MAV_SYSID} (4.7's new name): both names read and write one value.
+ * Names are 4.7's only: {@code MAV_SYSID} (not SYSID_THISMAV), {@code MAV1_*} stream rates (not SR0_*).
  */
 public final class ParamTable {
     private static final ParamTable STANDARD = load();
@@ -35,12 +35,6 @@ public final class ParamTable {
         for (int i = 0; i < defs.size(); i++) {
             index.put(defs.get(i).name(), i);
             defaults[i] = defs.get(i).defaultValue();
-        }
-        for (Map.Entry<String, String> a : KnownParams.ALIASES.entrySet()) {
-            Integer target = index.get(a.getValue());
-            if (target != null) {
-                index.put(a.getKey(), target);
-            }
         }
     }
 
@@ -61,7 +55,7 @@ public final class ParamTable {
         return defs;
     }
 
-    /** Index of a parameter by name (aliases included), or -1. */
+    /** Index of a parameter by name, or -1. */
     public int indexOf(String name) {
         Integer i = index.get(name);
         return i == null ? -1 : i;

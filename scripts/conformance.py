@@ -363,8 +363,8 @@ def norm_text(t):
 
 def dialogue(link, log):
     o = {}
-    # --- boot: what flows unrequested, then the first readiness reports
-    link.pump(2.0)
+    # --- boot: what flows unrequested (2 s of vehicle time), then the first readiness reports
+    link.pump(max(0.3, 2.0 / link.speedup))
     o["stream.unrequested"] = sorted({m.get_type() for _, m in link.log} - {"STATUSTEXT", "TIMESYNC", "PARAM_VALUE"})
     hb = link.latest("HEARTBEAT")
     if hb is None:

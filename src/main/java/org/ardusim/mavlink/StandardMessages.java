@@ -10,6 +10,7 @@ import org.ardusim.mavlink.messages.CommandLong;
 import org.ardusim.mavlink.messages.EkfStatusReport;
 import org.ardusim.mavlink.messages.ExtendedSysState;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
+import org.ardusim.mavlink.messages.GpsGlobalOrigin;
 import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
 import org.ardusim.mavlink.messages.HomePosition;
@@ -57,6 +58,7 @@ final class StandardMessages {
             ParamValue.DEF,
             ParamSet.DEF,
             GpsRawInt.DEF,
+            GpsGlobalOrigin.DEF,
             Attitude.DEF,
             LocalPositionNed.DEF,
             GlobalPositionInt.DEF,

@@ -3,7 +3,6 @@ package org.ardusim.vehicle;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import org.ardusim.mavlink.CopterMode;
-import org.ardusim.vehicle.mode.ModeGuided;
 import org.junit.jupiter.api.Test;
 
 /** Lockstep fleets move only when stepped, and are deterministic for a seed (turbulence included). */
@@ -17,9 +16,9 @@ class LockstepTest {
             v.params[Vehicle.P_SIM_WIND_TURB] = 2;
             assertThat(v.setMode(CopterMode.GUIDED)).isNull();
             assertThat(v.arm(false)).isNull();
-            assertThat(((ModeGuided) v.modes().current()).takeoff(10)).isNull();
+            assertThat(v.modes().current().doUserTakeoff(10, true)).isTrue();
             f.stepSeconds(10);
-            ((ModeGuided) v.modes().current()).setPosition(50, 20, 12);
+            assertThat(v.modes().current().setDestination(50, 20, 12)).isTrue();
             f.stepSeconds(20);
             VehicleSnapshot s = f.snapshot(1);
             assertThat(f.snapshot(0).armed()).isFalse();

@@ -193,13 +193,18 @@ class VehicleTcpTest {
         g.send(new ParamSet(2, 1, "WPNAV_SPEED", 750, 9));
         assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(750f);
         g.send(new ParamRequestRead(2, 1, "WPNAV_SPEED", -1));
-        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(750f);
+        ParamValue byName = g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T);
+        assertThat(byName.paramValue()).isEqualTo(750f);
+        assertThat(byName.paramIndex()).as("ArduPilot answers a read by name with index -1").isEqualTo(65535);
         g.send(new ParamRequestRead(2, 1, "", wp.paramIndex()));
         ParamValue byIndex = g.next(ParamValue.class, p -> p.paramIndex() == wp.paramIndex(), T);
         assertThat(byIndex.paramId()).isEqualTo("WPNAV_SPEED");
         assertThat(byIndex.paramValue()).isEqualTo(750f);
+        g.mark();
         g.send(new ParamRequestRead(2, 1, "SYSID_THISMAV", -1));
-        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("SYSID_THISMAV"), T).paramValue()).isEqualTo(2f);
+        g.send(new ParamRequestRead(2, 1, "MAV_SYSID", -1));
+        assertThat(g.next(ParamValue.class, T).paramId()).as("4.7 has no SYSID_THISMAV: only MAV_SYSID answers")
+                .isEqualTo("MAV_SYSID");
     }
 
     @Test
@@ -209,8 +214,13 @@ class VehicleTcpTest {
         g.send(new ParamSet(1, 1, "ANGLE_MAX", 20_000, 4));
         g.awaitText("out of range", T);
         assertThat(g.next(ParamValue.class, p -> p.paramId().equals("ANGLE_MAX"), T).paramValue()).isEqualTo(3000f);
+        g.mark();
         g.send(new ParamSet(1, 1, "WPNAV_SPEED", Float.NaN, 9));
-        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(1000f);
+        g.send(new ParamRequestRead(1, 1, "WPNAV_SPEED", -1));
+        ParamValue after = g.next(ParamValue.class, T);
+        assertThat(after.paramIndex()).as("NaN is ignored without an answer: the first reply is the read's")
+                .isEqualTo(65535);
+        assertThat(after.paramValue()).isEqualTo(1000f);
     }
 
     private void upload(TestGcs g, List<MissionItemInt> items) throws IOException {
@@ -218,7 +228,7 @@ class VehicleTcpTest {
         g.send(new MissionCount(1, 1, items.size(), 0));
         for (int i = 0; i < items.size(); i++) {
             final int seq = i;
-            g.next(MissionRequestInt.class, r -> r.seq() == seq, T);
+            g.next(MissionRequest.class, r -> r.seq() == seq, T);
             g.send(items.get(i));
         }
         assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.ACCEPTED);
@@ -274,26 +284,22 @@ class VehicleTcpTest {
     }
 
     @Test
-    void missionItemOutOfSequenceIsRequestedAgain() throws Exception {
+    void missionItemOutOfSequenceIsRefusedAndTheUploadGoesOn() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);
         List<MissionItemInt> items = squareMission();
         g.send(new MissionCount(1, 1, items.size(), 0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        g.next(MissionRequest.class, r -> r.seq() == 0, T);
         g.send(items.get(0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.next(MissionRequest.class, r -> r.seq() == 1, T);
         g.mark();
-        g.send(items.get(3)); // skips ahead
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
-        g.mark();
-        g.send(new MissionItemInt(1, 1, 40, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.NAV_WAYPOINT, 0, 1,
-                0, 0, 0, 0, 0, 0, 0, 0));
+        g.send(items.get(3)); // skips ahead: ArduPilot answers INVALID_SEQUENCE and keeps waiting for item 1
         assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.INVALID_SEQUENCE);
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.next(MissionRequest.class, r -> r.seq() == 1, T); // repeated after a second
         for (int i = 1; i < items.size(); i++) {
             final int seq = i;
             if (i > 1) {
-                g.next(MissionRequestInt.class, r -> r.seq() == seq, T);
+                g.next(MissionRequest.class, r -> r.seq() == seq, T);
             }
             g.send(items.get(i));
         }
@@ -301,9 +307,9 @@ class VehicleTcpTest {
         // a bad command aborts the upload with UNSUPPORTED
         g.mark();
         g.send(new MissionCount(1, 1, 2, 0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        g.next(MissionRequest.class, r -> r.seq() == 0, T);
         g.send(items.get(0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.next(MissionRequest.class, r -> r.seq() == 1, T);
         g.send(new MissionItemInt(1, 1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, 31_000, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0));
         assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.UNSUPPORTED);
         g.mark();
@@ -409,8 +415,8 @@ class VehicleTcpTest {
     void batteryFailsafeTriggersRtl() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);
-        g.send(new ParamSet(1, 1, "FS_BATT_ENABLE", 2, 2));
-        g.send(new ParamSet(1, 1, "FS_BATT_MAH", 3250, 9));
+        g.send(new ParamSet(1, 1, "BATT_FS_LOW_ACT", 2, 2));
+        g.send(new ParamSet(1, 1, "BATT_LOW_MAH", 3250, 9));
         takeoff(g, 10);
         g.awaitText("Battery 1 is low", Duration.ofSeconds(60));
         g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
@@ -489,9 +495,9 @@ class VehicleTcpTest {
         TestGcs a = h.gcs(0);
         upload(a, squareMission());
         a.send(new MissionCount(1, 1, 4, 0));
-        a.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        a.next(MissionRequest.class, r -> r.seq() == 0, T);
         a.send(squareMission().get(0));
-        a.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        a.next(MissionRequest.class, r -> r.seq() == 1, T);
         a.close();
         TestGcs b = h.gcs(0);
         b.next(Heartbeat.class, T);

@@ -28,14 +28,15 @@ class ParamDocsTest {
     void registryHasSitlsParametersAndTheRequiredOnes() {
         ParamTable t = ParamTable.standard();
         assertThat(t.size()).isGreaterThanOrEqualTo(1354);
-        for (String n : new String[] {"SYSID_THISMAV", "MAV_SYSID", "WPNAV_SPEED", "WPNAV_SPEED_UP", "WPNAV_SPEED_DN",
+        for (String n : new String[] {"MAV_SYSID", "WPNAV_SPEED", "WPNAV_SPEED_UP", "WPNAV_SPEED_DN",
             "WPNAV_ACCEL", "WPNAV_ACCEL_Z", "WPNAV_JERK", "WPNAV_RADIUS", "LOIT_SPEED", "LAND_SPEED", "LAND_SPEED_HIGH",
             "RTL_ALT", "RTL_ALT_FINAL", "RTL_SPEED", "RTL_LOIT_TIME", "ANGLE_MAX", "PILOT_SPEED_UP", "PILOT_SPEED_DN",
-            "DISARM_DELAY", "FS_THR_ENABLE", "FS_BATT_ENABLE", "FS_BATT_MAH", "BATT_CAPACITY", "WP_YAW_BEHAVIOR",
-            "SIM_WIND_SPD", "SIM_WIND_DIR", "SIM_WIND_TURB", "SR0_POSITION", "SR0_EXT_STAT"}) {
+            "DISARM_DELAY", "FS_THR_ENABLE", "BATT_FS_LOW_ACT", "BATT_LOW_MAH", "BATT_CAPACITY", "WP_YAW_BEHAVIOR",
+            "SIM_WIND_SPD", "SIM_WIND_DIR", "SIM_WIND_TURB", "MAV1_POSITION", "MAV1_EXT_STAT"}) {
             assertThat(t.indexOf(n)).as(n).isGreaterThanOrEqualTo(0);
         }
-        assertThat(t.indexOf("SYSID_THISMAV")).isEqualTo(t.indexOf("MAV_SYSID"));
+        assertThat(t.indexOf("SYSID_THISMAV")).as("4.7 names only").isEqualTo(-1);
+        assertThat(t.indexOf("SR0_POSITION")).as("4.7 names only").isEqualTo(-1);
         assertThat(t.def(t.indexOf("WPNAV_SPEED")).defaultValue()).isEqualTo(1000f);
         assertThat(t.def(t.indexOf("LAND_SPEED")).defaultValue()).isEqualTo(50f);
         assertThat(t.def(t.indexOf("RTL_ALT")).defaultValue()).isEqualTo(1500f);

@@ -1,0 +1,96 @@
+package org.ardusim.vehicle;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.File;
+import java.net.ServerSocket;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+
+/**
+ * Runs the conformance harness (scripts/conformance.py) against a fresh embedded vehicle and checks that every
+ * difference from ArduCopter SITL is one docs/vehicle.md explains. Without a SITL binary (ARDUSIM_SITL or
+ * sitl/arducopter) the SITL column is the committed SITL record (scripts/conformance-sitl.json) and the harness
+ * says SITL was skipped; with one, SITL runs too (its record goes to a scratch file, not over the committed one).
+ * Needs pymavlink (skipped without it, except on CI).
+ */
+class ConformanceTest {
+    private static final double SPEEDUP = 10;
+    /** Vehicle seconds before the vehicle is ready: long enough for the harness to see it not ready yet. */
+    private static final double READY_DELAY_S = 30;
+
+    static String sitlBinary() {
+        String env = System.getenv("ARDUSIM_SITL");
+        if (env != null && !env.isBlank() && new File(env).canExecute()) {
+            return env;
+        }
+        File local = new File("sitl/arducopter");
+        return local.canExecute() ? local.getAbsolutePath() : null;
+    }
+
+    @Test
+    void everyDifferenceFromArduCopterIsExplained() throws Exception {
+        String py = PymavlinkInteropTest.python();
+        PymavlinkInteropTest.requirePymavlink(py);
+        int port;
+        try (ServerSocket s = new ServerSocket(0)) {
+            port = s.getLocalPort();
+        }
+        File out = File.createTempFile("conformance", ".log");
+        out.deleteOnExit();
+        File record = File.createTempFile("conformance-sitl", ".json");
+        record.deleteOnExit();
+        List<String> cmd = new ArrayList<>(List.of(py, Paths.get("scripts/conformance.py").toAbsolutePath().toString(),
+                "--embedded-port", Integer.toString(port), "--speedup", Double.toString(SPEEDUP)));
+        String sitl = sitlBinary();
+        if (sitl != null) {
+            cmd.addAll(List.of("--sitl", sitl, "--record", record.getAbsolutePath()));
+        } else {
+            cmd.add("--no-sitl");
+        }
+        Process p = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(out).start();
+        try (FleetHarness h = new FleetHarness()) {
+            // the harness waits for the port; the vehicle boots once the harness is up, so it meets it booting
+            awaitLine(out.toPath(), "embedded vehicle on port", p);
+            h.fleet = Fleet.start(FleetConfig.of(1).withBasePort(port).withSpeedup(SPEEDUP)
+                    .withGpsLockDelayS(READY_DELAY_S));
+            boolean done = p.waitFor(sitl != null ? 900 : 300, TimeUnit.SECONDS);
+            if (!done) {
+                p.destroyForcibly().waitFor(10, TimeUnit.SECONDS);
+            }
+            h.fleet.close();
+            String text = Files.readString(out.toPath(), StandardCharsets.UTF_8);
+            assertThat(done).as("harness finished in time:\n" + text).isTrue();
+            assertThat(text).contains("| check |");
+            if (sitl == null) {
+                assertThat(text).as("says SITL was skipped").contains("SITL skipped");
+            }
+            assertThat(p.exitValue()).as("conformance output:\n" + text).isZero();
+            assertThat(text).contains("every difference is explained");
+        } finally {
+            p.destroyForcibly();
+        }
+    }
+
+    private static void awaitLine(Path log, String line, Process p) throws Exception {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(sitlBinary() != null ? 600 : 60);
+        while (System.nanoTime() < deadline) {
+            String text = Files.readString(log, StandardCharsets.UTF_8);
+            if (text.contains(line)) {
+                return;
+            }
+            if (!p.isAlive()) {
+                throw new AssertionError("conformance harness ended early:\n" + text);
+            }
+            p.waitFor(100, TimeUnit.MILLISECONDS);
+        }
+        throw new AssertionError("conformance harness never reached the embedded vehicle:\n"
+                + Files.readString(log, StandardCharsets.UTF_8));
+    }
+}

@@ -255,7 +255,7 @@ def upload(link, items, legacy=False):
                 sent.add(msg.seq)
                 seq, frame, cmd, p1, p2, p3, p4, x, y, z = it
                 if legacy:
-                    link.m.mav.mission_item_send(link.ts, link.tc, seq, frame if frame < 5 else frame - 5, cmd, 0, 1,
+                    link.m.mav.mission_item_send(link.ts, link.tc, seq, {5: 0, 6: 3, 11: 10}.get(frame, frame), cmd, 0, 1,
                                                  p1, p2, p3, p4, x / 1e7, y / 1e7, z, 0)
                 else:
                     link.m.mav.mission_item_int_send(link.ts, link.tc, seq, frame, cmd, 0, 1, p1, p2, p3, p4, x, y,
@@ -566,16 +566,14 @@ def dialogue(link, log):
     t_cmd = link.vnow()
     r, texts, _ = link.command(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 10)
     o["takeoff.guided.result"] = r
-    wait_until(link, lambda: (rel_alt(link) or 0) > 9.5, 60)
+    wait_until(link, lambda: (rel_alt(link) or 0) > 9.8, 60)
+    link.wait_v(4)
     lift = link.find(i_to, "GLOBAL_POSITION_INT", lambda m: m.relative_alt > 300)
     ess = transitions(link, i_to, "EXTENDED_SYS_STATE", lambda m: m.landed_state)
     o["ext_sys_state.takeoff_sequence"] = [v for _, v in ess]
     o["ext_sys_state.vtol_state"] = sorted({m.vtol_state for _, m in link.all(0, "EXTENDED_SYS_STATE")})
-    in_air = [t for t, v in ess if v == M.MAV_LANDED_STATE_IN_AIR]
-    if lift and in_air:
-        o["ext_sys_state.in_air_after_liftoff_s"] = round(in_air[0] - lift[1], 1)
-    else:
-        o["ext_sys_state.in_air_after_liftoff_s"] = None
+    off_ground = [t for t, v in ess if v != M.MAV_LANDED_STATE_ON_GROUND]
+    o["ext_sys_state.off_ground_after_command_s"] = round(off_ground[0] - t_cmd, 1) if off_ground else None
     o["takeoff.liftoff_after_command_s"] = round(lift[1] - t_cmd, 1) if lift else None
     hbs = transitions(link, i_to, "HEARTBEAT", hb_key)
     o["heartbeat.takeoff_sequence"] = [v for _, v in hbs]
@@ -676,7 +674,7 @@ COMPARATORS = {
     "ready.time_s": lambda a, b: True,
     "stream.request_data_stream_position_4hz": rel(0.2),
     "stream.set_message_interval_5hz": rel(0.2),
-    "ext_sys_state.in_air_after_liftoff_s": tol(0.6),
+    "ext_sys_state.off_ground_after_command_s": tol(0.6),
     "takeoff.liftoff_after_command_s": tol(1.0),
     "land.on_ground_after_touchdown_s": tol(1.0),
     "land.disarm_after_touchdown_s": tol(1.0),

@@ -24,6 +24,7 @@ import org.ardusim.mavlink.messages.CommandLong;
 import org.ardusim.mavlink.messages.EkfStatusReport;
 import org.ardusim.mavlink.messages.ExtendedSysState;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
+import org.ardusim.mavlink.messages.GpsGlobalOrigin;
 import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
 import org.ardusim.mavlink.messages.HomePosition;
@@ -92,6 +93,9 @@ final class GcsProtocol {
     private static final byte[] GIT_HASH = "90700977".getBytes(StandardCharsets.US_ASCII);
     private static final long SENSORS = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x400 | 0x800 | 0x1000 | 0x2000 | 0x4000
             | 0x8000 | 0x10000 | 0x200000 | 0x2000000;
+
+    /** MAV_SYS_STATUS_PREARM_CHECK. */
+    static final long PREARM_CHECK = 0x10000000L;
 
     private final Vehicle v;
     private final long[] overrideUs = new long[S_COUNT];
@@ -183,6 +187,7 @@ final class GcsProtocol {
             }
         } else if (m instanceof ParamRequestList) {
             if (forMe(((ParamRequestList) m).targetSystem())) {
+                banner(c); // as ArduPilot: "requesting parameters is a convenient way to get extra information"
                 c.paramCursor = 0;
             }
         } else if (m instanceof ParamRequestRead) {
@@ -325,6 +330,13 @@ final class GcsProtocol {
                 return MavResult.ACCEPTED;
             }
             case MavCmd.REQUEST_MESSAGE: {
+                if ((int) p1 == GpsGlobalOrigin.ID) {
+                    // as ArduPilot: accepted, sent only once the EKF origin is set
+                    if (v.gpsLock()) {
+                        c.send(origin());
+                    }
+                    return MavResult.ACCEPTED;
+                }
                 int k = kindOf((int) p1);
                 if (k < 0) {
                     return MavResult.UNSUPPORTED;
@@ -335,6 +347,9 @@ final class GcsProtocol {
                 }
                 return MavResult.ACCEPTED;
             }
+            case MAV_CMD_DO_SEND_BANNER:
+                banner(c);
+                return MavResult.ACCEPTED;
             case MavCmd.REQUEST_AUTOPILOT_CAPABILITIES:
                 c.send(build(S_AUTOPILOT_VERSION));
                 return MavResult.ACCEPTED;
@@ -559,6 +574,26 @@ final class GcsProtocol {
         broadcast(build(S_HEARTBEAT));
     }
 
+    /** MAV_CMD_DO_SEND_BANNER. */
+    private static final int MAV_CMD_DO_SEND_BANNER = 42428;
+
+    /** ArduCopter's banner (firmware and frame) to one link. */
+    void banner(Connection c) {
+        for (String t : ArduCopterTexts.BANNER) {
+            c.send(new Statustext(MavSeverity.INFO, t, 0, 0));
+        }
+    }
+
+    /** The EKF origin is set (readiness): GPS_GLOBAL_ORIGIN to every link, as ArduPilot sends it once. */
+    void originSet() {
+        broadcast(origin());
+    }
+
+    private GpsGlobalOrigin origin() {
+        return new GpsGlobalOrigin((int) Math.round(v.latDeg(0) * 1e7), (int) Math.round(v.lonDeg(0) * 1e7),
+                (int) Math.round(v.originAltM() * 1000), v.timeBootMs() * 1000);
+    }
+
     void homeChanged() {
         if (v.homeSet()) {
             broadcast(build(S_HOME_POSITION));
@@ -608,6 +643,8 @@ final class GcsProtocol {
                 return new Heartbeat(2, 3, base, m.id().number(), status, 3);
             }
             case S_SYS_STATUS: {
+                long present = SENSORS | PREARM_CHECK;
+                long enabled = SENSORS;
                 long health = SENSORS;
                 if (!v.gpsLock()) {
                     health &= ~0x20L;
@@ -615,7 +652,14 @@ final class GcsProtocol {
                 if (v.rcFailsafe()) {
                     health &= ~0x10000L;
                 }
-                return new SysStatus(SENSORS, SENSORS, health, 150, (int) Math.round(v.battery().voltageV() * 1000),
+                // GCS.cpp: the pre-arm bit is enabled when arming checks are, healthy when armed or they pass
+                if (v.param(Vehicle.P_ARMING_CHECK) != 0) {
+                    enabled |= PREARM_CHECK;
+                    if (v.armed() || v.preArmChecksPassed()) {
+                        health |= PREARM_CHECK;
+                    }
+                }
+                return new SysStatus(present, enabled, health, 150, (int) Math.round(v.battery().voltageV() * 1000),
                         (int) Math.round(v.battery().currentA() * 100), v.battery().remainingPercent(v.capacityMah()),
                         0, 0, 0, 0, 0, 0, 0, 0, 0);
             }

@@ -119,6 +119,16 @@ public final class Vehicle implements LinkListener {
     private double landedTimerS;
     private double disarmTimerS;
     private boolean gpsLock;
+    /**
+     * Time a take-off stays on the ground after the command (MOT_SPOOL_TIME 0.5 s, then the throttle ramp of
+     * TKOFF_SLEW_TIME until the land detector clears), measured on SITL 4.7 by scripts/conformance.
+     */
+    static final double TAKEOFF_GROUND_S = 1.0;
+    private double takeoffSpoolS;
+    private boolean preArmPassed;
+    private boolean reportPreArmSoon;
+    private double lastPreArmDisplayS;
+    private double nextArmingCheckS = 1.0;
     private boolean homeSet;
     private double homeX, homeY, homeZ;
     private double homeHeadingDeg;
@@ -164,10 +174,7 @@ public final class Vehicle implements LinkListener {
         drainInbox();
         double t = timeS();
         if (!gpsLock && t >= gpsLockDelayS) {
-            gpsLock = true;
-            homeSet = true;
-            statustext(MavSeverity.INFO, "EKF3 IMU0 is using GPS");
-            gcs.homeChanged();
+            becomeReady();
         }
         updateRc();
         checkFailsafes();
@@ -193,6 +200,7 @@ public final class Vehicle implements LinkListener {
         detectLanding(m);
         battery.step(body.thrustOverWeight(), armed, param(P_SIM_BATT_VOLTAGE), capacityMah(), dt);
         autoDisarm(m);
+        updateArmingChecks(t);
         tick++;
         gcs.afterStep(tick);
         if (tick % 10 == 0) {
@@ -228,6 +236,7 @@ public final class Vehicle implements LinkListener {
         if (!armed) {
             landed = true;
             landedTimerS = 0;
+            takeoffSpoolS = 0;
             return;
         }
         if (landed) {
@@ -443,7 +452,62 @@ public final class Vehicle implements LinkListener {
         return param(P_SIM_BATT_CAP_AH) > 0 ? param(P_SIM_BATT_CAP_AH) * 1000 : param(P_BATT_CAPACITY);
     }
 
-    // ---------------------------------------------------------------- arming
+    // ---------------------------------------------------------------- readiness and arming
+
+    /**
+     * The readiness delay has passed: what SITL says and publishes once its EKF uses GPS: the EKF origin (and so
+     * GPS_GLOBAL_ORIGIN and home), the EKF and GPS flags of a position estimate, then the pre-arm checks pass.
+     */
+    private void becomeReady() {
+        gpsLock = true;
+        homeSet = true;
+        for (String text : ArduCopterTexts.READY) {
+            statustext(MavSeverity.INFO, text);
+        }
+        gcs.originSet();
+        gcs.homeChanged();
+    }
+
+    /** ArduPilot's pre-arm checks (AP_Notify's pre_arm_check flag): the first failing one, or null when they pass. */
+    String preArmFailure() {
+        if (!gpsLock) {
+            return ArduCopterTexts.NOT_READY;
+        }
+        if (battFailsafe) {
+            return "PreArm: Battery failsafe";
+        }
+        return null;
+    }
+
+    /** True once the pre-arm checks passed at their last run (the healthy pre-arm bit of SYS_STATUS). */
+    boolean preArmChecksPassed() {
+        return preArmPassed;
+    }
+
+    /**
+     * AP_Arming::update at 1 Hz: runs the pre-arm checks and, while they fail and the vehicle is disarmed, reports
+     * the failure every 30 s (the first time 30 s after boot), or 4 s after checks that passed start failing.
+     */
+    private void updateArmingChecks(double t) {
+        if (t < nextArmingCheckS) {
+            return;
+        }
+        nextArmingCheckS = t + 1.0;
+        String failure = preArmFailure();
+        boolean pass = failure == null;
+        if (preArmPassed && !pass) {
+            reportPreArmSoon = true;
+        }
+        preArmPassed = pass;
+        boolean display = (reportPreArmSoon && t - lastPreArmDisplayS > 4) || t - lastPreArmDisplayS > 30;
+        if (display) {
+            reportPreArmSoon = false;
+            lastPreArmDisplayS = t;
+            if (!pass && !armed && param(P_ARMING_CHECK) != 0) {
+                statustext(MavSeverity.CRITICAL, failure);
+            }
+        }
+    }
 
     /** Arms after the checks (or forced); null on success, else the message to report. */
     String arm(boolean force) {
@@ -452,17 +516,15 @@ public final class Vehicle implements LinkListener {
         }
         Mode m = modes.current();
         if (!force && param(P_ARMING_CHECK) != 0) {
+            String failure = preArmFailure();
+            if (failure != null) {
+                return failure;
+            }
             if (!m.allowsArming()) {
                 return "Arm: Mode not armable";
             }
-            if (!gpsLock && m.requiresPosition()) {
-                return "PreArm: Need Position Estimate";
-            }
             if (m.usesPilotThrottle() && rc(3) > param(P_RC3_MIN) + 100) {
                 return "Arm: Throttle too high";
-            }
-            if (battFailsafe) {
-                return "PreArm: Battery failsafe";
             }
         } else if (!m.allowsArming() && !force) {
             return "Arm: Mode not armable";
@@ -519,11 +581,22 @@ public final class Vehicle implements LinkListener {
     }
 
     public void setLanded(boolean l) {
+        takeoffSpoolS = 0;
         if (landed != l) {
             landed = l;
             landedTimerS = 0;
             gcs.landedStateChanged();
         }
+    }
+
+    /**
+     * A take-off from the ground: true once the motors have spooled up and the throttle ramp would lift the
+     * vehicle ({@link #TAKEOFF_GROUND_S} after the first call), as ArduCopter's land detector keeps the vehicle
+     * landed until then. Call every step while the take-off waits on the ground.
+     */
+    public boolean takeoffSpooledUp(double dtS) {
+        takeoffSpoolS += dtS;
+        return takeoffSpoolS >= TAKEOFF_GROUND_S;
     }
 
     public boolean hasPosition() {

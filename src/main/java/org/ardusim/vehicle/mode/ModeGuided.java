@@ -70,6 +70,16 @@ public final class ModeGuided extends Mode {
                 }
                 break;
             case TAKEOFF:
+                if (v.landed()) {
+                    // ArduCopter's auto take-off: on the ground (ON_GROUND) until the motors spooled up and the
+                    // throttle ramp lifts it
+                    if (!v.takeoffSpooledUp(dt)) {
+                        v.groundIdle();
+                        break;
+                    }
+                    v.setLanded(false);
+                    v.target().resetTo(v.body());
+                }
                 v.flyTarget();
                 t.shapeXYToPosition(tx, ty, v.wpSpeed(), v.wpAccel(), v.jerkXY(), dt);
                 t.shapeZToAltitude(tz, v.climbSpeed(), v.descentSpeed(), v.accelZ(), v.jerkZ(), dt);
@@ -120,7 +130,6 @@ public final class ModeGuided extends Mode {
     /** The climb of MAV_CMD_NAV_TAKEOFF to {@code altM} above home, straight up from where the vehicle stands. */
     @Override
     protected boolean doUserTakeoffStart(double altM) {
-        v.setLanded(false);
         v.target().resetTo(v.body());
         tx = v.body().x;
         ty = v.body().y;

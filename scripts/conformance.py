@@ -67,7 +67,7 @@ class Link:
             except OSError:
                 if time.time() > deadline:
                     raise HarnessError(f"{name}: nothing listens on 127.0.0.1:{port}")
-                time.sleep(0.2)
+                time.sleep(0.02)
         self.m = mavutil.mavlink_connection(f"tcp:127.0.0.1:{port}", source_system=255, source_component=190,
                                             dialect="ardupilotmega", autoreconnect=False)
         self.m.WIRE_PROTOCOL_VERSION = "2.0"
@@ -356,6 +356,10 @@ def hb_key(m):
     return f"mode {m.custom_mode} base 0x{m.base_mode:02x} status {m.system_status}"
 
 
+#: the texts of a mode change (not the pre-arm reports that may come at the same time)
+MODE_TEXT = re.compile(r"^Mode change|^No such mode|Missing Takeoff")
+
+
 def norm_text(t):
     """A STATUSTEXT with its numbers masked, so that texts compare by form."""
     return re.sub(r"\d+(\.\d+)?", "#", t)
@@ -363,7 +367,9 @@ def norm_text(t):
 
 def dialogue(link, log):
     o = {}
-    # --- boot: what flows unrequested (2 s of vehicle time), then the first readiness reports
+    # --- boot: what flows unrequested (2 s of vehicle time after the first heartbeat), then readiness reports
+    if link.expect(0, "HEARTBEAT", None, 10) is None:
+        raise HarnessError(f"{link.name}: no HEARTBEAT")
     link.pump(max(0.3, 2.0 / link.speedup))
     o["stream.unrequested"] = sorted({m.get_type() for _, m in link.log} - {"STATUSTEXT", "TIMESYNC", "PARAM_VALUE"})
     hb = link.latest("HEARTBEAT")
@@ -385,16 +391,18 @@ def dialogue(link, log):
         o["sys_status.prearm_before_ready"] = "present %d enabled %d healthy %d" % (
             bool(s.onboard_control_sensors_present & PREARM_BIT), bool(s.onboard_control_sensors_enabled & PREARM_BIT),
             bool(s.onboard_control_sensors_health & PREARM_BIT))
-    o["ekf.flags_before_ready"] = f"0x{e.flags:04x}" if e else None
-    o["gps.fix_before_ready"] = g.fix_type if g else None
+    o["ekf.flags_at_connect"] = f"0x{e.flags:04x}" if e else None
+    o["sys_status.health_before_ready"] = f"0x{s.onboard_control_sensors_health & ~PREARM_BIT:08x}" if s else None
+    o["gps.fix_at_connect"] = g.fix_type if g else None
 
     # --- arm before ready (STABILIZE), take-off and GUIDED before ready
     r, texts, _ = link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)
     o["arm.before_ready.result"] = r
-    o["arm.before_ready.text"] = sorted({norm_text(t) for t in texts})
+    o["arm.before_ready.text"] = sorted({norm_text(t) for t in texts if re.match(r"(Pre)?Arm", t)})
     r, texts, _ = link.set_mode(4)
     o["mode.guided_before_ready.result"] = r
-    o["mode.guided_before_ready.text"] = sorted({norm_text(t) for t in texts})
+    o["mode.guided_before_ready.text"] = sorted({norm_text(t) for t in texts if MODE_TEXT.search(t)})
+    link.set_mode(0)
 
     # --- readiness
     t0 = link.vnow()
@@ -402,6 +410,10 @@ def dialogue(link, log):
     if not ok:
         raise HarnessError(f"{link.name}: not ready to arm within 150 s (vehicle time)")
     o["ready.time_s"] = round(link.vnow(), 1)
+    link.wait_v(2)
+    o["boot.timeline"] = timeline(link)
+    o["ekf.flags_sequence"] = distinct([f"0x{m.flags:04x}" for _, m in link.all(0, "EKF_STATUS_REPORT")])
+    o["gps.fix_sequence"] = distinct([m.fix_type for _, m in link.all(0, "GPS_RAW_INT")])
     prearm = [t for t in link.texts(0) if t.startswith("PreArm")]
     o["text.prearm_before_ready"] = bool(prearm) if booting else None
     boot_texts = link.texts(0)
@@ -452,6 +464,9 @@ def dialogue(link, log):
     o["cmd.request_message_unknown.result"] = r
     r, _, _ = link.command(31999)
     o["cmd.unknown.result"] = r
+    r, texts, _ = link.command(42428)  # MAV_CMD_DO_SEND_BANNER
+    o["text.banner"] = [t for t in texts if not re.fullmatch(r"[0-9a-f]{32}", t)]
+    o["text.banner_system_id"] = any(re.fullmatch(r"[0-9a-f]{32}", t) for t in texts)
 
     # --- parameters
     def read(name=None, index=-1):
@@ -486,9 +501,10 @@ def dialogue(link, log):
     i = link.mark()
     link.wait_v(4)
     o["stream.request_data_stream_position_4hz"] = rate_hz(link, i, "GLOBAL_POSITION_INT")
-    o["stream.after_stop_all"] = sorted({m.get_type() for _, m in link.log[i:]} - {
-        "HEARTBEAT", "STATUSTEXT", "TIMESYNC", "GLOBAL_POSITION_INT", "LOCAL_POSITION_NED", "ATTITUDE",
-        "PARAM_VALUE", "COMMAND_ACK"})
+    # of the streamed messages both produce, those still flowing when only POSITION and EXTRA1 are on
+    o["stream.after_stop_all"] = sorted({m.get_type() for _, m in link.log[i:]} & {
+        "SYS_STATUS", "GPS_RAW_INT", "MISSION_CURRENT", "VFR_HUD", "SYSTEM_TIME", "BATTERY_STATUS",
+        "EKF_STATUS_REPORT", "RC_CHANNELS", "EXTENDED_SYS_STATE", "HOME_POSITION"})
     r, _, _ = link.command(M.MAV_CMD_SET_MESSAGE_INTERVAL, M.MAVLINK_MSG_ID_VFR_HUD, 200000)
     o["stream.set_message_interval.result"] = r
     link.wait_v(0.5)
@@ -508,11 +524,20 @@ def dialogue(link, log):
     link.wait_v(1)
 
     # --- mode changes and take-off while disarmed
+    i = link.mark()
+    link.m.mav.mission_request_list_send(link.ts, link.tc, 0)
+    mc = link.expect(i, "MISSION_COUNT", None, 3)
+    o["mission.count_at_boot"] = mc[2].count if mc else None
     r, texts, _ = link.set_mode(3)
     o["mode.auto_no_mission.result"] = r
-    o["mode.auto_no_mission.text"] = sorted({norm_text(t) for t in texts})
+    o["mode.auto_no_mission.text"] = sorted({norm_text(t) for t in texts if MODE_TEXT.search(t)})
+    link.wait_v(1)
+    mc = link.latest("MISSION_CURRENT")
+    o["mission_current.after_auto_no_mission"] = None if mc is None else f"seq {mc.seq} total {mc.total} state {mc.mission_state} mode {mc.mission_mode}"
+    link.set_mode(0)
     r, texts, _ = link.set_mode(99)
     o["mode.unknown.result"] = r
+    o["mode.unknown.text"] = sorted({norm_text(t) for t in texts if MODE_TEXT.search(t)})
     i = link.mark()
     link.m.mav.set_mode_send(link.ts, M.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, 5)
     a = link.expect(i, "COMMAND_ACK", lambda m: m.command == 11, 3)
@@ -555,7 +580,10 @@ def dialogue(link, log):
     mc = link.latest("MISSION_CURRENT")
     o["mission_current.before_start"] = None if mc is None else f"seq {mc.seq} total {mc.total} state {mc.mission_state} mode {mc.mission_mode}"
 
-    # --- GUIDED take-off
+    # --- GUIDED take-off (EXTENDED_SYS_STATE asked for as MAVSDK does: 4.7 streams it in no group)
+    o["ext_sys_state.in_streams"] = link.find(0, "EXTENDED_SYS_STATE") is not None
+    r, _, _ = link.command(M.MAV_CMD_SET_MESSAGE_INTERVAL, M.MAVLINK_MSG_ID_EXTENDED_SYS_STATE, 100000)
+    o["ext_sys_state.set_message_interval.result"] = r
     r, texts, _ = link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)
     o["arm.guided.result"] = r
     o["arm.guided.text"] = sorted({norm_text(t) for t in texts})
@@ -589,7 +617,10 @@ def dialogue(link, log):
                               and link.find(i_auto, "MISSION_CURRENT", lambda m: m.mission_state == 3) is not None),
                120)
     link.wait_v(3)
-    mcs = transitions(link, i_auto, "MISSION_CURRENT", lambda m: f"seq {m.seq} state {m.mission_state} mode {m.mission_mode}")
+    # from the first report in AUTO (a report sent before the mode change took effect depends on timing)
+    i_auto_mc = link.find(i_auto, "MISSION_CURRENT", lambda m: m.mission_mode == 1)
+    mcs = transitions(link, i_auto_mc[0] if i_auto_mc else len(link.log), "MISSION_CURRENT",
+                      lambda m: f"seq {m.seq} state {m.mission_state} mode {m.mission_mode}")
     o["mission_current.auto_sequence"] = [v for _, v in mcs]
     o["mission.reached"] = [m.seq for _, m in link.all(i_auto, "MISSION_ITEM_REACHED")]
     o["text.mission"] = [norm_text(t) for t in link.texts(i_auto)]
@@ -599,6 +630,7 @@ def dialogue(link, log):
     # --- LAND: touchdown, landed state, disarm
     i_land = link.mark()
     r, _, _ = link.set_mode(9)
+    i_land = link.mark()
     o["mode.land.result"] = r
     wait_until(link, lambda: not armed(link), 120)
     link.wait_v(3)
@@ -611,8 +643,11 @@ def dialogue(link, log):
     link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)
     link.command(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 5)
     wait_until(link, lambda: (rel_alt(link) or 0) > 4.7, 60)
-    i_rtl = link.mark()
+    # the take-off is over once EXTENDED_SYS_STATE says IN_AIR
+    wait_until(link, lambda: link.latest("EXTENDED_SYS_STATE") is not None
+               and link.latest("EXTENDED_SYS_STATE").landed_state == M.MAV_LANDED_STATE_IN_AIR, 20)
     r, _, _ = link.set_mode(6)
+    i_rtl = link.mark()
     o["mode.rtl.result"] = r
     wait_until(link, lambda: not armed(link), 150)
     link.wait_v(3)
@@ -622,6 +657,42 @@ def dialogue(link, log):
     mc = link.latest("MISSION_CURRENT")
     o["mission_current.after_rtl"] = None if mc is None else f"seq {mc.seq} state {mc.mission_state} mode {mc.mission_mode}"
     return o
+
+
+def distinct(values):
+    """The values with repeats removed (the sequence of changes)."""
+    out = []
+    for v in values:
+        if not out or out[-1] != v:
+            out.append(v)
+    return out
+
+
+def timeline(link):
+    """What the vehicle said and published from the connection to readiness: [vehicle s, event]."""
+    out, last = [], {}
+    for t, m in link.log:
+        typ = m.get_type()
+        if typ == "STATUSTEXT":
+            ev = "text " + m.text
+        elif typ == "EKF_STATUS_REPORT":
+            ev = f"ekf 0x{m.flags:04x}"
+        elif typ == "GPS_RAW_INT":
+            ev = f"gps fix {m.fix_type}"
+        elif typ == "SYS_STATUS":
+            ev = "prearm %s" % ("healthy" if m.onboard_control_sensors_health & PREARM_BIT else "failing")
+        elif typ == "GPS_GLOBAL_ORIGIN":
+            ev = "origin"
+        elif typ == "HOME_POSITION":
+            ev = "home"
+        elif typ == "HEARTBEAT":
+            ev = f"heartbeat status {m.system_status}"
+        else:
+            continue
+        if typ == "STATUSTEXT" or last.get(typ) != ev:
+            out.append([round(t, 1), ev])
+            last[typ] = ev
+    return out
 
 
 def rate_hz_by_clock(link, since, typ):
@@ -669,9 +740,32 @@ def rel(frac):
     return cmp
 
 
+def same_place(a, b):
+    """'lat lon alt' strings within 1e-5 deg (about 1 m) and 0.3 m: SITL's GPS puts home a little off --home."""
+    if a is None or b is None:
+        return a == b
+    x, y = [float(v) for v in a.split()], [float(v) for v in b.split()]
+    return abs(x[0] - y[0]) < 1e-5 and abs(x[1] - y[1]) < 1e-5 and abs(x[2] - y[2]) < 0.3
+
+
+def subsequence(a, b):
+    """b is a (connected-later) subsequence of a with the same last value: the vehicle went the same way."""
+    if not a or not b or a[-1] != b[-1]:
+        return False
+    it = iter(a)
+    return all(any(x == y for y in it) for x in b)
+
+
 #: checks compared otherwise than by equality
 COMPARATORS = {
     "ready.time_s": lambda a, b: True,
+    "ekf.flags_sequence": subsequence,
+    "gps.fix_sequence": subsequence,
+    "home.on_request": lambda a, b: same_place(a, b),
+    "origin.on_request": lambda a, b: same_place(a, b),
+    "mission.readback.item0": lambda a, b: a is not None and b is not None and same_place(
+        "%.7f %.7f %.2f" % (a["x"] / 1e7, a["y"] / 1e7, a["z"]), "%.7f %.7f %.2f" % (b["x"] / 1e7, b["y"] / 1e7, b["z"]))
+        and {k: v for k, v in a.items() if k not in "xyz"} == {k: v for k, v in b.items() if k not in "xyz"},
     "stream.request_data_stream_position_4hz": rel(0.2),
     "stream.set_message_interval_5hz": rel(0.2),
     "ext_sys_state.off_ground_after_command_s": tol(0.6),
@@ -682,7 +776,7 @@ COMPARATORS = {
     "rtl.disarm_after_touchdown_s": tol(1.0),
 }
 #: checks that are only recorded (informative), never a difference
-RECORD_ONLY = {"ready.time_s"}
+RECORD_ONLY = {"ready.time_s", "boot.timeline", "ekf.flags_at_connect", "gps.fix_at_connect"}
 
 
 def explained_checks(doc_path):

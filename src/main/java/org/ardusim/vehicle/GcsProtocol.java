@@ -83,7 +83,7 @@ final class GcsProtocol {
     private static final int SR_RAW_SENS = PT.require("MAV1_RAW_SENS");
     /** The MAV1_ stream-rate parameter that rates each telemetry kind, -1 for none. */
     private static final int[] GROUP = {-1, SR_EXT_STAT, SR_EXTRA3, SR_EXT_STAT, SR_EXTRA1, SR_POSITION, SR_POSITION,
-        SR_EXTRA2, SR_EXT_STAT, SR_EXTRA3, -1, SR_EXTRA3, SR_EXTRA3, SR_RC_CHAN, -1};
+        SR_EXTRA2, SR_EXT_STAT, SR_EXTRA3, -1, SR_EXTRA3, -1, SR_RC_CHAN, -1};
     private static final long NO_OVERRIDE = Long.MIN_VALUE;
     private static final float FORCE = MavCmd.ARM_DISARM_FORCE;
     /** ArduPilot's MissionItemProtocol: the request is repeated after 1 s, the upload dropped 8 s after the last item. */
@@ -91,9 +91,28 @@ final class GcsProtocol {
     private static final double UPLOAD_TIMEOUT_S = 8.0;
     private static final long SW_VERSION = 0x04070000L;
     private static final byte[] GIT_HASH = "90700977".getBytes(StandardCharsets.US_ASCII);
-    private static final long SENSORS = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x400 | 0x800 | 0x1000 | 0x2000 | 0x4000
-            | 0x8000 | 0x10000 | 0x200000 | 0x2000000;
+    /**
+     * SYS_STATUS sensor bits as ArduCopter SITL 4.7 reports them on the ground (scripts/conformance): present
+     * 0x5271fc2f, enabled 0x5261fc2f (the fence is present but not enabled), healthy 0x5671fc2f (ArduPilot also
+     * marks the absent proximity sensor healthy); the pre-arm bit (0x10000000) is set apart.
+     */
+    private static final long SENSORS_PRESENT = 0x4271fc2fL;
+    private static final long SENSORS_ENABLED = 0x4261fc2fL;
+    private static final long SENSORS_HEALTHY = 0x4671fc2fL;
 
+    private static final long AHRS = 0x200000L, XY_CONTROL = 0x4000L, Z_CONTROL = 0x2000L;
+
+    /** GCS_Copter's modes with horizontal position control (they also control altitude). */
+    private static boolean usesXYControl(CopterMode m) {
+        return m == CopterMode.AUTO || m == CopterMode.GUIDED || m == CopterMode.LOITER || m == CopterMode.RTL
+                || m == CopterMode.LAND || m == CopterMode.BRAKE;
+    }
+
+    /** MAV_VTOL_STATE_MC: what ArduCopter reports in EXTENDED_SYS_STATE. */
+    private static final int MAV_VTOL_STATE_MC = 3;
+
+    /** AUTOPILOT_VERSION capabilities of ArduCopter SITL 4.7. */
+    static final long ARDUCOPTER_CAPABILITIES = 0xfbefL;
     /** MAV_SYS_STATUS_PREARM_CHECK. */
     static final long PREARM_CHECK = 0x10000000L;
 
@@ -105,6 +124,7 @@ final class GcsProtocol {
     private final int[] voltages = new int[10];
     private final int[] voltagesExt = new int[4];
     private boolean streamsDirty = true;
+    private int pendingReached = -1;
 
     // mission upload state (one transfer at a time, bound to the link that started it)
     private Connection upLink;
@@ -158,9 +178,10 @@ final class GcsProtocol {
         } else if (m instanceof SetMode) {
             SetMode s = (SetMode) m;
             if (forMe(s.targetSystem())) {
-                int r = (s.baseMode() & MavModeFlag.CUSTOM_MODE_ENABLED) == 0 ? MavResult.UNSUPPORTED
-                        : setMode(CopterMode.of(s.customMode()), s.customMode());
-                ack(c, SetMode.ID, r);
+                // as 4.7: SET_MODE is a message, not a command: no COMMAND_ACK (use MAV_CMD_DO_SET_MODE for one)
+                if ((s.baseMode() & MavModeFlag.CUSTOM_MODE_ENABLED) != 0) {
+                    setMode(CopterMode.of(s.customMode()), s.customMode());
+                }
             }
         } else if (m instanceof RcChannelsOverride) {
             RcChannelsOverride o = (RcChannelsOverride) m;
@@ -339,7 +360,7 @@ final class GcsProtocol {
                 }
                 int k = kindOf((int) p1);
                 if (k < 0) {
-                    return MavResult.UNSUPPORTED;
+                    return MavResult.FAILED; // as ArduPilot for a message id it has no sender for
                 }
                 // as ArduPilot: accepted, but HOME_POSITION is only sent once a home exists
                 if (k != S_HOME_POSITION || v.homeSet()) {
@@ -365,9 +386,12 @@ final class GcsProtocol {
     }
 
     private int setMode(CopterMode mode, long number) {
-        if (mode == null || !v.modes().supports(mode)) {
-            String name = mode == null ? "mode " + number : mode.name();
-            v.statustext(MavSeverity.WARNING, "Mode change to " + name + " failed: not supported by the embedded vehicle");
+        if (mode == null) {
+            v.statustext(MavSeverity.WARNING, "No such mode " + number); // ArduPilot's notify_no_such_mode
+            return MavResult.FAILED;
+        }
+        if (!v.modes().supports(mode)) {
+            v.statustext(MavSeverity.WARNING, "Mode change to " + mode.name() + " failed: not supported by the embedded vehicle");
             return MavResult.FAILED;
         }
         return v.setMode(mode) == null ? MavResult.ACCEPTED : MavResult.FAILED;
@@ -532,6 +556,10 @@ final class GcsProtocol {
     }
 
     void afterStep(long tick) {
+        if (pendingReached >= 0) {
+            broadcast(new MissionItemReached(pendingReached));
+            pendingReached = -1;
+        }
         recomputeStreams();
         List<Connection> links = v.links;
         if (!links.isEmpty()) {
@@ -577,10 +605,15 @@ final class GcsProtocol {
     /** MAV_CMD_DO_SEND_BANNER. */
     private static final int MAV_CMD_DO_SEND_BANNER = 42428;
 
-    /** ArduCopter's banner (firmware and frame) to one link. */
+    /** ArduCopter's banner (firmware, the board's system id, frame) to one link. */
     void banner(Connection c) {
-        for (String t : ArduCopterTexts.BANNER) {
-            c.send(new Statustext(MavSeverity.INFO, t, 0, 0));
+        List<String> b = ArduCopterTexts.BANNER;
+        c.send(new Statustext(MavSeverity.INFO, b.get(0), 0, 0));
+        // SITL sends a 32-digit hexadecimal board id; ours is made from the vehicle's index, stable over runs
+        c.send(new Statustext(MavSeverity.INFO, String.format(Locale.ROOT, "%032x", 0x4152445553494dL * 1000 + v.index),
+                0, 0));
+        for (int i = 1; i < b.size(); i++) {
+            c.send(new Statustext(MavSeverity.INFO, b.get(i), 0, 0));
         }
     }
 
@@ -600,8 +633,8 @@ final class GcsProtocol {
         }
     }
 
+    /** The land detector changed its mind: nothing is sent (4.7 streams EXTENDED_SYS_STATE only when asked). */
     void landedStateChanged() {
-        broadcast(build(S_EXT_SYS_STATE));
     }
 
     void statustext(int severity, String text) {
@@ -609,13 +642,26 @@ final class GcsProtocol {
         broadcast(new Statustext(severity, t, 0, 0));
     }
 
-    void missionItemReached(int seq) {
-        broadcast(new MissionItemReached(seq));
-        statustext(MavSeverity.INFO, "Reached command #" + seq);
+    /**
+     * A mission item completed. As ArduPilot, MISSION_ITEM_REACHED is queued, not sent at once: when two items
+     * complete in one step (a waypoint and the DO command that starts with the next leg), only the last one is sent.
+     * The text `Reached command #n` is ArduCopter's for waypoints, spline waypoints and LOITER_TIME only.
+     */
+    void missionItemReached(int seq, int command) {
+        pendingReached = seq;
+        if (command == MavCmd.NAV_WAYPOINT || command == MavCmd.NAV_SPLINE_WAYPOINT
+                || command == MavCmd.NAV_LOITER_TIME) {
+            statustext(MavSeverity.INFO, "Reached command #" + seq);
+        }
     }
 
+    /** AP_Mission's start_command text. */
+    void missionCommandStarted(MissionItem it) {
+        statustext(MavSeverity.INFO, "Mission: " + it.seq() + " " + ArduCopterTexts.commandType(it.command()));
+    }
+
+    /** The current item changed: nothing is sent at once (ArduPilot streams MISSION_CURRENT in EXTENDED_STATUS). */
     void missionCurrentChanged(int seq) {
-        broadcast(build(S_MISSION_CURRENT));
     }
 
     private void broadcast(MavlinkMessage m) {
@@ -631,23 +677,34 @@ final class GcsProtocol {
                 // as ArduCopter's base_mode(): GUIDED_ENABLED while the position controller runs, never AUTO_ENABLED
                 Mode m = v.modes().current();
                 int base = MavModeFlag.CUSTOM_MODE_ENABLED | MavModeFlag.STABILIZE_ENABLED | MavModeFlag.MANUAL_INPUT_ENABLED;
-                if (m.runsPositionController()) {
-                    base |= MavModeFlag.GUIDED_ENABLED;
+                if (m.runsPositionController() || v.bootStage() == BootSequence.Stage.BOOT) {
+                    base |= MavModeFlag.GUIDED_ENABLED; // also while booting, as SITL's first heartbeats
                 }
                 if (v.armed()) {
                     base |= MavModeFlag.SAFETY_ARMED;
                 }
                 // vehicle_system_status(): CRITICAL in a failsafe, STANDBY while landed, ACTIVE in the air
-                int status = v.rcFailsafe() || v.battFailsafe() ? MavState.CRITICAL
+                int status = v.bootStage() == BootSequence.Stage.BOOT ? MavState.BOOT
+                        : v.rcFailsafe() || v.battFailsafe() ? MavState.CRITICAL
                         : v.landed() ? MavState.STANDBY : MavState.ACTIVE;
                 return new Heartbeat(2, 3, base, m.id().number(), status, 3);
             }
             case S_SYS_STATUS: {
-                long present = SENSORS | PREARM_CHECK;
-                long enabled = SENSORS;
-                long health = SENSORS;
+                long present = SENSORS_PRESENT | PREARM_CHECK;
+                long enabled = SENSORS_ENABLED;
+                long health = SENSORS_HEALTHY;
                 if (!v.gpsLock()) {
-                    health &= ~0x20L;
+                    health &= ~(0x20L | AHRS); // GPS and AHRS unhealthy until the EKF uses GPS, as SITL
+                }
+                // the position and altitude controllers are enabled and healthy in the modes that use them
+                CopterMode mode = v.modes().current().id();
+                if (!usesXYControl(mode)) {
+                    enabled &= ~XY_CONTROL;
+                    health &= ~XY_CONTROL;
+                }
+                if (!usesXYControl(mode) && mode != CopterMode.ALT_HOLD) {
+                    enabled &= ~Z_CONTROL;
+                    health &= ~Z_CONTROL;
                 }
                 if (v.rcFailsafe()) {
                     health &= ~0x10000L;
@@ -666,9 +723,11 @@ final class GcsProtocol {
             case S_SYSTEM_TIME:
                 return new SystemTime(0, v.timeBootMs());
             case S_GPS_RAW_INT: {
-                boolean lock = v.gpsLock();
-                return new GpsRawInt(v.timeBootMs() * 1000, lock ? 3 : 1, latE7(b), lonE7(b),
-                        (int) Math.round((v.originAltM() + b.z) * 1000), lock ? 121 : 9999, lock ? 200 : 9999,
+                // SITL's simulated GPS: no fix until it is detected, then RTK fixed (6); figures are SITL's constants
+                int fix = v.bootStage().gpsFixType;
+                boolean lock = fix > 0;
+                return new GpsRawInt(v.timeBootMs() * 1000, fix, lock ? latE7(b) : 0, lock ? lonE7(b) : 0,
+                        lock ? (int) Math.round((v.originAltM() + b.z) * 1000) : 0, lock ? 121 : 9999, lock ? 200 : 9999,
                         (int) Math.round(b.groundSpeed() * 100), cogCdeg(b), lock ? 10 : 0,
                         (int) Math.round((v.originAltM() + b.z) * 1000), lock ? 300 : 99999, lock ? 500 : 99999, 40, 0, 0);
             }
@@ -710,7 +769,7 @@ final class GcsProtocol {
                         (float) v.homeY(), (float) -v.homeZ(), new float[] {1, 0, 0, 0}, 0, 0, 0, v.timeBootMs() * 1000);
             }
             case S_EKF: {
-                int flags = v.gpsLock() ? 0x33F : 0x1 | 0x4 | 0x20;
+                int flags = v.bootStage().ekfFlags;
                 return new EkfStatusReport(flags, 0.02f, 0.01f, 0.01f, 0.02f, 0, 0);
             }
             case S_EXT_SYS_STATE: {
@@ -718,7 +777,7 @@ final class GcsProtocol {
                 Mode m = v.modes().current();
                 int ls = v.landed() ? MavLandedState.ON_GROUND : m.isLanding() ? MavLandedState.LANDING
                         : m.isTakingOff() ? MavLandedState.TAKEOFF : MavLandedState.IN_AIR;
-                return new ExtendedSysState(0, ls);
+                return new ExtendedSysState(MAV_VTOL_STATE_MC, ls);
             }
             case S_RC_CHANNELS: {
                 v.rcChannels(rcBuf);
@@ -727,11 +786,10 @@ final class GcsProtocol {
             }
             case S_AUTOPILOT_VERSION:
             default: {
-                long caps = MavProtocolCapability.MISSION_FLOAT | MavProtocolCapability.PARAM_FLOAT
-                        | MavProtocolCapability.MISSION_INT | MavProtocolCapability.COMMAND_INT
-                        | MavProtocolCapability.SET_POSITION_TARGET_LOCAL_NED
-                        | MavProtocolCapability.SET_POSITION_TARGET_GLOBAL_INT | MavProtocolCapability.MAVLINK2
-                        | MavProtocolCapability.PARAM_ENCODE_C_CAST;
+                // exactly ArduCopter SITL 4.7's bits (0xfbef): MISSION_FLOAT, PARAM_FLOAT, MISSION_INT, COMMAND_INT,
+                // FTP, SET_ATTITUDE_TARGET, SET_POSITION_TARGET_LOCAL_NED/GLOBAL_INT, TERRAIN, FLIGHT_TERMINATION,
+                // COMPASS_CALIBRATION, MAVLINK2, MISSION_FENCE, MISSION_RALLY (see docs/vehicle.md for what is served)
+                long caps = ARDUCOPTER_CAPABILITIES;
                 return new AutopilotVersion(caps, SW_VERSION, 0, 0, 0, GIT_HASH.clone(), new byte[8], new byte[8],
                         0, 0, v.sysId, new byte[18]);
             }

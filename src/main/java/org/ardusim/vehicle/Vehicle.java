@@ -97,7 +97,7 @@ public final class Vehicle implements LinkListener {
     private final double originLonDeg;
     private final double originAltM;
     private final double cosOriginLat;
-    private final double gpsLockDelayS;
+    private final BootSequence boot;
     private final Multicopter body = new Multicopter();
     private final Target target = new Target();
     private final Wind wind;
@@ -124,7 +124,16 @@ public final class Vehicle implements LinkListener {
      * TKOFF_SLEW_TIME until the land detector clears), measured on SITL 4.7 by scripts/conformance.
      */
     static final double TAKEOFF_GROUND_S = 1.0;
+    /**
+     * Touchdown to "landed" (ON_GROUND, STANDBY): ArduCopter's land detector wants its conditions (throttle at the
+     * lower limit, not accelerating, slow descent) for LAND_DETECTOR_TRIGGER_SEC = 1 s, and they hold about 0.5 s
+     * after touchdown: 1.5 s on SITL 4.7.
+     */
+    static final double LAND_DETECT_S = 1.5;
+    /** Landed to disarmed in LAND and RTL: the motors spool down to ground idle first (0.7–1.0 s on SITL 4.7). */
+    static final double SPOOL_DOWN_S = 1.0;
     private double takeoffSpoolS;
+    private long landedSinceTick;
     private boolean preArmPassed;
     private boolean reportPreArmSoon;
     private double lastPreArmDisplayS;
@@ -156,7 +165,7 @@ public final class Vehicle implements LinkListener {
         this.originLonDeg = home.lonDeg();
         this.originAltM = home.altM();
         this.cosOriginLat = Math.cos(Math.toRadians(home.latDeg()));
-        this.gpsLockDelayS = gpsLockDelayS;
+        this.boot = new BootSequence(gpsLockDelayS);
         this.homeHeadingDeg = home.headingDeg();
         this.wind = new Wind(seed);
         body.placeOnGround(0, 0, home.headingDeg());
@@ -173,8 +182,9 @@ public final class Vehicle implements LinkListener {
     void step() {
         drainInbox();
         double t = timeS();
-        if (!gpsLock && t >= gpsLockDelayS) {
-            becomeReady();
+        BootSequence.Stage entered = boot.update(t);
+        if (entered != null) {
+            bootStage(entered);
         }
         updateRc();
         checkFailsafes();
@@ -248,8 +258,9 @@ public final class Vehicle implements LinkListener {
             down = body.z <= 0.02 && Math.abs(body.vz) < 0.15 && body.manualThrustOverWeight < 0.9;
         }
         landedTimerS = down ? landedTimerS + dt : 0;
-        if (landedTimerS >= 1.0) {
+        if (landedTimerS >= LAND_DETECT_S) {
             landed = true;
+            landedSinceTick = tick;
             landedTimerS = 0;
             gcs.landedStateChanged();
         }
@@ -455,26 +466,38 @@ public final class Vehicle implements LinkListener {
     // ---------------------------------------------------------------- readiness and arming
 
     /**
-     * The readiness delay has passed: what SITL says and publishes once its EKF uses GPS: the EKF origin (and so
-     * GPS_GLOBAL_ORIGIN and home), the EKF and GPS flags of a position estimate, then the pre-arm checks pass.
+     * A boot stage was reached: SITL's texts for it; at READY (the readiness delay has passed) what SITL publishes
+     * once its EKF uses GPS: the EKF origin (GPS_GLOBAL_ORIGIN) and home; the pre-arm checks then pass.
      */
-    private void becomeReady() {
-        gpsLock = true;
-        homeSet = true;
-        for (String text : ArduCopterTexts.READY) {
+    private void bootStage(BootSequence.Stage stage) {
+        for (String text : ArduCopterTexts.boot(stage, originAltM)) {
             statustext(MavSeverity.INFO, text);
         }
-        gcs.originSet();
-        gcs.homeChanged();
+        if (stage == BootSequence.Stage.READY) {
+            gpsLock = true;
+            homeSet = true;
+            gcs.originSet();
+            gcs.homeChanged();
+        }
     }
 
-    /** ArduPilot's pre-arm checks (AP_Notify's pre_arm_check flag): the first failing one, or null when they pass. */
+    BootSequence.Stage bootStage() {
+        return boot.stage();
+    }
+
+    /**
+     * ArduPilot's pre-arm checks (AP_Notify's pre_arm_check flag): the first failing one, or null when they pass.
+     * Without prefix: ArduPilot reports it as "PreArm: ..." on its own and as "Arm: ..." when arming is refused.
+     */
     String preArmFailure() {
         if (!gpsLock) {
             return ArduCopterTexts.NOT_READY;
         }
         if (battFailsafe) {
-            return "PreArm: Battery failsafe";
+            return "Battery failsafe";
+        }
+        if (modes.current().id() == CopterMode.AUTO && !runner.hasNavItems()) {
+            return "Mode requires mission"; // AP_Arming_Copter's mode check
         }
         return null;
     }
@@ -504,7 +527,7 @@ public final class Vehicle implements LinkListener {
             reportPreArmSoon = false;
             lastPreArmDisplayS = t;
             if (!pass && !armed && param(P_ARMING_CHECK) != 0) {
-                statustext(MavSeverity.CRITICAL, failure);
+                statustext(MavSeverity.CRITICAL, "PreArm: " + failure);
             }
         }
     }
@@ -518,7 +541,7 @@ public final class Vehicle implements LinkListener {
         if (!force && param(P_ARMING_CHECK) != 0) {
             String failure = preArmFailure();
             if (failure != null) {
-                return failure;
+                return "Arm: " + failure;
             }
             if (!m.allowsArming()) {
                 return "Arm: Mode not armable";
@@ -540,8 +563,7 @@ public final class Vehicle implements LinkListener {
             homeSet = true;
             gcs.homeChanged();
         }
-        statustext(MavSeverity.INFO, "Arming motors");
-        gcs.heartbeatNow();
+        statustext(MavSeverity.INFO, "Arming motors"); // no extra HEARTBEAT: ArduCopter sends one on mode changes only
         return null;
     }
 
@@ -554,8 +576,8 @@ public final class Vehicle implements LinkListener {
         landed = true;
         body.thrust = 0;
         target.resetTo(body);
+        runner.reset(); // as AP_Arming_Copter::disarm
         statustext(MavSeverity.INFO, "Disarming motors");
-        gcs.heartbeatNow();
     }
 
     // ---------------------------------------------------------------- API for the modes
@@ -580,10 +602,16 @@ public final class Vehicle implements LinkListener {
         return landed;
     }
 
+    /** Landed for long enough that the motors reached ground idle: LAND and RTL disarm then, as ArduCopter. */
+    public boolean spooledDownAfterLanding() {
+        return landed && tick - landedSinceTick >= Math.round(SPOOL_DOWN_S / dt);
+    }
+
     public void setLanded(boolean l) {
         takeoffSpoolS = 0;
         if (landed != l) {
             landed = l;
+            landedSinceTick = tick;
             landedTimerS = 0;
             gcs.landedStateChanged();
         }
@@ -747,21 +775,36 @@ public final class Vehicle implements LinkListener {
         return homeHeadingDeg;
     }
 
+    /** A mission item completed (ModeAuto for navigation items; DO commands complete as they start). */
     public void missionItemReached(int seq) {
-        gcs.missionItemReached(seq);
+        gcs.missionItemReached(seq, runner.item(seq).command());
     }
 
+    /** A navigation item started: AP_Mission's "Mission: N Type" and MISSION_CURRENT. */
     public void missionCurrentChanged(int seq) {
+        gcs.missionCommandStarted(runner.item(seq));
         gcs.missionCurrentChanged(seq);
     }
 
-    /** The mission ran out of items (ArduCopter sends no text for it; MISSION_CURRENT says COMPLETE). */
-    public void missionComplete() {
-        gcs.missionCurrentChanged(runner.reported());
+    /** A DO_JUMP was taken: AP_Mission's "Mission: N Jump runs/total". */
+    public void missionJumped(MissionItem jump, int runs) {
+        int total = (int) jump.param2();
+        statustext(MavSeverity.INFO, "Mission: " + jump.seq() + " Jump " + runs + "/"
+                + (total < 0 ? "unlimited" : Integer.toString(total)));
     }
 
-    /** DO commands of a running mission. */
+    /** The mission ran out of items: ArduCopter sends no text for it; the streamed MISSION_CURRENT says COMPLETE. */
+    public void missionComplete() {
+    }
+
+    /** DO commands of a running mission: started ("Mission: N Type"), run, and complete at once (reached). */
     public void runMissionDo(MissionItem it) {
+        gcs.missionCommandStarted(it);
+        runDoCommand(it);
+        gcs.missionItemReached(it.seq(), it.command());
+    }
+
+    private void runDoCommand(MissionItem it) {
         switch (it.command()) {
             case MavCmd.DO_CHANGE_SPEED:
                 changeSpeed(it.param1(), it.param2());
@@ -893,7 +936,8 @@ public final class Vehicle implements LinkListener {
         gcs.heartbeatNow();
     }
 
-    void statustext(int severity, String text) {
+    /** A STATUSTEXT to every link (modes use it for ArduCopter's own texts). */
+    public void statustext(int severity, String text) {
         gcs.statustext(severity, text);
     }
 

@@ -21,7 +21,7 @@ import org.junit.jupiter.api.Test;
  * Needs pymavlink (skipped without it, except on CI).
  */
 class ConformanceTest {
-    private static final double SPEEDUP = 10;
+    private static final double SPEEDUP = 5;
     /** Vehicle seconds before the vehicle is ready: long enough for the harness to see it not ready yet. */
     private static final double READY_DELAY_S = 30;
 

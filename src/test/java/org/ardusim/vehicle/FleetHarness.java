@@ -23,7 +23,12 @@ final class FleetHarness implements AutoCloseable {
     Fleet fleet;
 
     Fleet start(int count, double speedup) throws IOException {
-        fleet = Fleet.start(FleetConfig.of(count).withBasePort(0).withSpeedup(speedup).withGpsLockDelayS(0.5));
+        return start(count, speedup, 0.5);
+    }
+
+    /** A fleet whose vehicles become ready to arm {@code readyDelayS} (vehicle time) after boot. */
+    Fleet start(int count, double speedup, double readyDelayS) throws IOException {
+        fleet = Fleet.start(FleetConfig.of(count).withBasePort(0).withSpeedup(speedup).withGpsLockDelayS(readyDelayS));
         open.add(fleet);
         return fleet;
     }

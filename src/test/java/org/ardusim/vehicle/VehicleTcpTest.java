@@ -97,10 +97,7 @@ class VehicleTcpTest {
         g.mark();
         g.command(MavCmd.REQUEST_MESSAGE, AutopilotVersion.ID);
         AutopilotVersion av = g.next(AutopilotVersion.class, T);
-        assertThat(av.capabilities() & 4).as("MISSION_INT").isNotZero();
-        assertThat(av.capabilities() & 8).as("COMMAND_INT").isNotZero();
-        assertThat(av.capabilities() & 8192).as("MAVLINK2").isNotZero();
-        assertThat(av.capabilities() & 131072).as("PARAM_ENCODE_C_CAST").isNotZero();
+        assertThat(av.capabilities()).as("exactly ArduCopter SITL 4.7's capability bits").isEqualTo(0xfbefL);
     }
 
     @Test
@@ -151,11 +148,11 @@ class VehicleTcpTest {
         assertThat(g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.ACRO.number()))
                 .isEqualTo(MavResult.FAILED);
         assertThat(g.awaitText("Mode change to ACRO failed", T).text()).contains("not supported");
-        // AUTO without a mission is refused with the reason
+        // in flight, AUTO without a mission is refused with ArduCopter's words
         g.mark();
         assertThat(g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.AUTO.number()))
                 .isEqualTo(MavResult.FAILED);
-        g.awaitText("Mode change to AUTO failed: no mission", T);
+        g.awaitText("Mode change to AUTO failed: init failed", T);
     }
 
     @Test
@@ -263,9 +260,11 @@ class VehicleTcpTest {
             final int seq = i;
             MissionItemInt got = g.next(MissionItemInt.class, x -> x.seq() == seq, T);
             assertThat(got.command()).isEqualTo(items.get(i).command());
-            assertThat(got.x()).isEqualTo(items.get(i).x());
-            assertThat(got.y()).isEqualTo(items.get(i).y());
-            assertThat(got.z()).isEqualTo(items.get(i).z());
+            // as ArduCopter: commands without a location (RTL, DO_CHANGE_SPEED) come back at 0, 0, 0
+            boolean located = got.command() != MavCmd.NAV_RETURN_TO_LAUNCH && got.command() != MavCmd.DO_CHANGE_SPEED;
+            assertThat(got.x()).isEqualTo(located ? items.get(i).x() : 0);
+            assertThat(got.y()).isEqualTo(located ? items.get(i).y() : 0);
+            assertThat(got.z()).isEqualTo(located ? items.get(i).z() : 0);
             assertThat(got.param2()).isEqualTo(items.get(i).param2());
         }
         // legacy float download of item 2
@@ -325,7 +324,8 @@ class VehicleTcpTest {
         takeoff(g, 10);
         g.send(new MissionSetCurrent(1, 1, 2));
         setMode(g, CopterMode.AUTO);
-        for (int seq : new int[] {2, 4, 5}) {
+        // as ArduCopter: waypoint 2 and the DO_CHANGE_SPEED after it complete in one step, only 3 is reported
+        for (int seq : new int[] {3, 4, 5}) {
             g.next(MissionItemReached.class, r -> r.seq() == seq, Duration.ofSeconds(60));
         }
         g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) == 0, Duration.ofSeconds(60));
@@ -535,10 +535,10 @@ class VehicleTcpTest {
     void armingIsRefusedWithReasonInLand() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);
-        g.next(Heartbeat.class, T);
+        g.awaitText("EKF3 IMU0 is using GPS", T); // ready: the pre-arm checks pass, the arm checks come next
         setMode(g, CopterMode.LAND);
         assertThat(g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1)).isEqualTo(MavResult.FAILED);
-        g.awaitText("Mode not armable", T);
+        assertThat(g.awaitText("Mode not armable", T).text()).isEqualTo("Arm: Mode not armable");
         // armed on the ground without take-off: disarms by itself after DISARM_DELAY
         long deadline = System.nanoTime() + T.toNanos();
         while (g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.GUIDED.number())

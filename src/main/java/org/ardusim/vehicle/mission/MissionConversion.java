@@ -21,7 +21,8 @@ public final class MissionConversion {
 
     /** Commands whose x, y, z are a location (AP_Mission's {@code stored_in_location}), of those we accept. */
     public static boolean hasLocation(int command) {
-        return MissionItem.isNavCommand(command) && command != MavCmd.NAV_DELAY || command == MavCmd.DO_SET_HOME;
+        return MissionItem.isNavCommand(command) && command != MavCmd.NAV_DELAY
+                && command != MavCmd.NAV_RETURN_TO_LAUNCH || command == MavCmd.DO_SET_HOME;
     }
 
     /** MAV_MISSION_ACCEPTED, or the result ArduPilot refuses the item with. */

@@ -1,12 +1,14 @@
 package org.ardusim.vehicle.mission;
 
+import java.util.ArrayList;
 import java.util.List;
 import org.ardusim.mavlink.MavCmd;
 
 /**
  * Mission sequencing, apart from executing commands (as ArduPilot's AP_Mission): which navigation item is current,
- * DO_JUMP repeat counters, and the DO commands that start together with a navigation command (those that follow it
- * up to the next navigation command, as ArduPilot runs them). The executor is told what to start.
+ * DO_JUMP repeat counters, the DO commands that start together with a navigation command (those that precede it,
+ * after the previous navigation command, as AP_Mission's advance runs them), the mission state (stopped, running,
+ * complete) that MISSION_CURRENT reports. The executor is told what to start.
  */
 public final class MissionRunner {
     /** Executes what the runner hands over. */
@@ -14,6 +16,10 @@ public final class MissionRunner {
         void startNav(MissionItem item);
 
         void runDo(MissionItem item);
+
+        /** A DO_JUMP was taken for the {@code runs}-th time. */
+        default void jumped(MissionItem jump, int runs) {
+        }
     }
 
     /** AP_Mission's mission state: what MISSION_CURRENT's mission_state reports. */
@@ -49,6 +55,13 @@ public final class MissionRunner {
 
     public State state() {
         return state;
+    }
+
+    /** Disarmed: ArduCopter resets the mission (no current item, jump counters cleared; the state is kept). */
+    public void reset() {
+        current = 1;
+        touched = false;
+        jumpCounts = new int[items.size()];
     }
 
     /** AUTO was left: a running mission stops (a complete one stays complete). */
@@ -120,9 +133,18 @@ public final class MissionRunner {
         return false;
     }
 
-    /** Starts the navigation item at or after {@code from} (following jumps); false when the mission is over. */
+    /**
+     * Starts the navigation item at or after {@code from} (following jumps); false when the mission is over. As
+     * AP_Mission's advance: the DO commands met on the way (those between the previous navigation item and this one)
+     * start first, in order, then the navigation item — so a DO_CHANGE_SPEED placed after waypoint N takes effect
+     * on the leg from N to N+1.
+     */
     public boolean startFrom(int from, Executor ex) {
-        int seq = resolve(from, true);
+        List<MissionItem> dos = new ArrayList<>();
+        int seq = resolve(from, true, dos, ex);
+        for (MissionItem d : dos) {
+            ex.runDo(d);
+        }
         if (seq < 0) {
             state = State.COMPLETE;
             return false;
@@ -131,13 +153,6 @@ public final class MissionRunner {
         current = seq;
         touched = true;
         ex.startNav(items.get(seq));
-        for (int i = seq + 1; i < items.size(); i++) {
-            MissionItem it = items.get(i);
-            if (it.isNav() || it.command() == MavCmd.DO_JUMP) {
-                break;
-            }
-            ex.runDo(it);
-        }
         return true;
     }
 
@@ -153,6 +168,11 @@ public final class MissionRunner {
     }
 
     private int resolve(int from, boolean commit) {
+        return resolve(from, commit, null, null);
+    }
+
+    /** The next navigation item from {@code from}, following DO_JUMPs; DO commands met go into {@code dos}. */
+    private int resolve(int from, boolean commit, List<MissionItem> dos, Executor ex) {
         int[] counts = commit ? jumpCounts : jumpCounts.clone();
         int i = from;
         int guard = 0;
@@ -166,9 +186,14 @@ public final class MissionRunner {
                 int repeat = (int) it.param2();
                 if (repeat < 0 || counts[i] < repeat) {
                     counts[i]++;
+                    if (ex != null) {
+                        ex.jumped(it, counts[i]);
+                    }
                     i = target;
                     continue;
                 }
+            } else if (dos != null) {
+                dos.add(it);
             }
             i++;
         }

@@ -23,14 +23,14 @@ final class LandNav {
         holdXY = holdPosition;
     }
 
-    /** Returns true once landed (and disarmed). */
+    /** Returns true once landed (disarmed once the motors spooled down, Vehicle.spooledDownAfterLanding). */
     boolean run(double dt) {
         if (v.landed()) {
-            if (v.armed()) {
+            if (v.armed() && v.spooledDownAfterLanding()) {
                 v.disarm("Land complete");
             }
             v.groundIdle();
-            return true;
+            return !v.armed();
         }
         v.flyTarget();
         Target t = v.target();

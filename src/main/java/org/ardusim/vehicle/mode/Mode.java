@@ -24,8 +24,12 @@ public abstract class Mode {
 
     public abstract CopterMode id();
 
-    /** Prepares to take over; returns null when the mode can be entered, else the reason it cannot. */
-    public String init() {
+    /**
+     * Prepares to take over; returns null when the mode can be entered, else the reason it cannot (ArduCopter's
+     * words: "init failed" for most). {@code ignoreChecks} is true while disarmed: ArduCopter then lets any mode be
+     * entered and leaves the checks to arming.
+     */
+    public String init(boolean ignoreChecks) {
         return null;
     }
 

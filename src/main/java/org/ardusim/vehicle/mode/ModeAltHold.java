@@ -19,7 +19,7 @@ public final class ModeAltHold extends Mode {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         return null;
     }

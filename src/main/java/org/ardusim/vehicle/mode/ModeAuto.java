@@ -2,6 +2,7 @@ package org.ardusim.vehicle.mode;
 
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mavlink.MavCmd;
+import org.ardusim.mavlink.MavSeverity;
 import org.ardusim.vehicle.Vehicle;
 import org.ardusim.vehicle.dynamics.Target;
 import org.ardusim.vehicle.mission.MissionItem;
@@ -55,15 +56,16 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         MissionRunner r = v.missionRunner();
-        if (!r.hasNavItems()) {
-            return "no mission";
+        if (!r.hasNavItems() && !ignoreChecks) {
+            return "init failed";
         }
-        if (v.armed() && v.landed()) {
+        if (v.armed() && v.landed() && r.hasNavItems()) {
             MissionItem first = r.item(Math.max(1, Math.min(r.current(), r.size() - 1)));
             if (first.command() != MavCmd.NAV_TAKEOFF) {
-                return "Missing Takeoff Cmd";
+                v.statustext(MavSeverity.CRITICAL, "Auto: Missing Takeoff Cmd");
+                return "init failed";
             }
         }
         v.target().resetTo(v.body());
@@ -130,6 +132,9 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
     @Override
     public void run(double dt) {
         if (!v.armed()) {
+            if (!started && !v.missionRunner().hasNavItems()) {
+                begin(1); // as ArduCopter: AUTO entered disarmed without a mission completes it at once
+            }
             v.groundIdle();
             return;
         }
@@ -346,6 +351,11 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
         v.runMissionDo(it);
     }
 
+    @Override
+    public void jumped(MissionItem jump, int runs) {
+        v.missionJumped(jump, runs);
+    }
+
     public SubMode subMode() {
         return sub;
     }
@@ -373,5 +383,12 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
     @Override
     public boolean isTakingOff() {
         return sub == SubMode.TAKEOFF;
+    }
+
+    /** ArduCopter's ModeAuto::is_landing: a NAV_LAND (also its approach), or the landing of an RTL item. */
+    @Override
+    public boolean isLanding() {
+        return sub == SubMode.LAND || sub == SubMode.LAND_APPROACH
+                || (sub == SubMode.RTL && rtl.state() == RtlNav.State.LAND);
     }
 }

@@ -20,7 +20,7 @@ public final class ModeBrake extends Mode {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         stopped = false;
         return null;

@@ -31,7 +31,7 @@ public final class ModeGuided extends Mode {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         if (v.landed()) {
             sub = SubMode.IDLE;

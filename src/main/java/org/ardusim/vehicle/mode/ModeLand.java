@@ -18,7 +18,7 @@ public final class ModeLand extends Mode {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         land.start(v.body().x, v.body().y, v.hasPosition());
         return null;

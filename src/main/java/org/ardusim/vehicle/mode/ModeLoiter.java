@@ -23,7 +23,7 @@ public final class ModeLoiter extends Mode {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         holding = false;
         return null;

@@ -22,9 +22,9 @@ public final class ModeRtl extends Mode {
     }
 
     @Override
-    public String init() {
-        if (!v.homeSet()) {
-            return "home not set";
+    public String init(boolean ignoreChecks) {
+        if (!v.homeSet() && !ignoreChecks) {
+            return "init failed";
         }
         rtl.start();
         return null;
@@ -43,6 +43,18 @@ public final class ModeRtl extends Mode {
     public void exit() {
         rtl.stop();
         wp.stop();
+    }
+
+    /** ArduCopter's RTL is landing in its last state only (not in FINAL_DESCENT). */
+    @Override
+    public boolean isLanding() {
+        return rtl.state() == RtlNav.State.LAND;
+    }
+
+    /** ArduCopter's RTL returns before its controllers while disarmed: no GUIDED_ENABLED flag then. */
+    @Override
+    public boolean runsPositionController() {
+        return v.armed();
     }
 
     @Override

@@ -7,7 +7,8 @@ import org.ardusim.vehicle.Vehicle;
 
 /**
  * The one place where the flight mode changes: checks → new.init → old.exit → swap. On failure the vehicle stays
- * in its old mode and the reason is returned (the caller reports "Mode change to X failed: reason").
+ * in its old mode and the reason is returned (the caller reports "Mode change to X failed: reason"). As ArduCopter,
+ * the checks apply only while armed: a disarmed vehicle enters any mode it has.
  */
 public final class ModeSwitcher {
     private final Vehicle v;
@@ -48,10 +49,12 @@ public final class ModeSwitcher {
         if (next == current) {
             return null;
         }
-        if (next.requiresPosition() && !v.hasPosition()) {
+        // as Copter::set_mode: disarmed, any mode may be entered (the arming checks come later)
+        boolean ignoreChecks = !v.armed();
+        if (!ignoreChecks && next.requiresPosition() && !v.hasPosition()) {
             return "requires position";
         }
-        String refused = next.init();
+        String refused = next.init(ignoreChecks);
         if (refused != null) {
             return refused;
         }

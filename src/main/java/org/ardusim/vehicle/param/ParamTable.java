@@ -7,14 +7,13 @@ import java.io.InputStreamReader;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
 /**
- * The parameter registry: every parameter a vehicle serves, in index order (alphabetical, like SITL's list),
+ * The parameter registry: every parameter a vehicle serves, in SITL's index order (AP_Param's order: FORMAT_VERSION first),
  * immutable and shared by all vehicles. Built once from ArduCopter SITL 4.7's reported defaults (the resource
  * {@code sitl-param-defaults.csv}, what that SITL reported at boot) overlaid with {@link KnownParams}, which
  * adds range, unit and doc for the parameters the embedded vehicle acts on (and a few SITL does not list, such
@@ -104,8 +103,7 @@ public final class ParamTable {
             int type = sitl != null ? sitl.type() : k.type();
             byName.put(k.name(), new ParamDef(k.name(), def, k.min(), k.max(), k.unit(), k.doc(), type, true));
         }
-        List<ParamDef> list = new ArrayList<>(byName.values());
-        Collections.sort(list, (a, b) -> a.name().compareTo(b.name()));
-        return new ParamTable(list);
+        // SITL's own index order (the CSV's order), so that PARAM_REQUEST_READ by index answers as SITL does
+        return new ParamTable(new ArrayList<>(byName.values()));
     }
 }

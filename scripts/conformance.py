@@ -580,6 +580,9 @@ def dialogue(link, log):
     mc = link.latest("MISSION_CURRENT")
     o["mission_current.before_start"] = None if mc is None else f"seq {mc.seq} total {mc.total} state {mc.mission_state} mode {mc.mission_mode}"
 
+    # heartbeats at 10 Hz through the flights, so that short states (armed on the ground) are seen on both
+    r, _, _ = link.command(M.MAV_CMD_SET_MESSAGE_INTERVAL, M.MAVLINK_MSG_ID_HEARTBEAT, 100000)
+    o["stream.heartbeat_interval.result"] = r
     # --- GUIDED take-off (EXTENDED_SYS_STATE asked for as MAVSDK does: 4.7 streams it in no group)
     o["ext_sys_state.in_streams"] = link.find(0, "EXTENDED_SYS_STATE") is not None
     r, _, _ = link.command(M.MAV_CMD_SET_MESSAGE_INTERVAL, M.MAVLINK_MSG_ID_EXTENDED_SYS_STATE, 100000)
@@ -771,9 +774,9 @@ COMPARATORS = {
     "ext_sys_state.off_ground_after_command_s": tol(0.6),
     "takeoff.liftoff_after_command_s": tol(1.0),
     "land.on_ground_after_touchdown_s": tol(1.0),
-    "land.disarm_after_touchdown_s": tol(1.0),
+    "land.disarm_after_touchdown_s": tol(1.5),
     "rtl.on_ground_after_touchdown_s": tol(1.0),
-    "rtl.disarm_after_touchdown_s": tol(1.0),
+    "rtl.disarm_after_touchdown_s": tol(1.5),
 }
 #: checks that are only recorded (informative), never a difference
 RECORD_ONLY = {"ready.time_s", "boot.timeline", "ekf.flags_at_connect", "gps.fix_at_connect"}

@@ -204,14 +204,17 @@ def start_embedded(cmd, port, speedup, gps_delay, workdir):
 
 # ----------------------------------------------------------------------------------------------- the dialogue
 
+LAT_E7, LON_E7 = int(HOME[0] * 1e7), int(HOME[1] * 1e7)
+REL = M.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
+#: home and a take-off to 10 m, as MissionPlanner starts every mission (seq, frame, command, p1..p4, x, y, z)
+HOME_AND_TAKEOFF = [(0, M.MAV_FRAME_GLOBAL, M.MAV_CMD_NAV_WAYPOINT, 0, 0, 0, 0, LAT_E7, LON_E7, HOME[2]),
+                    (1, REL, M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 10)]
+
+
 def mission_items_all_types():
     """Every item type the project writes (mission/MissionPlanner, mission/MissionItem), as MISSION_ITEM_INT."""
-    lat, lon = int(HOME[0] * 1e7), int(HOME[1] * 1e7)
-    rel = M.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
-    return [
-        # seq, frame, command, p1..p4, x, y, z
-        (0, M.MAV_FRAME_GLOBAL, M.MAV_CMD_NAV_WAYPOINT, 0, 0, 0, 0, lat, lon, HOME[2]),
-        (1, rel, M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 10),
+    lat, lon, rel = LAT_E7, LON_E7, REL
+    return HOME_AND_TAKEOFF + [
         (2, M.MAV_FRAME_MISSION, M.MAV_CMD_DO_CHANGE_SPEED, 1, 5, -1, 0, 0, 0, 0),
         (3, rel, M.MAV_CMD_NAV_WAYPOINT, 2, 2, 0, 0, lat + 2700, lon, 10),
         (4, rel, M.MAV_CMD_NAV_SPLINE_WAYPOINT, 0, 2, 0, 0, lat + 2700, lon + 3500, 12),
@@ -224,11 +227,8 @@ def mission_items_all_types():
 
 def mission_items_flight():
     """A short mission flown to its end: take-off, two legs with a speed change between them, a last waypoint."""
-    lat, lon = int(HOME[0] * 1e7), int(HOME[1] * 1e7)
-    rel = M.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
-    return [
-        (0, M.MAV_FRAME_GLOBAL, M.MAV_CMD_NAV_WAYPOINT, 0, 0, 0, 0, lat, lon, HOME[2]),
-        (1, rel, M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 10),
+    lat, lon, rel = LAT_E7, LON_E7, REL
+    return HOME_AND_TAKEOFF + [
         (2, rel, M.MAV_CMD_NAV_WAYPOINT, 0, 2, 0, 0, lat + 1800, lon, 10),
         (3, M.MAV_FRAME_MISSION, M.MAV_CMD_DO_CHANGE_SPEED, 1, 5, -1, 0, 0, 0, 0),
         (4, rel, M.MAV_CMD_NAV_WAYPOINT, 0, 2, 0, 0, lat + 1800, lon + 2300, 10),
@@ -627,7 +627,9 @@ def dialogue(link, log):
     o["mission_current.auto_sequence"] = [v for _, v in mcs]
     o["mission.reached"] = [m.seq for _, m in link.all(i_auto, "MISSION_ITEM_REACHED")]
     o["text.mission"] = [norm_text(t) for t in link.texts(i_auto)]
-    o["heartbeat.auto_sequence"] = [v for _, v in transitions(link, i_auto, "HEARTBEAT", hb_key)]
+    i_auto_hb = link.find(i_auto, "HEARTBEAT", lambda m: m.custom_mode == 3)
+    o["heartbeat.auto_sequence"] = [v for _, v in transitions(link, i_auto_hb[0] if i_auto_hb else len(link.log),
+                                                              "HEARTBEAT", hb_key)]
     o["ext_sys_state.auto"] = [v for _, v in transitions(link, i_auto, "EXTENDED_SYS_STATE", lambda m: m.landed_state)]
 
     # --- LAND: touchdown, landed state, disarm

@@ -1,6 +1,8 @@
 package org.ardusim.vehicle;
 
+import static org.ardusim.vehicle.FleetHarness.LON;
 import static org.ardusim.vehicle.FleetHarness.T;
+import static org.ardusim.vehicle.FleetHarness.latE7;
 import static org.ardusim.vehicle.FleetHarness.setMode;
 import static org.ardusim.vehicle.FleetHarness.streams;
 import static org.ardusim.vehicle.FleetHarness.takeoff;
@@ -46,8 +48,6 @@ import org.junit.jupiter.api.Test;
  */
 class ArduCopterWireTest {
     private static final long PREARM = 0x10000000L;
-    private static final double LAT = 39.482;
-    private static final double LON = -0.346;
     private FleetHarness h;
 
     @BeforeEach
@@ -58,10 +58,6 @@ class ArduCopterWireTest {
     @AfterEach
     void tearDown() throws Exception {
         h.close();
-    }
-
-    private static int latE7(double north) {
-        return (int) Math.round((LAT + Math.toDegrees(north / 6378137.0)) * 1e7);
     }
 
     private static MissionItemInt item(int seq, int frame, int cmd, float p1, float p2, double north, float alt) {

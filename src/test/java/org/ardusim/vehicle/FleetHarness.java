@@ -13,11 +13,16 @@ import org.ardusim.mavlink.MavCmd;
 import org.ardusim.mavlink.MavDataStream;
 import org.ardusim.mavlink.MavModeFlag;
 import org.ardusim.mavlink.MavResult;
+import org.ardusim.mavlink.messages.GlobalPositionInt;
 import org.ardusim.mavlink.messages.RequestDataStream;
 
 /** Starts fleets on ephemeral ports, opens test GCS links, and checks that nothing is left running afterwards. */
 final class FleetHarness implements AutoCloseable {
     static final Duration T = Duration.ofSeconds(20);
+    /** The default home (Home.DEFAULT), for the local-metre helpers below. */
+    static final double LAT = 39.482;
+    static final double LON = -0.346;
+
     private final Set<String> threadsBefore = threadNames();
     private final List<AutoCloseable> open = new ArrayList<>();
     Fleet fleet;
@@ -42,6 +47,22 @@ final class FleetHarness implements AutoCloseable {
     static Set<String> threadNames() {
         return Thread.getAllStackTraces().keySet().stream().filter(Thread::isAlive).map(Thread::getName)
                 .filter(n -> n.startsWith("ardusim-") || n.startsWith("test-gcs")).collect(Collectors.toSet());
+    }
+
+    static int latE7(double north) {
+        return (int) Math.round((LAT + Math.toDegrees(north / 6378137.0)) * 1e7);
+    }
+
+    static int lonE7(double east) {
+        return (int) Math.round((LON + Math.toDegrees(east / (6378137.0 * Math.cos(Math.toRadians(LAT))))) * 1e7);
+    }
+
+    static double northOf(GlobalPositionInt p) {
+        return Math.toRadians(p.lat() / 1e7 - LAT) * 6378137.0;
+    }
+
+    static double eastOf(GlobalPositionInt p) {
+        return Math.toRadians(p.lon() / 1e7 - LON) * 6378137.0 * Math.cos(Math.toRadians(LAT));
     }
 
     /** Streams everything at {@code hz}. */

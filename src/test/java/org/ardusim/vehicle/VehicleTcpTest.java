@@ -1,6 +1,10 @@
 package org.ardusim.vehicle;
 
 import static org.ardusim.vehicle.FleetHarness.T;
+import static org.ardusim.vehicle.FleetHarness.eastOf;
+import static org.ardusim.vehicle.FleetHarness.latE7;
+import static org.ardusim.vehicle.FleetHarness.lonE7;
+import static org.ardusim.vehicle.FleetHarness.northOf;
 import static org.ardusim.vehicle.FleetHarness.setMode;
 import static org.ardusim.vehicle.FleetHarness.streams;
 import static org.ardusim.vehicle.FleetHarness.takeoff;
@@ -46,8 +50,6 @@ import org.junit.jupiter.api.Test;
 
 /** The embedded fleet seen from a ground station over real TCP sockets (speed-up 20). */
 class VehicleTcpTest {
-    private static final double LAT = 39.482;
-    private static final double LON = -0.346;
     private FleetHarness h;
 
     @BeforeEach
@@ -58,22 +60,6 @@ class VehicleTcpTest {
     @AfterEach
     void tearDown() throws Exception {
         h.close();
-    }
-
-    private static int latE7(double north) {
-        return (int) Math.round((LAT + Math.toDegrees(north / 6378137.0)) * 1e7);
-    }
-
-    private static int lonE7(double east) {
-        return (int) Math.round((LON + Math.toDegrees(east / (6378137.0 * Math.cos(Math.toRadians(LAT))))) * 1e7);
-    }
-
-    private static double northOf(GlobalPositionInt p) {
-        return Math.toRadians(p.lat() / 1e7 - LAT) * 6378137.0;
-    }
-
-    private static double eastOf(GlobalPositionInt p) {
-        return Math.toRadians(p.lon() / 1e7 - LON) * 6378137.0 * Math.cos(Math.toRadians(LAT));
     }
 
     @Test

@@ -122,19 +122,33 @@ public abstract class Mode {
         return false;
     }
 
-    /** DO_CHANGE_SPEED ground (or air) speed, m/s; false when the mode has no navigation speed. */
-    public boolean setSpeedXY(double speedMps) {
+    /** The mode navigates at WPNAV speeds that DO_CHANGE_SPEED may change (ArduCopter: AUTO, GUIDED, RTL). */
+    protected boolean hasNavigationSpeeds() {
         return false;
+    }
+
+    /** DO_CHANGE_SPEED ground (or air) speed, m/s, until the mode is left; false when it has no navigation speed. */
+    public boolean setSpeedXY(double speedMps) {
+        if (hasNavigationSpeeds()) {
+            v.overrideSpeedXY(speedMps);
+        }
+        return hasNavigationSpeeds();
     }
 
     /** DO_CHANGE_SPEED climb speed, m/s. */
     public boolean setSpeedUp(double speedMps) {
-        return false;
+        if (hasNavigationSpeeds()) {
+            v.overrideSpeedUp(speedMps);
+        }
+        return hasNavigationSpeeds();
     }
 
     /** DO_CHANGE_SPEED descent speed, m/s. */
     public boolean setSpeedDown(double speedMps) {
-        return false;
+        if (hasNavigationSpeeds()) {
+            v.overrideSpeedDown(speedMps);
+        }
+        return hasNavigationSpeeds();
     }
 
     /** MISSION_SET_CURRENT (or MISSION_START with a first item) chose {@code seq} while this mode is active. */

@@ -58,20 +58,7 @@ public final class ModeRtl extends Mode {
     }
 
     @Override
-    public boolean setSpeedXY(double speedMps) {
-        v.overrideSpeedXY(speedMps);
-        return true;
-    }
-
-    @Override
-    public boolean setSpeedUp(double speedMps) {
-        v.overrideSpeedUp(speedMps);
-        return true;
-    }
-
-    @Override
-    public boolean setSpeedDown(double speedMps) {
-        v.overrideSpeedDown(speedMps);
+    protected boolean hasNavigationSpeeds() {
         return true;
     }
 

@@ -40,7 +40,8 @@ final class VehiclesCommand implements Callable<Integer> {
     double rateHz;
 
     @Option(names = "--gps-delay", defaultValue = "2",
-            description = "Seconds of simulated time before GPS lock (default ${DEFAULT-VALUE}).")
+            description = "Seconds of simulated time before the vehicles are ready to arm: EKF using GPS, "
+                    + "pre-arm checks passing, as SITL after ~42 s (default ${DEFAULT-VALUE}).")
     double gpsDelayS;
 
     @Option(names = "--seed", defaultValue = "1", description = "Root random seed (turbulence) (default ${DEFAULT-VALUE}).")

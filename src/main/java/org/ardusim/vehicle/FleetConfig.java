@@ -7,7 +7,8 @@ import java.util.List;
  * How to start a fleet. Vehicle i listens on {@code host:(basePort + 10·i)} (basePort 0: an ephemeral port each,
  * for tests), is MAVLink system i+1 and boots at {@code homes.get(i)} (the last home repeats). {@code rateHz} is the
  * physics rate; {@code speedup} the factor over wall time (ignored in lockstep, where only {@link Fleet#step} moves
- * time); {@code gpsLockDelayS} the simulated time before GPS/EKF lock (arming in GPS modes waits for it).
+ * time); {@code gpsLockDelayS} the simulated time before the vehicle is ready to arm (its boot stages, see
+ * {@link BootSequence}, end there: EKF using GPS, pre-arm checks passing), as SITL after about 42 s.
  */
 public record FleetConfig(int count, String host, int basePort, List<Home> homes, double rateHz, double speedup,
                           boolean lockstep, double gpsLockDelayS, long seed) {

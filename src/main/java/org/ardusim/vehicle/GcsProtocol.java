@@ -24,6 +24,7 @@ import org.ardusim.mavlink.messages.CommandLong;
 import org.ardusim.mavlink.messages.EkfStatusReport;
 import org.ardusim.mavlink.messages.ExtendedSysState;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
+import org.ardusim.mavlink.messages.GpsGlobalOrigin;
 import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
 import org.ardusim.mavlink.messages.HomePosition;
@@ -55,10 +56,9 @@ import org.ardusim.mavlink.messages.SystemTime;
 import org.ardusim.mavlink.messages.Timesync;
 import org.ardusim.mavlink.messages.VfrHud;
 import org.ardusim.vehicle.dynamics.Multicopter;
+import org.ardusim.vehicle.mission.MissionConversion;
 import org.ardusim.vehicle.mission.MissionItem;
 import org.ardusim.vehicle.mode.Mode;
-import org.ardusim.vehicle.mode.ModeAuto;
-import org.ardusim.vehicle.mode.ModeGuided;
 import org.ardusim.vehicle.net.Connection;
 import org.ardusim.vehicle.param.ParamDef;
 import org.ardusim.vehicle.param.ParamTable;
@@ -74,24 +74,47 @@ final class GcsProtocol {
             S_EKF = 11, S_EXT_SYS_STATE = 12, S_RC_CHANNELS = 13, S_AUTOPILOT_VERSION = 14, S_COUNT = 15;
     static final int[] MSG_ID = {0, 1, 2, 24, 30, 33, 32, 74, 42, 147, 242, 193, 245, 65, 148};
     private static final ParamTable PT = Vehicle.PARAMS;
-    private static final int SR_EXT_STAT = PT.require("SR0_EXT_STAT");
-    private static final int SR_EXTRA1 = PT.require("SR0_EXTRA1");
-    private static final int SR_EXTRA2 = PT.require("SR0_EXTRA2");
-    private static final int SR_EXTRA3 = PT.require("SR0_EXTRA3");
-    private static final int SR_POSITION = PT.require("SR0_POSITION");
-    private static final int SR_RC_CHAN = PT.require("SR0_RC_CHAN");
-    private static final int SR_RAW_SENS = PT.require("SR0_RAW_SENS");
-    /** The SR0 parameter that rates each telemetry kind, -1 for none. */
+    private static final int SR_EXT_STAT = PT.require("MAV1_EXT_STAT");
+    private static final int SR_EXTRA1 = PT.require("MAV1_EXTRA1");
+    private static final int SR_EXTRA2 = PT.require("MAV1_EXTRA2");
+    private static final int SR_EXTRA3 = PT.require("MAV1_EXTRA3");
+    private static final int SR_POSITION = PT.require("MAV1_POSITION");
+    private static final int SR_RC_CHAN = PT.require("MAV1_RC_CHAN");
+    private static final int SR_RAW_SENS = PT.require("MAV1_RAW_SENS");
+    /** The MAV1_ stream-rate parameter that rates each telemetry kind, -1 for none. */
     private static final int[] GROUP = {-1, SR_EXT_STAT, SR_EXTRA3, SR_EXT_STAT, SR_EXTRA1, SR_POSITION, SR_POSITION,
-        SR_EXTRA2, SR_EXT_STAT, SR_EXTRA3, -1, SR_EXTRA3, SR_EXTRA3, SR_RC_CHAN, -1};
+        SR_EXTRA2, SR_EXT_STAT, SR_EXTRA3, -1, SR_EXTRA3, -1, SR_RC_CHAN, -1};
     private static final long NO_OVERRIDE = Long.MIN_VALUE;
     private static final float FORCE = MavCmd.ARM_DISARM_FORCE;
-    private static final double UPLOAD_TIMEOUT_S = 1.5;
-    private static final int UPLOAD_RETRIES = 5;
+    /** ArduPilot's MissionItemProtocol: the request is repeated after 1 s, the upload dropped 8 s after the last item. */
+    private static final double UPLOAD_REPEAT_S = 1.0;
+    private static final double UPLOAD_TIMEOUT_S = 8.0;
     private static final long SW_VERSION = 0x04070000L;
     private static final byte[] GIT_HASH = "90700977".getBytes(StandardCharsets.US_ASCII);
-    private static final long SENSORS = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x400 | 0x800 | 0x1000 | 0x2000 | 0x4000
-            | 0x8000 | 0x10000 | 0x200000 | 0x2000000;
+    /**
+     * SYS_STATUS sensor bits as ArduCopter SITL 4.7 reports them on the ground (scripts/conformance): present
+     * 0x5271fc2f, enabled 0x5261fc2f (the fence is present but not enabled), healthy 0x5671fc2f (ArduPilot also
+     * marks the absent proximity sensor healthy); the pre-arm bit (0x10000000) is set apart.
+     */
+    private static final long SENSORS_PRESENT = 0x4271fc2fL;
+    private static final long SENSORS_ENABLED = 0x4261fc2fL;
+    private static final long SENSORS_HEALTHY = 0x4671fc2fL;
+
+    private static final long AHRS = 0x200000L, XY_CONTROL = 0x4000L, Z_CONTROL = 0x2000L;
+
+    /** GCS_Copter's modes with horizontal position control (they also control altitude). */
+    private static boolean usesXYControl(CopterMode m) {
+        return m == CopterMode.AUTO || m == CopterMode.GUIDED || m == CopterMode.LOITER || m == CopterMode.RTL
+                || m == CopterMode.LAND || m == CopterMode.BRAKE;
+    }
+
+    /** MAV_VTOL_STATE_MC: what ArduCopter reports in EXTENDED_SYS_STATE. */
+    private static final int MAV_VTOL_STATE_MC = 3;
+
+    /** AUTOPILOT_VERSION capabilities of ArduCopter SITL 4.7. */
+    static final long ARDUCOPTER_CAPABILITIES = 0xfbefL;
+    /** MAV_SYS_STATUS_PREARM_CHECK. */
+    static final long PREARM_CHECK = 0x10000000L;
 
     private final Vehicle v;
     private final long[] overrideUs = new long[S_COUNT];
@@ -101,15 +124,18 @@ final class GcsProtocol {
     private final int[] voltages = new int[10];
     private final int[] voltagesExt = new int[4];
     private boolean streamsDirty = true;
+    private int pendingReached = -1;
 
     // mission upload state (one transfer at a time, bound to the link that started it)
     private Connection upLink;
     private int upCount;
     private int upExpected;
-    private boolean upInt = true;
+    private int upSys, upComp;
     private final List<MissionItem> upItems = new ArrayList<>();
-    private double upLastS;
-    private int upRetries;
+    private double upLastRequestS;
+    private double upLastReceiveS;
+    private boolean itemWarningSent;
+    private boolean requestWarningSent;
 
     GcsProtocol(Vehicle v) {
         this.v = v;
@@ -152,9 +178,10 @@ final class GcsProtocol {
         } else if (m instanceof SetMode) {
             SetMode s = (SetMode) m;
             if (forMe(s.targetSystem())) {
-                int r = (s.baseMode() & MavModeFlag.CUSTOM_MODE_ENABLED) == 0 ? MavResult.UNSUPPORTED
-                        : setMode(CopterMode.of(s.customMode()), s.customMode());
-                ack(c, SetMode.ID, r);
+                // as 4.7: SET_MODE is a message, not a command: no COMMAND_ACK (use MAV_CMD_DO_SET_MODE for one)
+                if ((s.baseMode() & MavModeFlag.CUSTOM_MODE_ENABLED) != 0) {
+                    setMode(CopterMode.of(s.customMode()), s.customMode());
+                }
             }
         } else if (m instanceof RcChannelsOverride) {
             RcChannelsOverride o = (RcChannelsOverride) m;
@@ -181,6 +208,7 @@ final class GcsProtocol {
             }
         } else if (m instanceof ParamRequestList) {
             if (forMe(((ParamRequestList) m).targetSystem())) {
+                banner(c); // as ArduPilot: "requesting parameters is a convenient way to get extra information"
                 c.paramCursor = 0;
             }
         } else if (m instanceof ParamRequestRead) {
@@ -188,7 +216,8 @@ final class GcsProtocol {
             if (forMe(r.targetSystem())) {
                 int i = r.paramIndex() >= 0 ? r.paramIndex() : PT.indexOf(r.paramId());
                 if (i >= 0 && i < PT.size()) {
-                    c.send(paramValue(i, r.paramIndex() >= 0 ? null : r.paramId()));
+                    // as GCS_Param.cpp: a read by name answers with index -1 (65535 on the wire)
+                    c.send(paramValue(i, r.paramIndex() >= 0 ? i : PARAM_INDEX_NONE));
                 }
             }
         } else if (m instanceof ParamSet) {
@@ -250,19 +279,12 @@ final class GcsProtocol {
                     return MavResult.UNSUPPORTED;
                 }
                 return setMode(CopterMode.of((long) p2), (long) p2);
-            case MavCmd.NAV_TAKEOFF: {
-                Mode m = v.modes().current();
-                if (!(m instanceof ModeGuided)) {
-                    v.statustext(MavSeverity.WARNING, "Takeoff: only in GUIDED");
-                    return MavResult.FAILED;
+            case MavCmd.NAV_TAKEOFF:
+                // ArduCopter: COMMAND_INT must use a relative frame; FAILED (no text) when the mode refuses
+                if (isInt && frame != MavFrame.GLOBAL_RELATIVE_ALT && frame != MavFrame.GLOBAL_RELATIVE_ALT_INT) {
+                    return MavResult.DENIED;
                 }
-                String r = ((ModeGuided) m).takeoff(p7);
-                if (r != null) {
-                    v.statustext(MavSeverity.WARNING, "Takeoff failed: " + r);
-                    return MavResult.FAILED;
-                }
-                return MavResult.ACCEPTED;
-            }
+                return v.modes().current().doUserTakeoff(p7, p3 == 0) ? MavResult.ACCEPTED : MavResult.FAILED;
             case MavCmd.NAV_LAND:
                 return setMode(CopterMode.LAND, CopterMode.LAND.number());
             case MavCmd.NAV_RETURN_TO_LAUNCH:
@@ -274,7 +296,8 @@ final class GcsProtocol {
                 return setMode(CopterMode.AUTO, CopterMode.AUTO.number());
             }
             case MavCmd.DO_REPOSITION: {
-                if (!(v.modes().current() instanceof ModeGuided)) {
+                // as ArduCopter: outside a guided-type mode only with the change-mode flag, then GUIDED first
+                if (!v.modes().current().inGuidedMode()) {
                     if (((int) p2 & 1) == 0) {
                         return MavResult.DENIED;
                     }
@@ -282,19 +305,19 @@ final class GcsProtocol {
                         return MavResult.FAILED;
                     }
                 }
-                ModeGuided g = (ModeGuided) v.modes().current();
+                Mode g = v.modes().current();
                 int lat = isInt ? xE7 : Math.round(p5 * 1e7f);
                 int lon = isInt ? yE7 : Math.round(p6 * 1e7f);
                 double x = lat == 0 && lon == 0 ? v.target().px : v.northOf(lat);
                 double y = lat == 0 && lon == 0 ? v.target().py : v.eastOf(lon);
                 double z = Float.isNaN(p7) ? v.target().pz : v.zOf(frame, p7);
                 if (p1 > 0) {
-                    v.changeSpeed(1, p1);
+                    g.setSpeedXY(p1);
                 }
-                return g.setPosition(x, y, z) ? MavResult.ACCEPTED : MavResult.FAILED;
+                return g.setDestination(x, y, z) ? MavResult.ACCEPTED : MavResult.FAILED;
             }
             case MavCmd.DO_CHANGE_SPEED:
-                return v.changeSpeed(p1, p2) ? MavResult.ACCEPTED : MavResult.DENIED;
+                return changeSpeed(p1, p2);
             case MavCmd.CONDITION_YAW:
                 if (!v.modes().current().isAutopilot()) {
                     return MavResult.DENIED;
@@ -328,9 +351,16 @@ final class GcsProtocol {
                 return MavResult.ACCEPTED;
             }
             case MavCmd.REQUEST_MESSAGE: {
+                if ((int) p1 == GpsGlobalOrigin.ID) {
+                    // as ArduPilot: accepted, sent only once the EKF origin is set
+                    if (v.gpsLock()) {
+                        c.send(origin());
+                    }
+                    return MavResult.ACCEPTED;
+                }
                 int k = kindOf((int) p1);
                 if (k < 0) {
-                    return MavResult.UNSUPPORTED;
+                    return MavResult.FAILED; // as ArduPilot for a message id it has no sender for
                 }
                 // as ArduPilot: accepted, but HOME_POSITION is only sent once a home exists
                 if (k != S_HOME_POSITION || v.homeSet()) {
@@ -338,6 +368,9 @@ final class GcsProtocol {
                 }
                 return MavResult.ACCEPTED;
             }
+            case MAV_CMD_DO_SEND_BANNER:
+                banner(c);
+                return MavResult.ACCEPTED;
             case MavCmd.REQUEST_AUTOPILOT_CAPABILITIES:
                 c.send(build(S_AUTOPILOT_VERSION));
                 return MavResult.ACCEPTED;
@@ -353,12 +386,25 @@ final class GcsProtocol {
     }
 
     private int setMode(CopterMode mode, long number) {
-        if (mode == null || !v.modes().supports(mode)) {
-            String name = mode == null ? "mode " + number : mode.name();
-            v.statustext(MavSeverity.WARNING, "Mode change to " + name + " failed: not supported by the embedded vehicle");
+        if (mode == null) {
+            v.statustext(MavSeverity.WARNING, "No such mode " + number); // ArduPilot's notify_no_such_mode
+            return MavResult.FAILED;
+        }
+        if (!v.modes().supports(mode)) {
+            v.statustext(MavSeverity.WARNING, "Mode change to " + mode.name() + " failed: not supported by the embedded vehicle");
             return MavResult.FAILED;
         }
         return v.setMode(mode) == null ? MavResult.ACCEPTED : MavResult.FAILED;
+    }
+
+    /** MAV_CMD_DO_CHANGE_SPEED as ArduCopter: a speed above 0, type 0/1 horizontal, 2 climb, 3 descent. */
+    private int changeSpeed(float type, float speedMps) {
+        if (!(speedMps > 0) || type < 0 || type > 3) {
+            return MavResult.DENIED;
+        }
+        Mode m = v.modes().current();
+        boolean ok = type == 2 ? m.setSpeedUp(speedMps) : type == 3 ? m.setSpeedDown(speedMps) : m.setSpeedXY(speedMps);
+        return ok ? MavResult.ACCEPTED : MavResult.FAILED;
     }
 
     private static final int POS_IGNORE = 0b111;
@@ -366,17 +412,16 @@ final class GcsProtocol {
     private static final int YAW_IGNORE = 1 << 10;
 
     private void positionTargetGlobal(SetPositionTargetGlobalInt p) {
-        Mode m = v.modes().current();
-        if (!(m instanceof ModeGuided)) {
+        Mode g = v.modes().current();
+        if (!g.inGuidedMode()) {
             return;
         }
-        ModeGuided g = (ModeGuided) m;
         int mask = p.typeMask();
         if ((mask & POS_IGNORE) == 0) {
             double x = v.northOf(p.latInt());
             double y = v.eastOf(p.lonInt());
             double z = v.zOf(p.coordinateFrame(), p.alt());
-            g.setPosition(x, y, z);
+            g.setDestination(x, y, z);
         } else if ((mask & VEL_IGNORE) == 0) {
             g.setVelocity(p.vx(), p.vy(), -p.vz());
         }
@@ -386,11 +431,10 @@ final class GcsProtocol {
     }
 
     private void positionTargetLocal(SetPositionTargetLocalNed p) {
-        Mode m = v.modes().current();
-        if (!(m instanceof ModeGuided)) {
+        Mode g = v.modes().current();
+        if (!g.inGuidedMode()) {
             return;
         }
-        ModeGuided g = (ModeGuided) m;
         int mask = p.typeMask();
         int f = p.coordinateFrame();
         Multicopter b = v.body();
@@ -403,7 +447,7 @@ final class GcsProtocol {
             double x = offset ? b.x + rx : rx;
             double y = offset ? b.y + ry : ry;
             double z = offset ? b.z - p.z() : -p.z();
-            g.setPosition(x, y, z);
+            g.setDestination(x, y, z);
         } else if ((mask & VEL_IGNORE) == 0) {
             double vx = body ? p.vx() * Math.cos(h) - p.vy() * Math.sin(h) : p.vx();
             double vy = body ? p.vx() * Math.sin(h) + p.vy() * Math.cos(h) : p.vy();
@@ -416,16 +460,19 @@ final class GcsProtocol {
 
     // ---------------------------------------------------------------- parameters
 
-    ParamValue paramValue(int i, String asName) {
+    /** The param_index of a PARAM_VALUE that answers a name or a PARAM_SET (ArduPilot sends -1 as uint16). */
+    static final int PARAM_INDEX_NONE = 65535;
+
+    /** PARAM_VALUE of parameter i, reported with {@code index} ({@link #PARAM_INDEX_NONE} for answers to a name). */
+    ParamValue paramValue(int i, int index) {
         ParamDef d = PT.def(i);
-        return new ParamValue(asName != null ? asName : d.name(), v.params[i], d.type(), PT.size(), i);
+        return new ParamValue(d.name(), v.params[i], d.type(), PT.size(), index);
     }
 
     private void paramSet(String name, float value) {
         int i = PT.indexOf(name);
-        if (i < 0) {
-            v.statustext(MavSeverity.WARNING, "Param set: unknown parameter " + name);
-            return;
+        if (i < 0 || Float.isNaN(value) || Float.isInfinite(value)) {
+            return; // as ArduPilot: an unknown name, NaN or infinity is ignored without an answer
         }
         ParamDef d = PT.def(i);
         float val = value;
@@ -437,11 +484,11 @@ final class GcsProtocol {
                     d.name(), fmt(value), fmt(d.min()), fmt(d.max()), fmt(v.params[i])));
         } else if (!Float.isNaN(val) && !Float.isInfinite(val)) {
             v.params[i] = val;
-            if (d.name().startsWith("SR0_")) {
+            if (d.name().startsWith("MAV1_")) {
                 streamsDirty = true;
             }
         }
-        ParamValue pv = paramValue(i, name.equals(d.name()) ? null : name);
+        ParamValue pv = paramValue(i, PARAM_INDEX_NONE);
         for (int k = 0; k < v.links.size(); k++) {
             v.links.get(k).send(pv);
         }
@@ -509,6 +556,10 @@ final class GcsProtocol {
     }
 
     void afterStep(long tick) {
+        if (pendingReached >= 0) {
+            broadcast(new MissionItemReached(pendingReached));
+            pendingReached = -1;
+        }
         recomputeStreams();
         List<Connection> links = v.links;
         if (!links.isEmpty()) {
@@ -529,7 +580,7 @@ final class GcsProtocol {
                 Connection c = links.get(i);
                 int sent = 0;
                 while (c.paramCursor >= 0 && sent < 40 && c.free() > 8 * 1024) {
-                    c.send(paramValue(c.paramCursor, null));
+                    c.send(paramValue(c.paramCursor, c.paramCursor));
                     sent++;
                     if (++c.paramCursor >= PT.size()) {
                         c.paramCursor = -1;
@@ -551,14 +602,39 @@ final class GcsProtocol {
         broadcast(build(S_HEARTBEAT));
     }
 
+    /** MAV_CMD_DO_SEND_BANNER. */
+    private static final int MAV_CMD_DO_SEND_BANNER = 42428;
+
+    /** ArduCopter's banner (firmware, the board's system id, frame) to one link. */
+    void banner(Connection c) {
+        List<String> b = ArduCopterTexts.BANNER;
+        c.send(new Statustext(MavSeverity.INFO, b.get(0), 0, 0));
+        // SITL sends a 32-digit hexadecimal board id; ours is made from the vehicle's index, stable over runs
+        c.send(new Statustext(MavSeverity.INFO, String.format(Locale.ROOT, "%032x", 0x4152445553494dL * 1000 + v.index),
+                0, 0));
+        for (int i = 1; i < b.size(); i++) {
+            c.send(new Statustext(MavSeverity.INFO, b.get(i), 0, 0));
+        }
+    }
+
+    /** The EKF origin is set (readiness): GPS_GLOBAL_ORIGIN to every link, as ArduPilot sends it once. */
+    void originSet() {
+        broadcast(origin());
+    }
+
+    private GpsGlobalOrigin origin() {
+        return new GpsGlobalOrigin((int) Math.round(v.latDeg(0) * 1e7), (int) Math.round(v.lonDeg(0) * 1e7),
+                (int) Math.round(v.originAltM() * 1000), v.timeBootMs() * 1000);
+    }
+
     void homeChanged() {
         if (v.homeSet()) {
             broadcast(build(S_HOME_POSITION));
         }
     }
 
+    /** The land detector changed its mind: nothing is sent (4.7 streams EXTENDED_SYS_STATE only when asked). */
     void landedStateChanged() {
-        broadcast(build(S_EXT_SYS_STATE));
     }
 
     void statustext(int severity, String text) {
@@ -566,13 +642,26 @@ final class GcsProtocol {
         broadcast(new Statustext(severity, t, 0, 0));
     }
 
-    void missionItemReached(int seq) {
-        broadcast(new MissionItemReached(seq));
-        statustext(MavSeverity.INFO, "Reached command #" + seq);
+    /**
+     * A mission item completed. As ArduPilot, MISSION_ITEM_REACHED is queued, not sent at once: when two items
+     * complete in one step (a waypoint and the DO command that starts with the next leg), only the last one is sent.
+     * The text `Reached command #n` is ArduCopter's for waypoints, spline waypoints and LOITER_TIME only.
+     */
+    void missionItemReached(int seq, int command) {
+        pendingReached = seq;
+        if (command == MavCmd.NAV_WAYPOINT || command == MavCmd.NAV_SPLINE_WAYPOINT
+                || command == MavCmd.NAV_LOITER_TIME) {
+            statustext(MavSeverity.INFO, "Reached command #" + seq);
+        }
     }
 
+    /** AP_Mission's start_command text. */
+    void missionCommandStarted(MissionItem it) {
+        statustext(MavSeverity.INFO, "Mission: " + it.seq() + " " + ArduCopterTexts.commandType(it.command()));
+    }
+
+    /** The current item changed: nothing is sent at once (ArduPilot streams MISSION_CURRENT in EXTENDED_STATUS). */
     void missionCurrentChanged(int seq) {
-        broadcast(build(S_MISSION_CURRENT));
     }
 
     private void broadcast(MavlinkMessage m) {
@@ -585,39 +674,60 @@ final class GcsProtocol {
         Multicopter b = v.body();
         switch (k) {
             case S_HEARTBEAT: {
+                // as ArduCopter's base_mode(): GUIDED_ENABLED while the position controller runs, never AUTO_ENABLED
                 Mode m = v.modes().current();
                 int base = MavModeFlag.CUSTOM_MODE_ENABLED | MavModeFlag.STABILIZE_ENABLED | MavModeFlag.MANUAL_INPUT_ENABLED;
-                if (m.isAutopilot()) {
-                    base |= MavModeFlag.GUIDED_ENABLED;
-                }
-                if (m.id() == CopterMode.AUTO) {
-                    base |= MavModeFlag.AUTO_ENABLED;
+                if (m.runsPositionController() || v.bootStage() == BootSequence.Stage.BOOT) {
+                    base |= MavModeFlag.GUIDED_ENABLED; // also while booting, as SITL's first heartbeats
                 }
                 if (v.armed()) {
                     base |= MavModeFlag.SAFETY_ARMED;
                 }
-                int status = v.rcFailsafe() || v.battFailsafe() ? MavState.CRITICAL
-                        : v.armed() ? MavState.ACTIVE : MavState.STANDBY;
+                // vehicle_system_status(): CRITICAL in a failsafe, STANDBY while landed, ACTIVE in the air
+                int status = v.bootStage() == BootSequence.Stage.BOOT ? MavState.BOOT
+                        : v.rcFailsafe() || v.battFailsafe() ? MavState.CRITICAL
+                        : v.landed() ? MavState.STANDBY : MavState.ACTIVE;
                 return new Heartbeat(2, 3, base, m.id().number(), status, 3);
             }
             case S_SYS_STATUS: {
-                long health = SENSORS;
+                long present = SENSORS_PRESENT | PREARM_CHECK;
+                long enabled = SENSORS_ENABLED;
+                long health = SENSORS_HEALTHY;
                 if (!v.gpsLock()) {
-                    health &= ~0x20L;
+                    health &= ~(0x20L | AHRS); // GPS and AHRS unhealthy until the EKF uses GPS, as SITL
+                }
+                // the position and altitude controllers are enabled and healthy in the modes that use them
+                CopterMode mode = v.modes().current().id();
+                if (!usesXYControl(mode)) {
+                    enabled &= ~XY_CONTROL;
+                    health &= ~XY_CONTROL;
+                }
+                if (!usesXYControl(mode) && mode != CopterMode.ALT_HOLD) {
+                    enabled &= ~Z_CONTROL;
+                    health &= ~Z_CONTROL;
                 }
                 if (v.rcFailsafe()) {
                     health &= ~0x10000L;
                 }
-                return new SysStatus(SENSORS, SENSORS, health, 150, (int) Math.round(v.battery().voltageV() * 1000),
+                // GCS.cpp: the pre-arm bit is enabled when arming checks are, healthy when armed or they pass
+                if (v.param(Vehicle.P_ARMING_CHECK) != 0) {
+                    enabled |= PREARM_CHECK;
+                    if (v.armed() || v.preArmChecksPassed()) {
+                        health |= PREARM_CHECK;
+                    }
+                }
+                return new SysStatus(present, enabled, health, 150, (int) Math.round(v.battery().voltageV() * 1000),
                         (int) Math.round(v.battery().currentA() * 100), v.battery().remainingPercent(v.capacityMah()),
                         0, 0, 0, 0, 0, 0, 0, 0, 0);
             }
             case S_SYSTEM_TIME:
                 return new SystemTime(0, v.timeBootMs());
             case S_GPS_RAW_INT: {
-                boolean lock = v.gpsLock();
-                return new GpsRawInt(v.timeBootMs() * 1000, lock ? 3 : 1, latE7(b), lonE7(b),
-                        (int) Math.round((v.originAltM() + b.z) * 1000), lock ? 121 : 9999, lock ? 200 : 9999,
+                // SITL's simulated GPS: no fix until it is detected, then RTK fixed (6); figures are SITL's constants
+                int fix = v.bootStage().gpsFixType;
+                boolean lock = fix > 0;
+                return new GpsRawInt(v.timeBootMs() * 1000, fix, lock ? latE7(b) : 0, lock ? lonE7(b) : 0,
+                        lock ? (int) Math.round((v.originAltM() + b.z) * 1000) : 0, lock ? 121 : 9999, lock ? 200 : 9999,
                         (int) Math.round(b.groundSpeed() * 100), cogCdeg(b), lock ? 10 : 0,
                         (int) Math.round((v.originAltM() + b.z) * 1000), lock ? 300 : 99999, lock ? 500 : 99999, 40, 0, 0);
             }
@@ -644,12 +754,8 @@ final class GcsProtocol {
                 return new VfrHud((float) Math.hypot(ax, ay), (float) b.groundSpeed(), (int) Math.round(b.yawDeg) % 360,
                         thr, (float) (v.originAltM() + b.z), (float) b.vz);
             }
-            case S_MISSION_CURRENT: {
-                int total = Math.max(0, v.mission().size() - 1);
-                boolean inAuto = v.modes().current().id() == CopterMode.AUTO;
-                int state = total == 0 ? 1 : inAuto ? 3 : 2;
-                return new MissionCurrent(v.missionRunner().reported(), total, state, inAuto ? 1 : 0);
-            }
+            case S_MISSION_CURRENT:
+                return missionCurrent(v.missionRunner().reported());
             case S_BATTERY_STATUS: {
                 java.util.Arrays.fill(voltages, 65535);
                 voltages[0] = (int) Math.round(v.battery().voltageV() * 1000);
@@ -663,22 +769,15 @@ final class GcsProtocol {
                         (float) v.homeY(), (float) -v.homeZ(), new float[] {1, 0, 0, 0}, 0, 0, 0, v.timeBootMs() * 1000);
             }
             case S_EKF: {
-                int flags = v.gpsLock() ? 0x33F : 0x1 | 0x4 | 0x20;
+                int flags = v.bootStage().ekfFlags;
                 return new EkfStatusReport(flags, 0.02f, 0.01f, 0.01f, 0.02f, 0, 0);
             }
             case S_EXT_SYS_STATE: {
+                // ArduCopter's landed_state(): the land detector first, then the mode's landing and take-off
                 Mode m = v.modes().current();
-                int ls;
-                if (!v.armed() || v.landed()) {
-                    ls = MavLandedState.ON_GROUND;
-                } else if (m.isTakingOff()) {
-                    ls = MavLandedState.TAKEOFF;
-                } else if (m.id() == CopterMode.LAND || (b.vz < -0.2 && v.target().vz < -0.2 && b.z < 5)) {
-                    ls = MavLandedState.LANDING;
-                } else {
-                    ls = MavLandedState.IN_AIR;
-                }
-                return new ExtendedSysState(0, ls);
+                int ls = v.landed() ? MavLandedState.ON_GROUND : m.isLanding() ? MavLandedState.LANDING
+                        : m.isTakingOff() ? MavLandedState.TAKEOFF : MavLandedState.IN_AIR;
+                return new ExtendedSysState(MAV_VTOL_STATE_MC, ls);
             }
             case S_RC_CHANNELS: {
                 v.rcChannels(rcBuf);
@@ -687,16 +786,34 @@ final class GcsProtocol {
             }
             case S_AUTOPILOT_VERSION:
             default: {
-                long caps = MavProtocolCapability.MISSION_FLOAT | MavProtocolCapability.PARAM_FLOAT
-                        | MavProtocolCapability.MISSION_INT | MavProtocolCapability.COMMAND_INT
-                        | MavProtocolCapability.SET_POSITION_TARGET_LOCAL_NED
-                        | MavProtocolCapability.SET_POSITION_TARGET_GLOBAL_INT | MavProtocolCapability.MAVLINK2
-                        | MavProtocolCapability.PARAM_ENCODE_C_CAST;
+                // exactly ArduCopter SITL 4.7's bits (0xfbef): MISSION_FLOAT, PARAM_FLOAT, MISSION_INT, COMMAND_INT,
+                // FTP, SET_ATTITUDE_TARGET, SET_POSITION_TARGET_LOCAL_NED/GLOBAL_INT, TERRAIN, FLIGHT_TERMINATION,
+                // COMPASS_CALIBRATION, MAVLINK2, MISSION_FENCE, MISSION_RALLY (see docs/vehicle.md for what is served)
+                long caps = ARDUCOPTER_CAPABILITIES;
                 return new AutopilotVersion(caps, SW_VERSION, 0, 0, 0, GIT_HASH.clone(), new byte[8], new byte[8],
                         0, 0, v.sysId, new byte[18]);
             }
         }
     }
+
+    /** MISSION_CURRENT as ArduPilot's send_mission_current: mission_state from AP_Mission's state. */
+    private MissionCurrent missionCurrent(int seq) {
+        int total = Math.max(0, v.mission().size() - 1);
+        int state;
+        if (total == 0) {
+            state = MISSION_STATE_NO_MISSION;
+        } else {
+            switch (v.missionRunner().state()) {
+                case RUNNING: state = MISSION_STATE_ACTIVE; break;
+                case COMPLETE: state = MISSION_STATE_COMPLETE; break;
+                default: state = MISSION_STATE_NOT_STARTED; break;
+            }
+        }
+        return new MissionCurrent(seq, total, state, v.modes().current().id() == CopterMode.AUTO ? 1 : 0);
+    }
+
+    private static final int MISSION_STATE_NO_MISSION = 1, MISSION_STATE_NOT_STARTED = 2, MISSION_STATE_ACTIVE = 3,
+            MISSION_STATE_COMPLETE = 5;
 
     private int latE7(Multicopter b) {
         return (int) Math.round(v.latDeg(b.x) * 1e7);
@@ -725,18 +842,29 @@ final class GcsProtocol {
                 c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, mc.missionType()));
                 return;
             }
-            if (mc.count() == 0) {
+            if (upLink != null) {
+                // an upload is in progress: its own GCS may restart it, another one is refused
+                if (c.peerSys() != upSys || c.peerComp() != upComp) {
+                    c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+                    return;
+                }
                 upLink = null;
+            }
+            if (mc.count() == 0) {
                 v.installMission(List.of(v.homeItem()));
+                c.send(new Statustext(MavSeverity.INFO, "Flight plan received", 0, 0));
                 c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
                 return;
             }
             upLink = c;
+            upSys = c.peerSys();
+            upComp = c.peerComp();
             upCount = mc.count();
             upExpected = 0;
-            upInt = true;
             upItems.clear();
-            upRetries = 0;
+            upLastReceiveS = v.timeS();
+            itemWarningSent = false;
+            requestWarningSent = false;
             requestItem();
         } else if (m instanceof MissionItemInt) {
             MissionItemInt it = (MissionItemInt) m;
@@ -786,139 +914,141 @@ final class GcsProtocol {
                 c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, r.missionType()));
                 return;
             }
+            if (upLink != null && (c.peerSys() != upSys || c.peerComp() != upComp)) {
+                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+                return;
+            }
             upLink = null;
-            v.installMission(List.of(v.homeItem()));
+            v.clearMission();
             c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
         } else if (m instanceof MissionSetCurrent) {
             MissionSetCurrent s = (MissionSetCurrent) m;
             if (!forMe(s.targetSystem())) {
                 return;
             }
+            // as ArduPilot: answered with MISSION_CURRENT carrying the asked seq (even 0), nothing when refused
             if (v.missionRunner().setCurrent(s.seq())) {
-                if (v.modes().current() instanceof ModeAuto) {
-                    ((ModeAuto) v.modes().current()).restartAt(s.seq());
-                }
-            } else {
-                v.statustext(MavSeverity.WARNING, "Mission: invalid item " + s.seq());
+                v.modes().current().missionCurrentChanged(Math.max(1, s.seq()));
+                c.send(missionCurrent(s.seq()));
             }
-            broadcast(build(S_MISSION_CURRENT));
         }
         // MISSION_ACK from the GCS closes a download: nothing to do (downloads are stateless)
     }
 
     private void guidedItem(Connection c, int current, int frame, int latE7, int lonE7, float alt) {
-        Mode m = v.modes().current();
-        if (!(m instanceof ModeGuided)) {
+        Mode g = v.modes().current();
+        if (!g.inGuidedMode()) {
             c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, 0));
             return;
         }
-        ModeGuided g = (ModeGuided) m;
         boolean ok;
         if (current == 3) {
-            ok = g.setAltitude(v.zOf(frame, alt));
+            ok = g.setDestinationAltitude(v.zOf(frame, alt));
         } else {
             double x = latE7 == 0 && lonE7 == 0 ? v.target().px : v.northOf(latE7);
             double y = latE7 == 0 && lonE7 == 0 ? v.target().py : v.eastOf(lonE7);
-            ok = g.setPosition(x, y, v.zOf(frame, alt));
+            ok = g.setDestination(x, y, v.zOf(frame, alt));
         }
         c.send(new MissionAck(c.peerSys(), c.peerComp(), ok ? MavMissionResult.ACCEPTED : MavMissionResult.ERROR, 0));
     }
 
     private void receiveItem(Connection c, int seq, int missionType, MissionItem item, boolean isInt) {
-        if (c != upLink || missionType != 0) {
-            // no upload in progress on this link: ArduPilot answers with an error
-            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, missionType));
+        if (missionType != 0) {
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, missionType));
             return;
         }
-        if (!isInt) {
-            upInt = false;
+        if (!isInt && !itemWarningSent) {
+            itemWarningSent = true;
+            v.statustext(MavSeverity.WARNING, "got MISSION_ITEM; GCS should send MISSION_ITEM_INT");
+        }
+        if (upLink == null) {
+            // no upload in progress: ArduPilot answers with an error
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ERROR, 0));
+            return;
         }
         if (seq != upExpected) {
-            if (seq >= upCount) {
-                c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, 0));
-            }
-            requestItem();
+            // as ArduPilot: refused, the upload goes on (the request is repeated after a second)
+            upLink.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, 0));
             return;
         }
-        int bad = validate(item);
+        if (c.peerSys() != upSys || c.peerComp() != upComp) {
+            upLink.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+            return;
+        }
+        int bad = MissionConversion.validate(item);
         if (bad != MavMissionResult.ACCEPTED) {
-            c.send(new MissionAck(c.peerSys(), c.peerComp(), bad, 0));
+            upLink.send(new MissionAck(c.peerSys(), c.peerComp(), bad, 0));
             upLink = null;
             return;
         }
-        upItems.add(item);
+        upItems.add(MissionConversion.stored(item));
         upExpected++;
-        upRetries = 0;
+        upLastReceiveS = v.timeS();
         if (upExpected >= upCount) {
+            Connection link = upLink;
             upLink = null;
             v.installMission(new ArrayList<>(upItems));
-            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
+            link.send(new Statustext(MavSeverity.INFO, "Flight plan received", 0, 0));
+            link.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.ACCEPTED, 0));
         } else {
             requestItem();
         }
     }
 
-    private static int validate(MissionItem it) {
-        if (it.seq() == 0) {
-            return MavMissionResult.ACCEPTED; // home: replaced anyway
-        }
-        if (!MissionItem.isSupported(it.command())) {
-            return MavMissionResult.UNSUPPORTED;
-        }
-        if (it.isNav()) {
-            int f = it.frame();
-            if (f != MavFrame.GLOBAL && f != MavFrame.GLOBAL_INT && f != MavFrame.GLOBAL_RELATIVE_ALT
-                    && f != MavFrame.GLOBAL_RELATIVE_ALT_INT && f != MavFrame.GLOBAL_TERRAIN_ALT
-                    && f != MavFrame.GLOBAL_TERRAIN_ALT_INT && f != MavFrame.MISSION) {
-                return MavMissionResult.UNSUPPORTED_FRAME;
-            }
-            if (Math.abs(it.latE7()) > 900_000_000) {
-                return MavMissionResult.INVALID_PARAM5_X;
-            }
-            if (Math.abs(it.lonE7()) > 1_800_000_000L) {
-                return MavMissionResult.INVALID_PARAM6_Y;
-            }
-        }
-        return MavMissionResult.ACCEPTED;
-    }
-
+    /** Asks for the next item with MISSION_REQUEST, as ArduPilot 4.7 does whatever the GCS sends. */
     private void requestItem() {
         if (upLink == null) {
             return;
         }
-        if (upInt) {
-            upLink.send(new MissionRequestInt(upLink.peerSys(), upLink.peerComp(), upExpected, 0));
-        } else {
-            upLink.send(new MissionRequest(upLink.peerSys(), upLink.peerComp(), upExpected, 0));
-        }
-        upLastS = v.timeS();
+        upLink.send(new MissionRequest(upSys, upComp, upExpected, 0));
+        upLastRequestS = v.timeS();
     }
 
     private void missionUploadTimeout() {
-        if (upLink == null || v.timeS() - upLastS < UPLOAD_TIMEOUT_S) {
+        if (upLink == null) {
             return;
         }
-        if (++upRetries > UPLOAD_RETRIES) {
-            upLink.send(new MissionAck(upLink.peerSys(), upLink.peerComp(), MavMissionResult.OPERATION_CANCELLED, 0));
-            v.statustext(MavSeverity.WARNING, "Mission upload timed out");
+        double now = v.timeS();
+        if (now - upLastReceiveS > UPLOAD_TIMEOUT_S) {
+            upLink.send(new MissionAck(upSys, upComp, MavMissionResult.OPERATION_CANCELLED, 0));
+            upLink.send(new Statustext(MavSeverity.WARNING, "Mission upload timeout", 0, 0));
             upLink = null;
             return;
         }
-        requestItem();
+        if (now - upLastRequestS > UPLOAD_REPEAT_S) {
+            requestItem();
+        }
     }
 
     private void sendItem(Connection c, int seq, int missionType, boolean asInt) {
         List<MissionItem> mission = v.mission();
-        if (missionType != 0 || seq < 0 || seq >= mission.size()) {
+        if (missionType != 0) {
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.UNSUPPORTED, missionType));
+            return;
+        }
+        if (asInt && upLink != null) {
+            // someone is uploading: ArduPilot refuses downloads until it is done
+            c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.DENIED, 0));
+            return;
+        }
+        if (seq < 0 || seq >= mission.size()) {
+            if (asInt) {
+                c.send(new MissionCount(c.peerSys(), c.peerComp(), mission.size(), 0));
+            }
             c.send(new MissionAck(c.peerSys(), c.peerComp(), MavMissionResult.INVALID_SEQUENCE, missionType));
             return;
         }
         MissionItem it = seq == 0 ? v.homeItem() : mission.get(seq);
-        int current = seq == v.missionRunner().reported() ? 1 : 0;
+        // ArduPilot's rule, literally: current = 1 when the item's command id equals the current nav item's index
+        int current = it.command() == v.missionRunner().currentNavIndex() ? 1 : 0;
         if (asInt) {
             c.send(new MissionItemInt(c.peerSys(), c.peerComp(), seq, it.frame(), it.command(), current, it.autocontinue(), it.param1(),
                     it.param2(), it.param3(), it.param4(), it.latE7(), it.lonE7(), it.altM(), 0));
         } else {
+            if (!requestWarningSent) {
+                requestWarningSent = true;
+                v.statustext(MavSeverity.WARNING, "got MISSION_REQUEST; use MISSION_REQUEST_INT!");
+            }
             c.send(new org.ardusim.mavlink.messages.MissionItem(c.peerSys(), c.peerComp(), seq, it.frame(), it.command(), current,
                     it.autocontinue(), it.param1(), it.param2(), it.param3(), it.param4(), (float) (it.latE7() / 1e7),
                     (float) (it.lonE7() / 1e7), it.altM(), 0));

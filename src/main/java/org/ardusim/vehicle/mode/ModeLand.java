@@ -18,7 +18,7 @@ public final class ModeLand extends Mode {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         land.start(v.body().x, v.body().y, v.hasPosition());
         return null;
@@ -31,6 +31,11 @@ public final class ModeLand extends Mode {
             return;
         }
         land.run(dt);
+    }
+
+    @Override
+    public boolean isLanding() {
+        return true;
     }
 
     @Override

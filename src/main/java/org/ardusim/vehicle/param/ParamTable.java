@@ -7,19 +7,18 @@ import java.io.InputStreamReader;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
 /**
- * The parameter registry: every parameter a vehicle serves, in index order (alphabetical, like SITL's list),
+ * The parameter registry: every parameter a vehicle serves, in SITL's index order (AP_Param's order: FORMAT_VERSION first),
  * immutable and shared by all vehicles. Built once from ArduCopter SITL 4.7's reported defaults (the resource
  * {@code sitl-param-defaults.csv}, what that SITL reported at boot) overlaid with {@link KnownParams}, which
  * adds range, unit and doc for the parameters the embedded vehicle acts on (and a few SITL does not list, such
  * as the SR0_* stream rates).
- * {@code SYSID_THISMAV} is an alias of {@code MAV_SYSID} (4.7's new name): both names read and write one value.
+ * Names are 4.7's only: {@code MAV_SYSID} (not SYSID_THISMAV), {@code MAV1_*} stream rates (not SR0_*).
  */
 public final class ParamTable {
     private static final ParamTable STANDARD = load();
@@ -35,12 +34,6 @@ public final class ParamTable {
         for (int i = 0; i < defs.size(); i++) {
             index.put(defs.get(i).name(), i);
             defaults[i] = defs.get(i).defaultValue();
-        }
-        for (Map.Entry<String, String> a : KnownParams.ALIASES.entrySet()) {
-            Integer target = index.get(a.getValue());
-            if (target != null) {
-                index.put(a.getKey(), target);
-            }
         }
     }
 
@@ -61,7 +54,7 @@ public final class ParamTable {
         return defs;
     }
 
-    /** Index of a parameter by name (aliases included), or -1. */
+    /** Index of a parameter by name, or -1. */
     public int indexOf(String name) {
         Integer i = index.get(name);
         return i == null ? -1 : i;
@@ -110,8 +103,7 @@ public final class ParamTable {
             int type = sitl != null ? sitl.type() : k.type();
             byName.put(k.name(), new ParamDef(k.name(), def, k.min(), k.max(), k.unit(), k.doc(), type, true));
         }
-        List<ParamDef> list = new ArrayList<>(byName.values());
-        Collections.sort(list, (a, b) -> a.name().compareTo(b.name()));
-        return new ParamTable(list);
+        // SITL's own index order (the CSV's order), so that PARAM_REQUEST_READ by index answers as SITL does
+        return new ParamTable(new ArrayList<>(byName.values()));
     }
 }

@@ -431,12 +431,12 @@ class ControllerTest {
     @Test
     void paramTheVehicleDoesNotKeepFails() {
         connect();
-        v.params.put("SYSID_THISMAV", 1f);
-        v.readOnlyParams.add("SYSID_THISMAV");
-        CompletableFuture<CommandResult> s = c.setParamAsync("SYSID_THISMAV", 7);
+        v.params.put("MAV_SYSID", 1f);
+        v.readOnlyParams.add("MAV_SYSID");
+        CompletableFuture<CommandResult> s = c.setParamAsync("MAV_SYSID", 7);
         loop.runPending();
         assertThat(done(s).status()).isEqualTo(Status.FAILED);
-        assertThat(done(s).message()).contains("kept SYSID_THISMAV=1.0");
+        assertThat(done(s).message()).contains("kept MAV_SYSID=1.0");
     }
 
     @Test

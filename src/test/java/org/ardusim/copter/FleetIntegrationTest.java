@@ -97,9 +97,9 @@ class FleetIntegrationTest {
     void refusalsCarryTheRightReason() {
         try (Controller c = connect(fleet, 1)) {
             assertThat(c.setMode(CopterMode.STABILIZE).ok()).isTrue();
-            CommandResult take = c.takeOff(10);
-            assertThat(take.ok()).isFalse();
-            assertThat(take.message()).contains("Takeoff: only in GUIDED");
+            CommandResult take = c.takeOff(10);   // ArduCopter: COMMAND_ACK FAILED, no text
+            assertThat(take.status()).isEqualTo(Status.FAILED);
+            assertThat(take.message()).contains("NAV_TAKEOFF FAILED by UAV 1 (mode STABILIZE)");
 
             CommandResult move = c.moveTo(39.483, -0.346, 10);
             assertThat(move.status()).isEqualTo(Status.DENIED);
@@ -121,9 +121,9 @@ class FleetIntegrationTest {
 
             SimpleCopter paper = new SimpleCopter(c);
             assertThat(paper.doTakeOff(5)).isFalse();
-            assertThat(paper.lastResult().message()).contains("Takeoff: only in GUIDED");
+            assertThat(paper.lastResult().message()).contains("NAV_TAKEOFF FAILED");
             assertThat(paper.getParam("WPNAV_SPEED")).isPositive();
-            assertThat(paper.setSpeed(4)).isTrue();
+            assertThat(paper.setSpeed(4)).as("ArduCopter refuses DO_CHANGE_SPEED outside AUTO, GUIDED, RTL").isFalse();
             assertThat(paper.getWPList()).isNotNull();
 
             ParamResult unknown = c.getParam("NO_SUCH_PARAM");
@@ -213,20 +213,20 @@ class FleetIntegrationTest {
     }
 
     @Test
-    void beforeGpsLockGuidedAndArmingAreRefusedWithTheVehicleReason() throws Exception {
+    void beforeGpsLockGuidedIsAcceptedAndArmingRefusedWithTheVehicleReason() throws Exception {
         try (Fleet noGps = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(1e6));
              Controller c = new Controller(TcpClientLink.localhost(loop, noGps.port(0)),
                      ControllerConfig.defaults(0)).start()) {
             assertThat(c.awaitLinkUp(READY)).isTrue();
             assertThat(c.readyAsync()).isNotDone();
-            // like ArduCopter, the embedded vehicle refuses position modes before its EKF has a position,
-            // so the PreArm check is reached only through them
+            // like ArduCopter (Copter::set_mode ignores the checks while disarmed), GUIDED is accepted before
+            // the EKF has a position; arming is where the vehicle refuses, with its reason
             CommandResult guided = c.setMode(CopterMode.GUIDED);
-            assertThat(guided.ok()).isFalse();
-            assertThat(guided.toString()).isEqualTo("FAILED: Mode change to GUIDED failed: requires position");
-            CommandResult takeOff = c.takeOff(10);
-            assertThat(takeOff.ok()).isFalse();
-            assertThat(takeOff.message()).contains("Takeoff: only in GUIDED");
+            assertThat(guided.ok()).as("%s", guided).isTrue();
+            CommandResult arm = c.arm();
+            assertThat(arm.ok()).isFalse();
+            assertThat(arm.message()).contains("Arm: ");
+            assertThat(c.telemetry().armed()).isFalse();
         }
     }
 

@@ -85,6 +85,10 @@ class MavlinkParserStreamTest {
                 expected.add(new Received(version, signed, seq, sys, comp, def.id(), frame[1] & 0xFF, value));
             }
         }
+        // a tail of garbage: dronefleet's reader drops a frame that ends exactly at the end of its input stream
+        byte[] tail = new byte[64];
+        rnd.nextBytes(tail);
+        out.writeBytes(tail);
         stream = out.toByteArray();
     }
 

@@ -26,7 +26,7 @@ class MessagesAgainstDronefleetTest {
             "REQUEST_DATA_STREAM", "VFR_HUD", "COMMAND_INT", "COMMAND_LONG", "COMMAND_ACK",
             "SET_POSITION_TARGET_LOCAL_NED", "SET_POSITION_TARGET_GLOBAL_INT", "POSITION_TARGET_GLOBAL_INT",
             "TIMESYNC", "AUTOPILOT_VERSION", "BATTERY_STATUS", "HOME_POSITION", "SET_HOME_POSITION",
-            "MESSAGE_INTERVAL", "EXTENDED_SYS_STATE", "STATUSTEXT", "EKF_STATUS_REPORT", "WIND");
+            "MESSAGE_INTERVAL", "EXTENDED_SYS_STATE", "STATUSTEXT", "EKF_STATUS_REPORT", "WIND", "GPS_GLOBAL_ORIGIN");
 
     static Stream<MessageDef> messages() {
         return MessageRegistry.standard().all().stream();

@@ -1,28 +1,34 @@
 package org.ardusim.vehicle.dynamics;
 
+import static org.ardusim.vehicle.dynamics.Shaping.EPS;
 import static org.ardusim.vehicle.dynamics.Shaping.clamp;
-import static org.ardusim.vehicle.dynamics.Shaping.jerkLimit;
+import static org.ardusim.vehicle.dynamics.Shaping.shapePosVelAccel;
+import static org.ardusim.vehicle.dynamics.Shaping.shapeVelAccel;
 import static org.ardusim.vehicle.dynamics.Shaping.sqrtController;
 
 /**
- * The kinematic target the position controller tracks: position, velocity and acceleration (x north, y east, z up,
- * metres from home). Flight modes move it with the shaping methods (toward a position, a velocity, or along an
- * S-curve leg); {@link Multicopter} then flies the airframe after it. Mutable, owned by one vehicle, no allocation.
+ * The kinematic target the position controller tracks (ArduPilot's "desired" position, velocity and acceleration;
+ * x north, y east, z up, metres from home). Flight modes move it with the shaping methods, which follow
+ * AC_PosControl's input_* rules: first the target advances with its current velocity and acceleration, then the new
+ * acceleration is shaped toward the wanted position or velocity. Waypoint navigation sets it directly along its
+ * S-curves. {@link Multicopter} flies the airframe after it. Mutable, owned by one vehicle, no allocation.
  */
 public final class Target {
+    /** Overspeed gain of ArduPilot's vertical controller: extra acceleration when above the climb/descent limit. */
+    private static final double OVERSPEED_GAIN_Z = 2.0;
+    /** Largest downward acceleration the vertical shaping asks for (m/s²), as ArduPilot. */
+    private static final double ACCEL_DOWN_CAP = 7.5;
+    /** Cross-track share of the acceleration limit while a velocity is being reached (zero-overshoot corners). */
+    private static final double CORNER_ACCEL_RATIO = 1 / Math.sqrt(2);
+
     public double px, py, pz;
     public double vx, vy, vz;
     public double ax, ay, az;
 
     /** Snaps the target onto the airframe's state (mode entry), with zero acceleration. */
     public void resetTo(Multicopter m) {
-        px = m.x;
-        py = m.y;
-        pz = m.z;
-        vx = m.vx;
-        vy = m.vy;
-        vz = m.vz;
-        ax = ay = az = 0;
+        resetXYTo(m);
+        resetZTo(m);
     }
 
     public void resetXYTo(Multicopter m) {
@@ -40,41 +46,166 @@ public final class Target {
     }
 
     /**
-     * Shapes the horizontal target toward a fixed position: velocity from a square-root controller (stopping at half
-     * the acceleration limit, as observed on ArduCopter 4.7), velocity loop gain jerk/accel, jerk-limited acceleration.
+     * Target at rest at the airframe's stopping point (ArduPilot's init_*_controller_stopping_point): horizontally
+     * the point it would stop at under the square-root controller (gain {@code pXY}, deceleration {@code accelXY},
+     * speed at most {@code speedXY}), vertically likewise with ({@code pZ}, {@code accelZ}).
+     */
+    public void resetToStoppingPoint(Multicopter m, double pXY, double accelXY, double speedXY, double pZ,
+                                     double accelZ) {
+        px = m.x;
+        py = m.y;
+        double sp = Math.hypot(m.vx, m.vy);
+        if (sp > EPS) {
+            double d = Shaping.stoppingDistance(Math.min(sp, speedXY), pXY, accelXY);
+            if (d > EPS) {
+                px += m.vx * d / sp;
+                py += m.vy * d / sp;
+            }
+        }
+        pz = m.z;
+        if (pZ > EPS && accelZ > EPS) {
+            pz += clamp(Shaping.stoppingDistance(m.vz, pZ, accelZ), -2.0, 3.0);
+        }
+        vx = vy = vz = 0;
+        ax = ay = az = 0;
+    }
+
+    /** Sets position, velocity and acceleration (waypoint navigation). */
+    public void set(double x, double y, double z, double vxIn, double vyIn, double vzIn, double axIn, double ayIn,
+                    double azIn) {
+        px = x;
+        py = y;
+        pz = z;
+        vx = vxIn;
+        vy = vyIn;
+        vz = vzIn;
+        ax = axIn;
+        ay = ayIn;
+        az = azIn;
+    }
+
+    // ---------------------------------------------------------------- horizontal
+
+    /**
+     * Shapes the horizontal target toward a fixed position (GUIDED goto, hold): the target first advances, then the
+     * wanted velocity is sqrt_controller(distance, jerk/(2·accel), accel/2) capped at {@code speed}, and the
+     * acceleration is shaped toward it ({@link #shapeXYToVelocity}'s rule).
      */
     public void shapeXYToPosition(double destX, double destY, double speed, double accel, double jerk, double dt) {
-        double ex = destX - px;
-        double ey = destY - py;
-        double d = Math.hypot(ex, ey);
-        double kv = jerk / accel;
-        double cx = 0;
-        double cy = 0;
-        if (d > 1e-9) {
-            double vc = Math.min(speed, sqrtController(d, kv, accel * 0.5));
-            cx = ex / d * vc;
-            cy = ey / d * vc;
-        }
-        shapeXYToVelocityInternal(cx, cy, kv, accel, jerk, dt);
         integrateXY(dt);
+        shapePosXY(destX, destY, 0, 0, 0, 0, speed, accel, jerk, dt, false);
     }
 
-    /** Shapes the horizontal target toward a velocity (GUIDED velocity, LOITER sticks, BRAKE). */
+    /**
+     * Shapes the horizontal target toward a moving point with its own velocity and acceleration (circling): as
+     * {@link #shapeXYToPosition} with the point's velocity and acceleration fed forward.
+     */
+    public void shapeXYToPosVelAccel(double posX, double posY, double velX, double velY, double accX, double accY,
+                                     double speed, double accel, double jerk, double dt) {
+        integrateXY(dt);
+        shapePosXY(posX, posY, velX, velY, accX, accY, speed, accel, jerk, dt, false);
+    }
+
+    /**
+     * Shapes the horizontal target toward a velocity (GUIDED velocity, LOITER sticks, braking): the target first
+     * advances, then the acceleration follows sqrt_controller(velocity error, jerk/accel, jerk), at most
+     * {@code accel} (across the wanted direction at most accel/√2 while there is an along-track part), jerk-limited.
+     */
     public void shapeXYToVelocity(double wantVx, double wantVy, double accel, double jerk, double dt) {
-        shapeXYToVelocityInternal(wantVx, wantVy, jerk / accel, accel, jerk, dt);
         integrateXY(dt);
+        shapeVelXY(wantVx, wantVy, 0, 0, accel, jerk, dt, true);
     }
 
-    private void shapeXYToVelocityInternal(double wvx, double wvy, double kv, double accel, double jerk, double dt) {
-        double dax = (wvx - vx) * kv;
-        double day = (wvy - vy) * kv;
-        double m = Math.hypot(dax, day);
-        if (m > accel) {
-            dax *= accel / m;
-            day *= accel / m;
+    private void shapePosXY(double posX, double posY, double velX, double velY, double accX, double accY,
+                            double speed, double accel, double jerk, double dt, boolean limitTotal) {
+        double kpv = 0.5 * jerk / accel;
+        double ex = posX - px;
+        double ey = posY - py;
+        double e = Math.hypot(ex, ey);
+        double wx = 0;
+        double wy = 0;
+        if (e > EPS) {
+            double c = sqrtController(e, kpv, 0.5 * accel, dt) / e;
+            wx = ex * c;
+            wy = ey * c;
         }
-        double jx = dax - ax;
-        double jy = day - ay;
+        if (speed > EPS) {
+            double m = Math.hypot(wx, wy);
+            if (m > speed) {
+                wx *= speed / m;
+                wy *= speed / m;
+            }
+        }
+        wx += velX;
+        wy += velY;
+        if (limitTotal && speed > EPS) {
+            double m = Math.hypot(wx, wy);
+            if (m > speed) {
+                wx *= speed / m;
+                wy *= speed / m;
+            }
+        }
+        shapeVelXY(wx, wy, accX, accY, accel, jerk, dt, limitTotal);
+    }
+
+    private void shapeVelXY(double wvx, double wvy, double accX, double accY, double accel, double jerk, double dt,
+                            boolean limitTotal) {
+        double kpa = jerk / accel;
+        double ex = wvx - vx;
+        double ey = wvy - vy;
+        double e = Math.hypot(ex, ey);
+        double tx = 0;
+        double ty = 0;
+        if (e > EPS) {
+            double c = sqrtController(e, kpa, jerk, dt) / e;
+            tx = ex * c;
+            ty = ey * c;
+        }
+        double wm = Math.hypot(wvx, wvy);
+        if (wm < EPS) {
+            double m = Math.hypot(tx, ty);
+            if (m > accel) {
+                tx *= accel / m;
+                ty *= accel / m;
+            }
+        } else {
+            double ux = wvx / wm;
+            double uy = wvy / wm;
+            double along = ux * tx + uy * ty;
+            double cx = tx - ux * along;
+            double cy = ty - uy * along;
+            double cross = Math.hypot(cx, cy);
+            if (along * along <= cross * cross) {
+                double m = Math.hypot(tx, ty);
+                if (m > accel) {
+                    tx *= accel / m;
+                    ty *= accel / m;
+                }
+            } else {
+                double cmax = CORNER_ACCEL_RATIO * accel;
+                if (cross > cmax) {
+                    cx *= cmax / cross;
+                    cy *= cmax / cross;
+                    cross = cmax;
+                }
+                double alongMax = Math.sqrt(Math.max(0, accel * accel - cross * cross));
+                along = clamp(along, -alongMax, alongMax);
+                tx = cx + ux * along;
+                ty = cy + uy * along;
+            }
+        }
+        tx += accX;
+        ty += accY;
+        if (limitTotal) {
+            double m = Math.hypot(tx, ty);
+            if (m > accel) {
+                tx *= accel / m;
+                ty *= accel / m;
+            }
+        }
+        // jerk limit on the change of acceleration
+        double jx = tx - ax;
+        double jy = ty - ay;
         double jm = Math.hypot(jx, jy);
         double lim = jerk * dt;
         if (jm > lim) {
@@ -86,51 +217,50 @@ public final class Target {
     }
 
     private void integrateXY(double dt) {
-        px += vx * dt + ax * dt * dt / 2;
-        py += vy * dt + ay * dt * dt / 2;
+        px += vx * dt + ax * 0.5 * dt * dt;
+        py += vy * dt + ay * 0.5 * dt * dt;
         vx += ax * dt;
         vy += ay * dt;
     }
 
-    /** Shapes the vertical target toward an altitude, climbing at most {@code up}, descending at most {@code down}. */
+    // ---------------------------------------------------------------- vertical
+
+    /**
+     * Shapes the vertical target toward an altitude (take-off, hold), climbing at most {@code up} and descending at
+     * most {@code down} (ArduPilot's input_pos_vel_accel_U: shape_pos_vel_accel with accelerations in
+     * [−min(accel, 7.5), accel], raised while beyond a speed limit).
+     */
     public void shapeZToAltitude(double destZ, double up, double down, double accel, double jerk, double dt) {
-        double kv = jerk / accel;
-        double vc = clamp(sqrtController(destZ - pz, kv, accel * 0.5), -down, up);
-        shapeZToVelocity(vc, accel, jerk, dt);
+        double gain = overspeedGain(up, down);
+        integrateZ(dt);
+        double a = accel * gain;
+        az = shapePosVelAccel(destZ, 0, 0, pz, vz, az, -Math.abs(down), up, -clamp(a, 0, ACCEL_DOWN_CAP), a,
+                jerk * gain, dt, false);
     }
 
-    /** Shapes the vertical target toward a climb rate (m/s, up positive). */
+    /** Shapes the vertical target toward a climb rate (m/s, up positive), as ArduPilot's input_vel_accel_U. */
     public void shapeZToVelocity(double wantVz, double accel, double jerk, double dt) {
-        double kv = jerk / accel;
-        double da = clamp((wantVz - vz) * kv, -accel, accel);
-        az = jerkLimit(az, da, jerk, dt);
-        pz += vz * dt + az * dt * dt / 2;
+        integrateZ(dt);
+        az = shapeVelAccel(wantVz, 0, vz, az, -clamp(accel, 0, ACCEL_DOWN_CAP), accel, jerk, dt, false);
+    }
+
+    /** Keeps the altitude target moving at a climb rate with the given limits (circling at constant height). */
+    public void holdZ(double accel, double jerk, double dt) {
+        shapeZToVelocity(0, accel, jerk, dt);
+    }
+
+    private double overspeedGain(double up, double down) {
+        if (down > EPS && vz < -Math.abs(down)) {
+            return OVERSPEED_GAIN_Z * vz / -Math.abs(down);
+        }
+        if (up > EPS && vz > up) {
+            return OVERSPEED_GAIN_Z * vz / up;
+        }
+        return 1;
+    }
+
+    private void integrateZ(double dt) {
+        pz += vz * dt + az * 0.5 * dt * dt;
         vz += az * dt;
-    }
-
-    /** Sets the target to a point on a leg (AUTO): origin + direction · s, with speed v and acceleration a along it. */
-    public void setOnLeg(double ox, double oy, double oz, double ux, double uy, double uz, double s, double v, double a) {
-        px = ox + ux * s;
-        py = oy + uy * s;
-        pz = oz + uz * s;
-        vx = ux * v;
-        vy = uy * v;
-        vz = uz * v;
-        ax = ux * a;
-        ay = uy * a;
-        az = uz * a;
-    }
-
-    /** Adds a second leg's contribution (corner blending: the next leg starts while the previous one decelerates). */
-    public void addLeg(double ux, double uy, double uz, double s, double v, double a) {
-        px += ux * s;
-        py += uy * s;
-        pz += uz * s;
-        vx += ux * v;
-        vy += uy * v;
-        vz += uz * v;
-        ax += ux * a;
-        ay += uy * a;
-        az += uz * a;
     }
 }

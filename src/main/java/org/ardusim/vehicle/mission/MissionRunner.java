@@ -5,8 +5,10 @@ import org.ardusim.mavlink.MavCmd;
 
 /**
  * Mission sequencing, apart from executing commands (as ArduPilot's AP_Mission): which navigation item is current,
- * DO_JUMP repeat counters, and the DO commands that start together with a navigation command (those that follow it
- * up to the next navigation command, as ArduPilot runs them). The executor is told what to start.
+ * DO_JUMP repeat counters, and when DO commands run. As AP_Mission's advance_current_nav_cmd, the DO commands
+ * between navigation item N and N+1 start when N completes, just before N+1 starts (so a DO_CHANGE_SPEED placed
+ * after waypoint 2 applies from the corner at waypoint 2 on, to the leg toward waypoint 3); DO commands after the
+ * last navigation item run when it completes. The executor is told what to start.
  */
 public final class MissionRunner {
     /** Executes what the runner hands over. */
@@ -68,23 +70,35 @@ public final class MissionRunner {
         return false;
     }
 
-    /** Starts the navigation item at or after {@code from} (following jumps); false when the mission is over. */
+    /**
+     * Runs the DO commands from {@code from} on (following jumps) up to the next navigation item, then starts that
+     * item; false when the mission is over (after running any trailing DO commands).
+     */
     public boolean startFrom(int from, Executor ex) {
-        int seq = resolve(from, true);
-        if (seq < 0) {
-            return false;
-        }
-        current = seq;
-        touched = true;
-        ex.startNav(items.get(seq));
-        for (int i = seq + 1; i < items.size(); i++) {
+        int i = from;
+        int guard = 0;
+        while (i >= 1 && i < items.size() && guard++ < 10_000) {
             MissionItem it = items.get(i);
-            if (it.isNav() || it.command() == MavCmd.DO_JUMP) {
-                break;
+            if (it.isNav()) {
+                current = i;
+                touched = true;
+                ex.startNav(it);
+                return true;
             }
-            ex.runDo(it);
+            if (it.command() == MavCmd.DO_JUMP) {
+                int target = (int) it.param1();
+                int repeat = (int) it.param2();
+                if (repeat < 0 || jumpCounts[i] < repeat) {
+                    jumpCounts[i]++;
+                    i = target;
+                    continue;
+                }
+            } else {
+                ex.runDo(it);
+            }
+            i++;
         }
-        return true;
+        return false;
     }
 
     /** Moves to the next navigation item after the current one; false when the mission is complete. */
@@ -94,12 +108,18 @@ public final class MissionRunner {
 
     /** The navigation item that {@link #advance} would start, without side effects; null at the end. */
     public MissionItem peekNextNav() {
-        int seq = resolve(current + 1, false);
-        return seq < 0 ? null : items.get(seq);
+        return peekNavAfter(current);
     }
 
-    private int resolve(int from, boolean commit) {
-        int[] counts = commit ? jumpCounts : jumpCounts.clone();
+    /** The first navigation item after {@code seq} (following jumps, without counting them); null at the end. */
+    public MissionItem peekNavAfter(int seq) {
+        int s = resolve(seq + 1);
+        return s < 0 ? null : items.get(s);
+    }
+
+    /** The next navigation item at or after {@code from}, on a copy of the jump counters. */
+    private int resolve(int from) {
+        int[] counts = jumpCounts.clone();
         int i = from;
         int guard = 0;
         while (i >= 1 && i < items.size() && guard++ < 10_000) {

@@ -4,23 +4,21 @@ import org.ardusim.vehicle.Vehicle;
 import org.ardusim.vehicle.dynamics.Target;
 
 /**
- * The descent shared by LAND, RTL's last phase and AUTO's NAV_LAND: hold the horizontal position and descend at
- * LAND_SPEED_HIGH (or WPNAV_SPEED_DN when 0) above LAND_ALT_LOW, LAND_SPEED below it; once the land detector says
- * landed, disarm.
+ * The descent shared by LAND, RTL's last phase and AUTO's NAV_LAND, as ArduCopter's land_run_*_control: the
+ * horizontal target velocity is shaped to zero (the target holds where it stops), the descent rate is LAND_SPEED
+ * below LAND_ALT_LOW and above it a square-root approach to LAND_ALT_LOW between LAND_SPEED and LAND_SPEED_HIGH
+ * (or WPNAV_SPEED_DN when 0); once the land detector says landed, disarm.
  */
 final class LandNav {
     private final Vehicle v;
-    private double x, y;
-    private boolean holdXY;
 
     LandNav(Vehicle v) {
         this.v = v;
     }
 
+    /** Starts a landing; the target brakes from where it is ({@code atX}, {@code atY} are where that should be). */
     void start(double atX, double atY, boolean holdPosition) {
-        x = atX;
-        y = atY;
-        holdXY = holdPosition;
+        // ArduPilot shapes the horizontal target velocity to zero whether or not it has a position estimate
     }
 
     /** Returns true once landed (and disarmed). */
@@ -34,11 +32,7 @@ final class LandNav {
         }
         v.flyTarget();
         Target t = v.target();
-        if (holdXY) {
-            t.shapeXYToPosition(x, y, v.wpSpeed(), v.wpAccel(), v.jerkXY(), dt);
-        } else {
-            t.shapeXYToVelocity(0, 0, v.wpAccel(), v.jerkXY(), dt);
-        }
+        t.shapeXYToVelocity(0, 0, v.wpAccel(), v.jerkXY(), dt);
         t.shapeZToVelocity(-v.landDescentSpeed(v.heightAboveGround()), v.accelZ(), v.jerkZ(), dt);
         return false;
     }

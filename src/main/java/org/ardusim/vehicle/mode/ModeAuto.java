@@ -8,45 +8,63 @@ import org.ardusim.vehicle.mission.MissionItem;
 import org.ardusim.vehicle.mission.MissionRunner;
 
 /**
- * AUTO (3): executes the stored mission; {@link MissionRunner} sequences it, this class executes each command.
- * NAV_WAYPOINT and NAV_SPLINE_WAYPOINT are straight S-curve legs (splines are not curved), with hold time (param1)
- * and acceptance radius (param2, else WPNAV_RADIUS); a waypoint without hold followed by another waypoint is passed
- * without stopping (the legs blend at the corner). NAV_LOITER_TURNS holds over its centre for as long as the turns
- * would take instead of circling. NAV_RETURN_TO_LAUNCH runs RTL inside AUTO (the mode stays AUTO, as ArduCopter).
+ * AUTO (3): executes the stored mission; {@link MissionRunner} sequences it, this class starts and verifies each
+ * command as ArduCopter's mode_auto does.
+ *
+ * <ul>
+ *   <li>NAV_WAYPOINT: a straight {@link WpNav} leg from the previous destination; without a hold time (param1) and
+ *       followed by a WAYPOINT, LOITER_UNLIM or LOITER_TIME, the next leg is planned at once and the corner is flown
+ *       through (reached half way through the turn); followed by a spline, the leg ends at the spline's entry speed;
+ *       otherwise it stops. Complete when reached and the hold time has passed.</li>
+ *   <li>NAV_SPLINE_WAYPOINT: a {@link org.ardusim.vehicle.dynamics.SplineCurve} leg, leaving parallel to the next
+ *       leg.</li>
+ *   <li>NAV_LOITER_TURNS: fly to the closest point of the circle (when more than 3 m from it), then circle
+ *       ({@link CircleNav}) until the turns are done; radius param3 (negative: counter-clockwise; 0: CIRCLE_RADIUS),
+ *       turns param1 (whole turns as ArduPilot stores them).</li>
+ *   <li>NAV_LOITER_UNLIM / NAV_LOITER_TIME: fly to the point and hold (for param1 s).</li>
+ *   <li>NAV_RETURN_TO_LAUNCH: RTL inside AUTO (the mode stays AUTO, as ArduCopter).</li>
+ *   <li>NAV_LAND: fly to the item's position at the current altitude (unless 0, 0), then land.</li>
+ *   <li>DO_CHANGE_SPEED (run by the sequencer when the previous navigation item completes): changes the speed of
+ *       the legs being flown and planned.</li>
+ * </ul>
  */
 public final class ModeAuto extends Mode implements MissionRunner.Executor {
     /** What the current command is doing. */
-    public enum SubMode { WAITING, TAKEOFF, WP, LOITER, RTL, LAND_APPROACH, LAND, DONE }
+    public enum SubMode { WAITING, TAKEOFF, WP, CIRCLE_MOVE_TO_EDGE, CIRCLE, LOITER, RTL, LAND_APPROACH, LAND, DONE }
 
-    /**
-     * Corner blending: the next leg of a pass-through waypoint starts when the time left on this leg falls below
-     * this fraction of its acceleration-phase time (or the target is within the acceptance radius). ArduCopter starts
-     * the next S-curve while the current one decelerates; 0.5 of our constant-jerk profiles' acceleration time gives
-     * its corner speeds (≈3 m/s at 90° with the defaults).
-     */
-    static final double BLEND = 0.5;
+    /** Within this distance of the circle (m) circling starts where the vehicle is, without a leg to the edge. */
+    private static final double CIRCLE_EDGE_LEG_MIN_M = 3.0;
     private final WpNav wp;
     private final RtlNav rtl;
     private final LandNav land;
+    private final CircleNav circle;
+    private final double[] edge = new double[2];
     private static final String[] STATES = java.util.Arrays.stream(SubMode.values())
             .map(x -> "AUTO/" + x).toArray(String[]::new);
     private SubMode sub = SubMode.WAITING;
     private boolean started;
-    private boolean fast;
-    private boolean blendNext;
     private boolean completeNow;
-    private double radiusM;
+    /** Seconds to hold once the destination is reached (Double.MAX_VALUE: forever). */
     private double holdS;
     private double heldS;
+    private boolean holding;
+    private double circleTurns;
     private double hx, hy, hz;
     private double takeoffZ;
+    /** A take-off just completed: the next leg starts from its end point (ArduPilot's take-off completion position). */
+    private boolean fromTakeoff;
+    private boolean afterTakeoff;
     private int currentSeq;
+    /** DO_CHANGE_SPEED of this mission (m/s), 0 when none: survives re-initialisations of the waypoint controller. */
+    private double speedOverride;
+    private double lastVehicleSpeed;
 
     ModeAuto(Vehicle v) {
         super(v);
         wp = new WpNav(v);
         rtl = new RtlNav(v, wp);
         land = new LandNav(v);
+        circle = new CircleNav(v);
     }
 
     @Override
@@ -67,9 +85,15 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
             }
         }
         v.target().resetTo(v.body());
+        speedOverride = 0;
+        lastVehicleSpeed = v.wpSpeed();
+        if (!v.landed()) {
+            wp.init(0);
+        } else {
+            wp.stop();
+        }
         started = false;
         sub = SubMode.WAITING;
-        blendNext = false;
         return null;
     }
 
@@ -83,7 +107,6 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
 
     /** Restarts the mission at {@code seq} (MISSION_SET_CURRENT while in AUTO). */
     public void restartAt(int seq) {
-        blendNext = false;
         wp.stop();
         v.target().resetTo(v.body());
         if (started) {
@@ -111,6 +134,7 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
             completeNow = false;
             reached();
         }
+        followSpeedCommands();
         Target t = v.target();
         switch (sub) {
             case TAKEOFF:
@@ -118,28 +142,32 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
                 t.shapeXYToPosition(hx, hy, v.wpSpeed(), v.wpAccel(), v.jerkXY(), dt);
                 t.shapeZToAltitude(takeoffZ, v.climbSpeed(), v.descentSpeed(), v.accelZ(), v.jerkZ(), dt);
                 if (Math.abs(t.pz - takeoffZ) < 0.02 && Math.abs(t.vz) < 0.05) {
+                    fromTakeoff = true;
                     reached();
                 }
                 break;
             case WP:
                 v.flyTarget();
                 wp.update(dt);
-                autoYawAlongLeg();
-                if (fast) {
-                    if (wp.remaining() <= radiusM || wp.timeRemaining() <= BLEND * wp.accelTime()) {
-                        blendNext = true;
-                        reached();
-                    }
-                } else if (wp.finished()) {
-                    hx = wp.destX();
-                    hy = wp.destY();
-                    hz = wp.destZ();
-                    if (holdS > 0) {
-                        sub = SubMode.LOITER;
-                        heldS = 0;
-                    } else {
-                        reached();
-                    }
+                autoYawAlongTrack();
+                if (wp.reached()) {
+                    holdTimer(dt);
+                }
+                break;
+            case CIRCLE_MOVE_TO_EDGE:
+                v.flyTarget();
+                wp.update(dt);
+                autoYawAlongTrack();
+                if (wp.reached()) {
+                    startCircling();
+                }
+                break;
+            case CIRCLE:
+                v.flyTarget();
+                circle.update(dt);
+                v.autoYaw(circle.yawDeg());
+                if (circle.turns() >= circleTurns) {
+                    reached();
                 }
                 break;
             case LOITER:
@@ -155,8 +183,9 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
             case LAND_APPROACH:
                 v.flyTarget();
                 wp.update(dt);
-                if (wp.finished()) {
+                if (wp.reached()) {
                     sub = SubMode.LAND;
+                    wp.stop();
                     land.start(wp.destX(), wp.destY(), true);
                 }
                 break;
@@ -183,21 +212,52 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
         }
     }
 
+    /** A speed change from the GCS (MAV_CMD_DO_CHANGE_SPEED) applies to the legs in flight, as ArduCopter. */
+    private void followSpeedCommands() {
+        double s = v.wpSpeed();
+        if (s != lastVehicleSpeed) {
+            lastVehicleSpeed = s;
+            if (sub != SubMode.RTL && wp.active()) {
+                wp.setSpeedXY(s);
+            }
+        }
+    }
+
+    private void holdTimer(double dt) {
+        if (!holding) {
+            holding = true;
+            heldS = 0;
+        }
+        // ArduPilot counts whole seconds of hold
+        if (Math.floor(heldS) >= holdS) {
+            reached();
+            return;
+        }
+        heldS += dt;
+    }
+
+    /** Holds where the target is: on the waypoint controller when it runs, else by position shaping. */
     private void hold(double dt) {
         v.flyTarget();
+        if (wp.active()) {
+            wp.update(dt);
+            return;
+        }
         Target t = v.target();
         t.shapeXYToPosition(hx, hy, v.wpSpeed(), v.wpAccel(), v.jerkXY(), dt);
         t.shapeZToAltitude(hz, v.climbSpeed(), v.descentSpeed(), v.accelZ(), v.jerkZ(), dt);
     }
 
-    private void autoYawAlongLeg() {
+    private void autoYawAlongTrack() {
         int beh = (int) v.param(Vehicle.P_WP_YAW_BEHAVIOR);
-        if (beh == 0 || wp.remaining() < 2) {
+        if (beh == 0 || wp.distanceToDestination() < 2) {
             return;
         }
-        double b = wp.legBearingDeg();
-        if (!Double.isNaN(b)) {
-            v.autoYaw(b);
+        Target t = v.target();
+        if (Math.hypot(t.vx, t.vy) > 1) {
+            v.autoYaw(Math.toDegrees(Math.atan2(t.vy, t.vx)));
+        } else {
+            v.autoYaw(wp.bearingToDestinationDeg());
         }
     }
 
@@ -213,88 +273,78 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
         hx = t.px;
         hy = t.py;
         hz = t.pz;
-        blendNext = false;
-        wp.stop();
+        if (!v.landed()) {
+            // ArduCopter loiters where it stops
+            wp.init(speedOverride);
+        } else {
+            wp.stop();
+        }
         sub = SubMode.DONE;
         v.missionComplete();
     }
+
+    // ---------------------------------------------------------------- starting commands
 
     @Override
     public void startNav(MissionItem it) {
         currentSeq = it.seq();
         v.missionCurrentChanged(it.seq());
-        Target t = v.target();
-        double x = it.latE7() == 0 && it.lonE7() == 0 ? t.px : v.northOf(it.latE7());
-        double y = it.latE7() == 0 && it.lonE7() == 0 ? t.py : v.eastOf(it.lonE7());
-        double z = v.zOf(it.frame(), it.altM());
-        boolean blend = blendNext;
-        blendNext = false;
-        fast = false;
+        afterTakeoff = fromTakeoff;
+        fromTakeoff = false;
         holdS = 0;
+        heldS = 0;
+        holding = false;
         switch (it.command()) {
             case MavCmd.NAV_TAKEOFF:
-                hx = v.body().x;
-                hy = v.body().y;
-                takeoffZ = v.homeZ() + Math.max(1, it.altM());
-                if (v.landed()) {
-                    v.setLanded(false);
-                    v.target().resetTo(v.body());
-                }
-                sub = SubMode.TAKEOFF;
-                if (v.body().z >= takeoffZ - 0.5) {
-                    hz = v.body().z;
-                    completeNow = true;
-                    sub = SubMode.LOITER;
-                    holdS = Double.MAX_VALUE;
-                }
+                startTakeoff(it);
                 break;
-            case MavCmd.NAV_WAYPOINT:
-            case MavCmd.NAV_SPLINE_WAYPOINT:
-                holdS = Math.max(0, it.param1());
-                radiusM = it.param2() > 0 ? it.param2() : v.param(Vehicle.P_WPNAV_RADIUS) / 100.0;
-                MissionItem next = v.missionRunner().peekNextNav();
-                fast = holdS == 0 && next != null && (next.command() == MavCmd.NAV_WAYPOINT
-                        || next.command() == MavCmd.NAV_SPLINE_WAYPOINT);
-                startLeg(blend, x, y, z);
-                sub = SubMode.WP;
-                break;
-            case MavCmd.NAV_LOITER_UNLIM:
-                holdS = Double.MAX_VALUE;
-                startLeg(blend, x, y, z);
-                sub = SubMode.WP;
-                break;
-            case MavCmd.NAV_LOITER_TIME:
-                holdS = Math.max(0, it.param1());
-                startLeg(blend, x, y, z);
-                sub = SubMode.WP;
-                break;
-            case MavCmd.NAV_LOITER_TURNS: {
-                double r = Math.max(1, Math.abs(it.param3()));
-                holdS = Math.max(0, it.param1()) * 2 * Math.PI * r / Math.max(0.5, Math.min(v.wpSpeed(), 5));
-                startLeg(blend, x, y, z);
+            case MavCmd.NAV_WAYPOINT: {
+                wpStart(it);
+                holdS = holdSeconds(it);
+                setNextWp(it);
                 sub = SubMode.WP;
                 break;
             }
-            case MavCmd.NAV_DELAY:
+            case MavCmd.NAV_SPLINE_WAYPOINT:
+                startSpline(it);
+                holdS = holdSeconds(it);
+                setNextWp(it);
+                sub = SubMode.WP;
+                break;
+            case MavCmd.NAV_LOITER_UNLIM:
+                wpStart(it);
+                holdS = Double.MAX_VALUE;
+                sub = SubMode.WP;
+                break;
+            case MavCmd.NAV_LOITER_TIME:
+                wpStart(it);
+                holdS = holdSeconds(it);
+                sub = SubMode.WP;
+                break;
+            case MavCmd.NAV_LOITER_TURNS:
+                startCircle(it);
+                break;
+            case MavCmd.NAV_DELAY: {
+                Target t = v.target();
                 hx = t.px;
                 hy = t.py;
                 hz = t.pz;
                 holdS = Math.max(0, it.param1());
-                heldS = 0;
                 sub = SubMode.LOITER;
                 break;
+            }
             case MavCmd.NAV_RETURN_TO_LAUNCH:
-                wp.stop();
                 rtl.start();
                 sub = SubMode.RTL;
                 break;
             case MavCmd.NAV_LAND:
                 if (it.latE7() != 0 || it.lonE7() != 0) {
-                    wp.startFromStop(x, y, t.pz);
+                    wpEnsureActive();
+                    wp.setDestination(v.northOf(it.latE7()), v.eastOf(it.lonE7()), v.body().z);
                     sub = SubMode.LAND_APPROACH;
                 } else {
                     wp.stop();
-                    land.start(t.px, t.py, true);
+                    land.start(v.body().x, v.body().y, true);
                     sub = SubMode.LAND;
                 }
                 break;
@@ -304,17 +354,159 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
         }
     }
 
-    private void startLeg(boolean blend, double x, double y, double z) {
-        if (blend) {
-            wp.startNext(x, y, z);
-        } else {
-            wp.startFromStop(x, y, z);
+    private void startTakeoff(MissionItem it) {
+        wp.stop();
+        hx = v.body().x;
+        hy = v.body().y;
+        takeoffZ = v.homeZ() + Math.max(1, it.altM());
+        if (v.landed()) {
+            v.setLanded(false);
+            v.target().resetTo(v.body());
         }
+        sub = SubMode.TAKEOFF;
+        if (v.body().z >= takeoffZ - 0.5) {
+            hz = v.body().z;
+            takeoffZ = Math.max(takeoffZ, hz);
+            fromTakeoff = true;
+            completeNow = true;
+            sub = SubMode.LOITER;
+            holdS = Double.MAX_VALUE;
+        }
+    }
+
+    /** Hold time of a waypoint as ArduPilot stores it: whole seconds (param1 truncated to 0..65535). */
+    private static double holdSeconds(MissionItem it) {
+        return Math.max(0, Math.min(65535, Math.floor(it.param1())));
+    }
+
+    /** ArduPilot's wp_start: the waypoint controller starts (at the take-off's end, or the stopping point) if idle. */
+    private void wpEnsureActive() {
+        if (!wp.active()) {
+            if (afterTakeoff) {
+                wp.initAt(speedOverride, hx, hy, takeoffZ);
+            } else {
+                wp.init(speedOverride);
+            }
+        }
+    }
+
+    private void wpStart(MissionItem it) {
+        wpEnsureActive();
+        wp.setDestination(xOf(it, defaultX()), yOf(it, defaultY()), zOf(it, defaultZ()));
+    }
+
+    /** Where an item with latitude/longitude (or altitude) 0 goes: the last destination if reached, else here. */
+    private double defaultX() {
+        return wp.active() && wp.reached() ? wp.destX() : v.body().x;
+    }
+
+    private double defaultY() {
+        return wp.active() && wp.reached() ? wp.destY() : v.body().y;
+    }
+
+    private double defaultZ() {
+        return wp.active() && wp.reached() ? wp.destZ() : v.body().z;
+    }
+
+    private double xOf(MissionItem it, double dflt) {
+        return it.latE7() == 0 && it.lonE7() == 0 ? dflt : v.northOf(it.latE7());
+    }
+
+    private double yOf(MissionItem it, double dflt) {
+        return it.latE7() == 0 && it.lonE7() == 0 ? dflt : v.eastOf(it.lonE7());
+    }
+
+    private double zOf(MissionItem it, double dflt) {
+        return it.altM() == 0 ? dflt : v.zOf(it.frame(), it.altM());
+    }
+
+    /** ArduPilot's set_next_wp: plan through the waypoint when the vehicle does not stop there. */
+    private void setNextWp(MissionItem it) {
+        if (holdSeconds(it) > 0) {
+            return;
+        }
+        MissionItem next = v.missionRunner().peekNavAfter(it.seq());
+        if (next == null) {
+            return;
+        }
+        double x = wp.destX();
+        double y = wp.destY();
+        double z = wp.destZ();
+        switch (next.command()) {
+            case MavCmd.NAV_WAYPOINT:
+            case MavCmd.NAV_LOITER_UNLIM:
+            case MavCmd.NAV_LOITER_TIME:
+                wp.setDestinationNext(xOf(next, x), yOf(next, y), zOf(next, z));
+                break;
+            case MavCmd.NAV_SPLINE_WAYPOINT: {
+                double nx = xOf(next, x);
+                double ny = yOf(next, y);
+                double nz = zOf(next, z);
+                MissionItem after = holdSeconds(next) == 0 ? v.missionRunner().peekNavAfter(next.seq()) : null;
+                if (after != null) {
+                    wp.setSplineDestinationNext(nx, ny, nz, xOf(after, nx), yOf(after, ny), zOf(after, nz),
+                            after.command() == MavCmd.NAV_SPLINE_WAYPOINT);
+                } else {
+                    wp.setSplineDestinationNext(nx, ny, nz, nx, ny, nz, false);
+                }
+                break;
+            }
+            default:
+                // LAND, LOITER_TURNS, RTL, TAKEOFF, anything else: stop at this waypoint
+                break;
+        }
+    }
+
+    private void startSpline(MissionItem it) {
+        wpEnsureActive();
+        double x = xOf(it, defaultX());
+        double y = yOf(it, defaultY());
+        double z = zOf(it, defaultZ());
+        MissionItem next = holdSeconds(it) == 0 ? v.missionRunner().peekNavAfter(it.seq()) : null;
+        if (next != null) {
+            wp.setSplineDestination(x, y, z, xOf(next, x), yOf(next, y), zOf(next, z),
+                    next.command() == MavCmd.NAV_SPLINE_WAYPOINT);
+        } else {
+            wp.setSplineDestination(x, y, z, x, y, z, false);
+        }
+    }
+
+    private void startCircle(MissionItem it) {
+        double cx = xOf(it, v.body().x);
+        double cy = yOf(it, v.body().y);
+        double cz = zOf(it, v.body().z);
+        // ArduPilot keeps whole turns (or 1/256ths below one) and a radius in whole metres up to 255, tens above
+        double p1 = it.param1();
+        circleTurns = p1 > 0 && p1 < 1 ? Math.floor(p1 * 256) / 256 : Math.min(255, Math.floor(Math.max(0, p1)));
+        double r = Math.abs(it.param3());
+        double radius = r <= 255 ? Math.floor(r) : Math.min(255, Math.floor(r * 0.1)) * 10;
+        circle.setCircle(cx, cy, cz, radius, it.param3() < 0);
+        double dist = circle.closestPoint(edge);
+        if (dist > CIRCLE_EDGE_LEG_MIN_M) {
+            wpEnsureActive();
+            wp.setDestination(edge[0], edge[1], cz);
+            sub = SubMode.CIRCLE_MOVE_TO_EDGE;
+        } else {
+            startCircling();
+        }
+    }
+
+    private void startCircling() {
+        wp.stop();
+        circle.start();
+        sub = SubMode.CIRCLE;
     }
 
     @Override
     public void runDo(MissionItem it) {
+        if (it.command() == MavCmd.DO_CHANGE_SPEED && it.param2() > 0 && (it.param1() == 0 || it.param1() == 1)) {
+            speedOverride = it.param2();
+            if (wp.active()) {
+                wp.setSpeedXY(speedOverride);
+            }
+        }
         v.runMissionDo(it);
+        lastVehicleSpeed = v.wpSpeed();
     }
 
     public SubMode subMode() {

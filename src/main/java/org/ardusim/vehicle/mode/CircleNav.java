@@ -71,6 +71,7 @@ final class CircleNav {
         Target t = v.target();
         t.resetToStoppingPoint(v.body(), v.param(Vehicle.P_PSC_POSXY_P), v.wpAccel(), v.wpSpeed(),
                 v.param(Vehicle.P_PSC_POSZ_P), v.accelZ());
+        v.body().initHorizontalController();
         limits();
         omega = 0;
         angleTotalRad = 0;

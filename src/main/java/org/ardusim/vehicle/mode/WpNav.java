@@ -77,6 +77,7 @@ public final class WpNav {
         double speed = speedMps > 0 ? speedMps : wpnavSpeed();
         v.target().resetToStoppingPoint(b, v.param(Vehicle.P_PSC_POSXY_P), v.wpAccel(), Math.max(speed, SPEED_MIN_MPS),
                 v.param(Vehicle.P_PSC_POSZ_P), v.accelZ());
+        b.initHorizontalController();
         Target t = v.target();
         initAt(speedMps, t.px, t.py, t.pz);
     }

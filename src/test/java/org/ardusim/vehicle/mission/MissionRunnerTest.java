@@ -27,7 +27,39 @@ class MissionRunnerTest {
     }
 
     @Test
-    void doCommandsStartTogetherWithThePrecedingNavCommandAndJumpsRepeat() {
+    void aDoCommandBetweenTwoWaypointsRunsWhenTheFirstIsReachedNotWhenItStarts() {
+        // ArduPilot (AP_Mission::advance_current_nav_cmd): the DO items after nav item N start when N completes,
+        // just before N+1 starts; so a DO_CHANGE_SPEED after waypoint 2 applies from waypoint 2 on
+        MissionRunner r = new MissionRunner();
+        r.load(List.of(item(0, MavCmd.NAV_WAYPOINT, 0, 0),
+                item(1, MavCmd.NAV_WAYPOINT, 0, 0),
+                item(2, MavCmd.NAV_WAYPOINT, 0, 0),
+                item(3, MavCmd.DO_CHANGE_SPEED, 1, 3),
+                item(4, MavCmd.NAV_WAYPOINT, 0, 0)));
+        Recorder rec = new Recorder();
+        r.startFrom(1, rec);
+        r.advance(rec);
+        assertThat(rec.log).as("flying toward waypoint 2: the speed change has not run").containsExactly("nav1", "nav2");
+        r.advance(rec);
+        assertThat(rec.log).as("waypoint 2 reached: the change runs, then waypoint 4 starts")
+                .containsExactly("nav1", "nav2", "do3", "nav4");
+    }
+
+    @Test
+    void doCommandsBeforeTheFirstAndAfterTheLastNavItemRunToo() {
+        MissionRunner r = new MissionRunner();
+        r.load(List.of(item(0, MavCmd.NAV_WAYPOINT, 0, 0),
+                item(1, MavCmd.DO_CHANGE_SPEED, 1, 5),
+                item(2, MavCmd.NAV_WAYPOINT, 0, 0),
+                item(3, MavCmd.DO_CHANGE_SPEED, 1, 2)));
+        Recorder rec = new Recorder();
+        assertThat(r.startFrom(1, rec)).isTrue();
+        assertThat(r.advance(rec)).as("no navigation item left").isFalse();
+        assertThat(rec.log).containsExactly("do1", "nav2", "do3");
+    }
+
+    @Test
+    void doCommandsStartBeforeTheFollowingNavCommandAndJumpsRepeat() {
         MissionRunner r = new MissionRunner();
         r.load(List.of(item(0, MavCmd.NAV_WAYPOINT, 0, 0),
                 item(1, MavCmd.NAV_TAKEOFF, 0, 0),

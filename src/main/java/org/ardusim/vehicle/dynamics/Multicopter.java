@@ -176,6 +176,7 @@ public final class Multicopter {
         leanAy += (cay - leanAy) * Math.min(1, dt / TAU_LEAN_S);
         thrust += (thrustCmd - thrust) * Math.min(1, dt / TAU_THRUST_S);
 
+        w.atHeight(z);
         double rx = vx - w.wx;
         double ry = vy - w.wy;
         double rz = vz - w.wz;

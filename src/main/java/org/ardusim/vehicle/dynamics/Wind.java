@@ -3,15 +3,32 @@ package org.ardusim.vehicle.dynamics;
 import java.util.SplittableRandom;
 
 /**
- * Wind at the vehicle: a steady part from SIM_WIND_SPD / SIM_WIND_DIR (the direction it blows from, as in SITL) and
- * turbulence of amplitude SIM_WIND_TURB as first-order filtered Gaussian noise (time constant 2 s) on each axis.
- * Deterministic: one random stream per vehicle.
+ * Wind at the vehicle, as ArduPilot SITL makes it: a steady part from SIM_WIND_SPD / SIM_WIND_DIR (the direction it
+ * blows from) that
+ *
+ * <ul>
+ *   <li>is calm for the first 5 s after boot;</li>
+ *   <li>follows changes of speed and direction through a low-pass of SIM_WIND_TC = 5 s (cut-off 1/TC Hz, so a
+ *       time constant of TC/2π);</li>
+ *   <li>weakens near the ground as sqrt(height / 60 m) (SIM_WIND_T 0 with SIM_WIND_T_ALT 60, SITL's defaults:
+ *       at 12 m only 45 % of SIM_WIND_SPD blows);</li>
+ * </ul>
+ * plus turbulence of amplitude SIM_WIND_TURB as first-order filtered Gaussian noise (time constant 2 s) on each axis
+ * (not SITL's turbulence model). Deterministic: one random stream per vehicle. The SIM_WIND_TC/T/T_ALT values are
+ * fixed at SITL's defaults.
  */
 public final class Wind {
     private static final double TURB_TC_S = 2.0;
+    private static final double START_DELAY_S = 5.0;
+    private static final double CHANGE_TC_S = 5.0;
+    private static final double GRADIENT_HEIGHT_M = 60.0;
     private final SplittableRandom random;
     private double tx, ty, tz;
-    /** Wind velocity (m/s, the air's motion: north, east, up). */
+    private double timeS;
+    private double speedActive;
+    private double fromActiveDeg;
+    private double baseX, baseY;
+    /** Wind velocity (m/s, the air's motion: north, east, up), at the height of the last {@link #atHeight}. */
     public double wx, wy, wz;
 
     public Wind(long seed) {
@@ -19,9 +36,16 @@ public final class Wind {
     }
 
     public void update(double speedMps, double fromDeg, double turbMps, double dt) {
-        double r = Math.toRadians(fromDeg);
-        double bx = -speedMps * Math.cos(r);
-        double by = -speedMps * Math.sin(r);
+        timeS += dt;
+        if (timeS > START_DELAY_S) {
+            double alpha = dt / (dt + CHANGE_TC_S / (2 * Math.PI));
+            speedActive += (speedMps - speedActive) * alpha;
+            fromActiveDeg = wrap180(fromActiveDeg + wrap180(fromDeg - fromActiveDeg) * alpha);
+        }
+        double r = Math.toRadians(fromActiveDeg);
+        double s = Math.max(0, speedActive);
+        baseX = -s * Math.cos(r);
+        baseY = -s * Math.sin(r);
         if (turbMps > 0) {
             double k = dt / TURB_TC_S;
             double sigma = turbMps * Math.sqrt(2 * k);
@@ -31,8 +55,24 @@ public final class Wind {
         } else {
             tx = ty = tz = 0;
         }
-        wx = bx + tx;
-        wy = by + ty;
+        wx = baseX + tx;
+        wy = baseY + ty;
         wz = tz;
+    }
+
+    /** Scales the steady wind to the height above the ground (m) the airframe is at. */
+    public void atHeight(double heightM) {
+        double f = heightM < GRADIENT_HEIGHT_M ? Math.sqrt(Math.max(heightM, 0) / GRADIENT_HEIGHT_M) : 1;
+        wx = baseX * f + tx;
+        wy = baseY * f + ty;
+        wz = tz;
+    }
+
+    private static double wrap180(double d) {
+        double r = (d + 180) % 360;
+        if (r < 0) {
+            r += 360;
+        }
+        return r - 180;
     }
 }

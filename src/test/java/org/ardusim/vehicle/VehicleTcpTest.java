@@ -327,10 +327,12 @@ class VehicleTcpTest {
         GlobalPositionInt last = ps.get(ps.size() - 1);
         assertThat(Math.hypot(northOf(last), eastOf(last))).isLessThan(1.5);
         assertThat(last.relativeAlt()).isLessThan(200);
-        // the second leg was flown at the DO_CHANGE_SPEED speed (5 m/s), the first at WPNAV_SPEED
-        double maxSecondLeg = ps.stream().filter(p -> northOf(p) > 28 && eastOf(p) > 5 && eastOf(p) < 25)
+        // as ArduCopter (confirmed on SITL 4.7): the DO_CHANGE_SPEED after item 2 runs when item 2 is reached, half
+        // way through its corner, so the second leg (already accelerating) can only be cut short; the third leg is
+        // planned at 5 m/s (its own S-curve would peak at 5.8 m/s on 30 m)
+        double maxThirdLeg = ps.stream().filter(p -> eastOf(p) > 28 && northOf(p) > 5 && northOf(p) < 25)
                 .mapToDouble(p -> Math.hypot(p.vx(), p.vy()) / 100.0).max().orElse(0);
-        assertThat(maxSecondLeg).isBetween(3.0, 5.6);
+        assertThat(maxThirdLeg).isBetween(4.0, 5.1);
         assertThat(g.all(Statustext.class)).anyMatch(s -> s.text().equals("Reached command #2"));
     }
 

@@ -4,13 +4,17 @@ import static org.ardusim.vehicle.dynamics.Shaping.clamp;
 
 /**
  * The airframe: a 3-D point mass (x north, y east, z up, metres from home) moved by its thrust vector, gravity and
- * quadratic air drag against the wind, with the position controller that makes it follow a {@link Target}.
+ * SITL's frame drag against the wind, with ArduCopter's position controller that makes it follow a {@link Target}.
  *
  * <pre>
- *   horizontal: a_cmd = a_t + Kv·(v_t + Kp·(p_t − p) − v) + I,   I' = Ki·(velocity error)
- *               |a_cmd| ≤ g·tan(ANGLE_MAX);  lean acceleration a_lean follows a_cmd with τ = 0.12 s (attitude loop)
+ *   horizontal: v_t' = v_t + sqrt_controller(p_t − p, PSC_POSXY_P, 2.5 m/s²)
+ *               e    = low-pass(v_t' − v, 5 Hz);  a_cmd = a_t + PSC_VELXY_P·e + I + 0.25·low-pass(ė, 5 Hz)
+ *               I'   = PSC_VELXY_I·e, |I| ≤ 10 m/s², frozen while a_cmd is lean-limited in its direction
+ *               |a_cmd| ≤ g·tan(ANGLE_MAX), the along-track part given up first;  a_lean → a_cmd with τ = 0.12 s
  *   vertical:   T_cmd = g + a_t,z + Kvz·(v_t,z + Kpz·(z_t − z) − v_z) + I_z,  0 ≤ T_cmd ≤ 2g, T follows with τ = 0.06 s
- *   forces:     a = a_lean + T·ẑ − g·ẑ − c_d·|v − w|·(v − w),   c_d = 0.012 1/m (≈ 22 m/s at full lean)
+ *   drag:       per axis of the thrust frame (along it, across it): Kq·|u|·u + Km·sqrt(|T|)·u for air velocity u
+ *               (SITL's default frame: 3 kg, quadratic areaCd and rotor momentum drag, lean-saturated at 9.9 m/s)
+ *   forces:     a = a_lean + T·ẑ − g·ẑ − drag
  *   ground:     z ≥ 0; on the ground with T ≤ g there is no motion (friction).
  * </pre>
  * Manual modes bypass the controller: lean acceleration from the sticks, thrust from the throttle.
@@ -77,7 +81,7 @@ public final class Multicopter {
             // position P (square-root beyond the correction acceleration) feeding the velocity target
             double ex = t.px - x;
             double ey = t.py - y;
-            double e = Math.hypot(ex, ey);
+            double e = Shaping.norm(ex, ey);
             double vtx = t.vx;
             double vty = t.vy;
             if (e > 1e-9) {
@@ -105,10 +109,10 @@ public final class Multicopter {
             }
             double dix = kiXY * errX * dt;
             double diy = kiXY * errY * dt;
-            double before = Math.hypot(ix, iy);
+            double before = Shaping.norm(ix, iy);
             ix += dix;
             iy += diy;
-            double after = Math.hypot(ix, iy);
+            double after = Shaping.norm(ix, iy);
             if (dix * limitX + diy * limitY > 0 && after > before) {
                 ix *= before / after;
                 iy *= before / after;
@@ -122,12 +126,12 @@ public final class Multicopter {
             cay = t.ay + kvXY * errY + iy + VEL_D * derY;
             // lean limit: keep the cross-track part first (ArduPilot's limit_accel_xy)
             limitX = limitY = 0;
-            if (Math.hypot(cax, cay) > aLimit) {
+            if (Shaping.norm(cax, cay) > aLimit) {
                 limitX = cax;
                 limitY = cay;
-                double dvm = Math.hypot(t.vx, t.vy);
+                double dvm = Shaping.norm(t.vx, t.vy);
                 if (dvm < 1e-9) {
-                    double m = Math.hypot(cax, cay);
+                    double m = Shaping.norm(cax, cay);
                     cax *= aLimit / m;
                     cay *= aLimit / m;
                 } else {
@@ -136,7 +140,7 @@ public final class Multicopter {
                     double along = ux * cax + uy * cay;
                     double crossX = cax - ux * along;
                     double crossY = cay - uy * along;
-                    double cross = Math.hypot(crossX, crossY);
+                    double cross = Shaping.norm(crossX, crossY);
                     if (cross > aLimit) {
                         crossX *= aLimit / cross;
                         crossY *= aLimit / cross;
@@ -154,7 +158,7 @@ public final class Multicopter {
         } else {
             cax = manualAx;
             cay = manualAy;
-            double m = Math.hypot(cax, cay);
+            double m = Shaping.norm(cax, cay);
             if (m > aLimit) {
                 cax *= aLimit / m;
                 cay *= aLimit / m;
@@ -250,8 +254,8 @@ public final class Multicopter {
         resetPid = true;
         ix = cmdX;
         iy = cmdY;
-        if (Math.hypot(ix, iy) > VEL_I_MAX) {
-            double k = VEL_I_MAX / Math.hypot(ix, iy);
+        if (Shaping.norm(ix, iy) > VEL_I_MAX) {
+            double k = VEL_I_MAX / Shaping.norm(ix, iy);
             ix *= k;
             iy *= k;
         }
@@ -287,7 +291,7 @@ public final class Multicopter {
     }
 
     public double groundSpeed() {
-        return Math.hypot(vx, vy);
+        return Shaping.norm(vx, vy);
     }
 
     public double lastAz() {
@@ -295,7 +299,7 @@ public final class Multicopter {
     }
 
     public double lastAccelHorizontal() {
-        return Math.hypot(lastAx, lastAy);
+        return Shaping.norm(lastAx, lastAy);
     }
 
     /** Puts the airframe at rest on the ground at the given local position (home). */

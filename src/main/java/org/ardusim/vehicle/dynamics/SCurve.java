@@ -45,6 +45,7 @@ public final class SCurve {
     private final double[] jerkRef = new double[SEGMENTS];
     private final byte[] shape = new byte[SEGMENTS];
     private int count;
+    private int hint;
 
     private double snapMax;
     private double jerkMax;
@@ -348,7 +349,7 @@ public final class SCurve {
             double accelZLim = Math.min(accelZMax, next.accelZMax);
             double turnDist = Math.sqrt(turnPx * turnPx + turnPy * turnPy + turnPz * turnPz);
             double turnSpeed = Math.sqrt(turnVx * turnVx + turnVy * turnVy + turnVz * turnVz);
-            if (turnDist < wpRadius && turnSpeed < speedMin && Math.hypot(turnAx, turnAy) < accelCorner
+            if (turnDist < wpRadius && turnSpeed < speedMin && Shaping.norm(turnAx, turnAy) < accelCorner
                     && Math.abs(turnAz) < accelZLim) {
                 next.moveFrom(dt, out);
             }
@@ -493,12 +494,15 @@ public final class SCurve {
         if (!planned()) {
             return;
         }
-        int pnt = count;
-        for (int i = count - 1; i >= 0; i--) {
-            if (t < endT[i]) {
-                pnt = i;
-            }
+        // the first segment that ends after t (end times never decrease); searched from the last one found
+        int pnt = Math.min(hint, count);
+        while (pnt > 0 && t < endT[pnt - 1]) {
+            pnt--;
         }
+        while (pnt < count && t >= endT[pnt]) {
+            pnt++;
+        }
+        hint = pnt;
         if (pnt == 0) {
             constJerk(t - endT[0], 0, endA[0], endV[0], endP[0]);
         } else if (pnt == count) {

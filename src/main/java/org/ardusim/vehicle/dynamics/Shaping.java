@@ -78,7 +78,7 @@ public final class Shaping {
         maxDown = Math.abs(maxDown);
         double len = Math.sqrt(lenSq);
         double z = dz / len;
-        double xy = Math.hypot(dx, dy) / len;
+        double xy = norm(dx, dy) / len;
         if (xy < EPS) {
             return z > 0 ? maxUp : maxDown;
         }
@@ -143,6 +143,11 @@ public final class Shaping {
             v = clamp(v, velMin, velMax);
         }
         return shapeVelAccel(v, accelIn, vel, accel, accelMin, accelMax, jerk, dt, limitTotal);
+    }
+
+    /** sqrt(x² + y²) without Math.hypot's overflow care (and cost): the dynamics never come near overflow. */
+    public static double norm(double x, double y) {
+        return Math.sqrt(x * x + y * y);
     }
 
     public static double clamp(double v, double lo, double hi) {

@@ -54,7 +54,7 @@ public final class Target {
                                      double accelZ) {
         px = m.x;
         py = m.y;
-        double sp = Math.hypot(m.vx, m.vy);
+        double sp = Shaping.norm(m.vx, m.vy);
         if (sp > EPS) {
             double d = Shaping.stoppingDistance(Math.min(sp, speedXY), pXY, accelXY);
             if (d > EPS) {
@@ -121,7 +121,7 @@ public final class Target {
         double kpv = 0.5 * jerk / accel;
         double ex = posX - px;
         double ey = posY - py;
-        double e = Math.hypot(ex, ey);
+        double e = Shaping.norm(ex, ey);
         double wx = 0;
         double wy = 0;
         if (e > EPS) {
@@ -130,7 +130,7 @@ public final class Target {
             wy = ey * c;
         }
         if (speed > EPS) {
-            double m = Math.hypot(wx, wy);
+            double m = Shaping.norm(wx, wy);
             if (m > speed) {
                 wx *= speed / m;
                 wy *= speed / m;
@@ -139,7 +139,7 @@ public final class Target {
         wx += velX;
         wy += velY;
         if (limitTotal && speed > EPS) {
-            double m = Math.hypot(wx, wy);
+            double m = Shaping.norm(wx, wy);
             if (m > speed) {
                 wx *= speed / m;
                 wy *= speed / m;
@@ -153,7 +153,7 @@ public final class Target {
         double kpa = jerk / accel;
         double ex = wvx - vx;
         double ey = wvy - vy;
-        double e = Math.hypot(ex, ey);
+        double e = Shaping.norm(ex, ey);
         double tx = 0;
         double ty = 0;
         if (e > EPS) {
@@ -161,9 +161,9 @@ public final class Target {
             tx = ex * c;
             ty = ey * c;
         }
-        double wm = Math.hypot(wvx, wvy);
+        double wm = Shaping.norm(wvx, wvy);
         if (wm < EPS) {
-            double m = Math.hypot(tx, ty);
+            double m = Shaping.norm(tx, ty);
             if (m > accel) {
                 tx *= accel / m;
                 ty *= accel / m;
@@ -174,9 +174,9 @@ public final class Target {
             double along = ux * tx + uy * ty;
             double cx = tx - ux * along;
             double cy = ty - uy * along;
-            double cross = Math.hypot(cx, cy);
+            double cross = Shaping.norm(cx, cy);
             if (along * along <= cross * cross) {
-                double m = Math.hypot(tx, ty);
+                double m = Shaping.norm(tx, ty);
                 if (m > accel) {
                     tx *= accel / m;
                     ty *= accel / m;
@@ -197,7 +197,7 @@ public final class Target {
         tx += accX;
         ty += accY;
         if (limitTotal) {
-            double m = Math.hypot(tx, ty);
+            double m = Shaping.norm(tx, ty);
             if (m > accel) {
                 tx *= accel / m;
                 ty *= accel / m;
@@ -206,7 +206,7 @@ public final class Target {
         // jerk limit on the change of acceleration
         double jx = tx - ax;
         double jy = ty - ay;
-        double jm = Math.hypot(jx, jy);
+        double jm = Shaping.norm(jx, jy);
         double lim = jerk * dt;
         if (jm > lim) {
             jx *= lim / jm;

@@ -28,6 +28,8 @@ public final class Wind {
     private double speedActive;
     private double fromActiveDeg;
     private double baseX, baseY;
+    private double cachedFromDeg = Double.NaN;
+    private double cosFrom, sinFrom;
     /** Wind velocity (m/s, the air's motion: north, east, up), at the height of the last {@link #atHeight}. */
     public double wx, wy, wz;
 
@@ -42,10 +44,19 @@ public final class Wind {
             speedActive += (speedMps - speedActive) * alpha;
             fromActiveDeg = wrap180(fromActiveDeg + wrap180(fromDeg - fromActiveDeg) * alpha);
         }
-        double r = Math.toRadians(fromActiveDeg);
         double s = Math.max(0, speedActive);
-        baseX = -s * Math.cos(r);
-        baseY = -s * Math.sin(r);
+        if (s == 0) {
+            baseX = baseY = 0;
+        } else {
+            if (fromActiveDeg != cachedFromDeg) {
+                cachedFromDeg = fromActiveDeg;
+                double r = Math.toRadians(fromActiveDeg);
+                cosFrom = Math.cos(r);
+                sinFrom = Math.sin(r);
+            }
+            baseX = -s * cosFrom;
+            baseY = -s * sinFrom;
+        }
         if (turbMps > 0) {
             double k = dt / TURB_TC_S;
             double sigma = turbMps * Math.sqrt(2 * k);
@@ -62,6 +73,9 @@ public final class Wind {
 
     /** Scales the steady wind to the height above the ground (m) the airframe is at. */
     public void atHeight(double heightM) {
+        if (baseX == 0 && baseY == 0) {
+            return;
+        }
         double f = heightM < GRADIENT_HEIGHT_M ? Math.sqrt(Math.max(heightM, 0) / GRADIENT_HEIGHT_M) : 1;
         wx = baseX * f + tx;
         wy = baseY * f + ty;

@@ -386,7 +386,7 @@ public final class WpNav {
 
     /** Horizontal distance from the airframe to the destination (m). */
     public double distanceToDestination() {
-        return Math.hypot(dx - v.body().x, dy - v.body().y);
+        return Shaping.norm(dx - v.body().x, dy - v.body().y);
     }
 
     /** Bearing (deg) from the airframe to the destination. */

@@ -343,7 +343,7 @@ public final class SCurve {
             turnPz = -trackZ;
             turnVx = turnVy = turnVz = 0;
             turnAx = turnAy = turnAz = 0;
-            addAt(time + toGo * 0.5);
+            addAtInto(time + toGo * 0.5, this);
             next.addAtInto(toGo * 0.5, this);
             double speedMin = Math.min(velMax, next.velMax);
             double accelZLim = Math.min(accelZMax, next.accelZMax);
@@ -362,19 +362,7 @@ public final class SCurve {
         return finished;
     }
 
-    private void addAt(double t) {
-        evaluate(t);
-        turnPx += ux * evP;
-        turnPy += uy * evP;
-        turnPz += uz * evP;
-        turnVx += ux * evV;
-        turnVy += uy * evV;
-        turnVz += uz * evV;
-        turnAx += ux * evA;
-        turnAy += uy * evA;
-        turnAz += uz * evA;
-    }
-
+    /** Adds this leg's state at time t, along its direction, to {@code sink}'s turn-midpoint sums. */
     private void addAtInto(double t, SCurve sink) {
         evaluate(t);
         sink.turnPx += ux * evP;
@@ -513,10 +501,10 @@ public final class SCurve {
             double u = t - endT[p];
             switch (shape[pnt]) {
                 case JERK_RISING:
-                    risingJerk(u, tj, jerkRef[pnt], endA[p], endV[p], endP[p]);
+                    cosineJerk(u, tj, jerkRef[pnt], -1, endA[p], endV[p], endP[p]);
                     break;
                 case JERK_FALLING:
-                    fallingJerk(u, tj, jerkRef[pnt], endA[p], endV[p], endP[p]);
+                    cosineJerk(u, tj, jerkRef[pnt], 1, endA[p], endV[p], endP[p]);
                     break;
                 default:
                     constJerk(u, jerkRef[pnt], endA[p], endV[p], endP[p]);
@@ -551,8 +539,11 @@ public final class SCurve {
         evP = p0 + v0 * u + 0.5 * a0 * u * u + j * u * u * u / 6;
     }
 
-    /** Jerk rising from 0 to jm as (jm/2)(1 − cos(πu/tj)). */
-    private void risingJerk(double u, double tj, double jm, double a0, double v0, double p0) {
+    /**
+     * A raised-cosine jerk segment: rising from 0 to jm as (jm/2)(1 − cos(πu/tj)) ({@code sign} −1) or falling from jm
+     * to 0 as (jm/2)(1 + cos(πu/tj)) ({@code sign} +1), integrated from the start state (a0, v0, p0).
+     */
+    private void cosineJerk(double u, double tj, double jm, double sign, double a0, double v0, double p0) {
         if (tj <= EPS) {
             evJ = 0;
             evA = a0;
@@ -564,29 +555,10 @@ public final class SCurve {
         double b = Math.PI / tj;
         double s = Math.sin(b * u);
         double c = Math.cos(b * u);
-        evJ = h * (1 - c);
-        evA = a0 + h * (u - s / b);
-        evV = v0 + a0 * u + h * (u * u / 2 + (c - 1) / (b * b));
-        evP = p0 + v0 * u + a0 * u * u / 2 + h * (u * u * u / 6 - u / (b * b) + s / (b * b * b));
-    }
-
-    /** Jerk falling from jm to 0 as (jm/2)(1 + cos(πu/tj)). */
-    private void fallingJerk(double u, double tj, double jm, double a0, double v0, double p0) {
-        if (tj <= EPS) {
-            evJ = 0;
-            evA = a0;
-            evV = v0;
-            evP = p0;
-            return;
-        }
-        double h = jm * 0.5;
-        double b = Math.PI / tj;
-        double s = Math.sin(b * u);
-        double c = Math.cos(b * u);
-        evJ = h * (1 + c);
-        evA = a0 + h * (u + s / b);
-        evV = v0 + a0 * u + h * (u * u / 2 + (1 - c) / (b * b));
-        evP = p0 + v0 * u + a0 * u * u / 2 + h * (u * u * u / 6 + u / (b * b) - s / (b * b * b));
+        evJ = h * (1 + sign * c);
+        evA = a0 + h * (u + sign * s / b);
+        evV = v0 + a0 * u + h * (u * u / 2 + sign * (1 - c) / (b * b));
+        evP = p0 + v0 * u + a0 * u * u / 2 + h * (u * u * u / 6 + sign * (u / (b * b) - s / (b * b * b)));
     }
 
     // ---------------------------------------------------------------- building segments
@@ -646,20 +618,15 @@ public final class SCurve {
     }
 
     private int addRising(int seg, double tj, double jm) {
-        int p = seg - 1;
-        if (!(tj > EPS)) {
-            setSegment(seg, endT[p], JERK_CONST, 0, endA[p], endV[p], endP[p]);
-            return seg + 1;
-        }
-        double h = jm * 0.5;
-        double b2 = (Math.PI / tj) * (Math.PI / tj);
-        setSegment(seg, endT[p] + tj, JERK_RISING, jm, endA[p] + h * tj,
-                endV[p] + endA[p] * tj + h * (tj * tj / 2 - 2 / b2),
-                endP[p] + endV[p] * tj + endA[p] * tj * tj / 2 + h * (tj * tj * tj / 6 - tj / b2));
-        return seg + 1;
+        return addCosine(seg, tj, jm, JERK_RISING, -1);
     }
 
     private int addFalling(int seg, double tj, double jm) {
+        return addCosine(seg, tj, jm, JERK_FALLING, 1);
+    }
+
+    /** Appends a raised-cosine jerk segment (see {@link #cosineJerk}) of duration tj. */
+    private int addCosine(int seg, double tj, double jm, byte type, double sign) {
         int p = seg - 1;
         if (!(tj > EPS)) {
             setSegment(seg, endT[p], JERK_CONST, 0, endA[p], endV[p], endP[p]);
@@ -667,9 +634,9 @@ public final class SCurve {
         }
         double h = jm * 0.5;
         double b2 = (Math.PI / tj) * (Math.PI / tj);
-        setSegment(seg, endT[p] + tj, JERK_FALLING, jm, endA[p] + h * tj,
-                endV[p] + endA[p] * tj + h * (tj * tj / 2 + 2 / b2),
-                endP[p] + endV[p] * tj + endA[p] * tj * tj / 2 + h * (tj * tj * tj / 6 + tj / b2));
+        setSegment(seg, endT[p] + tj, type, jm, endA[p] + h * tj,
+                endV[p] + endA[p] * tj + h * (tj * tj / 2 + sign * 2 / b2),
+                endP[p] + endV[p] * tj + endA[p] * tj * tj / 2 + h * (tj * tj * tj / 6 + sign * tj / b2));
         return seg + 1;
     }
 

@@ -24,6 +24,8 @@ public final class Target {
     public double px, py, pz;
     public double vx, vy, vz;
     public double ax, ay, az;
+    // results of sqrtOf / limit
+    private double lx, ly;
 
     /** Snaps the target onto the airframe's state (mode entry), with zero acceleration. */
     public void resetTo(Multicopter m) {
@@ -118,56 +120,30 @@ public final class Target {
 
     private void shapePosXY(double posX, double posY, double velX, double velY, double accX, double accY,
                             double speed, double accel, double jerk, double dt, boolean limitTotal) {
-        double kpv = 0.5 * jerk / accel;
-        double ex = posX - px;
-        double ey = posY - py;
-        double e = Shaping.norm(ex, ey);
-        double wx = 0;
-        double wy = 0;
-        if (e > EPS) {
-            double c = sqrtController(e, kpv, 0.5 * accel, dt) / e;
-            wx = ex * c;
-            wy = ey * c;
-        }
+        sqrtOf(posX - px, posY - py, 0.5 * jerk / accel, 0.5 * accel, dt);
         if (speed > EPS) {
-            double m = Shaping.norm(wx, wy);
-            if (m > speed) {
-                wx *= speed / m;
-                wy *= speed / m;
-            }
+            limit(lx, ly, speed);
         }
-        wx += velX;
-        wy += velY;
+        double wx = lx + velX;
+        double wy = ly + velY;
         if (limitTotal && speed > EPS) {
-            double m = Shaping.norm(wx, wy);
-            if (m > speed) {
-                wx *= speed / m;
-                wy *= speed / m;
-            }
+            limit(wx, wy, speed);
+            wx = lx;
+            wy = ly;
         }
         shapeVelXY(wx, wy, accX, accY, accel, jerk, dt, limitTotal);
     }
 
     private void shapeVelXY(double wvx, double wvy, double accX, double accY, double accel, double jerk, double dt,
                             boolean limitTotal) {
-        double kpa = jerk / accel;
-        double ex = wvx - vx;
-        double ey = wvy - vy;
-        double e = Shaping.norm(ex, ey);
-        double tx = 0;
-        double ty = 0;
-        if (e > EPS) {
-            double c = sqrtController(e, kpa, jerk, dt) / e;
-            tx = ex * c;
-            ty = ey * c;
-        }
+        sqrtOf(wvx - vx, wvy - vy, jerk / accel, jerk, dt);
+        double tx = lx;
+        double ty = ly;
         double wm = Shaping.norm(wvx, wvy);
         if (wm < EPS) {
-            double m = Shaping.norm(tx, ty);
-            if (m > accel) {
-                tx *= accel / m;
-                ty *= accel / m;
-            }
+            limit(tx, ty, accel);
+            tx = lx;
+            ty = ly;
         } else {
             double ux = wvx / wm;
             double uy = wvy / wm;
@@ -176,11 +152,9 @@ public final class Target {
             double cy = ty - uy * along;
             double cross = Shaping.norm(cx, cy);
             if (along * along <= cross * cross) {
-                double m = Shaping.norm(tx, ty);
-                if (m > accel) {
-                    tx *= accel / m;
-                    ty *= accel / m;
-                }
+                limit(tx, ty, accel);
+                tx = lx;
+                ty = ly;
             } else {
                 double cmax = CORNER_ACCEL_RATIO * accel;
                 if (cross > cmax) {
@@ -197,23 +171,37 @@ public final class Target {
         tx += accX;
         ty += accY;
         if (limitTotal) {
-            double m = Shaping.norm(tx, ty);
-            if (m > accel) {
-                tx *= accel / m;
-                ty *= accel / m;
-            }
+            limit(tx, ty, accel);
+            tx = lx;
+            ty = ly;
         }
         // jerk limit on the change of acceleration
-        double jx = tx - ax;
-        double jy = ty - ay;
-        double jm = Shaping.norm(jx, jy);
-        double lim = jerk * dt;
-        if (jm > lim) {
-            jx *= lim / jm;
-            jy *= lim / jm;
+        limit(tx - ax, ty - ay, jerk * dt);
+        ax += lx;
+        ay += ly;
+    }
+
+    /** The error vector scaled to length sqrtController(|error|, p, lim, dt), into (lx, ly). */
+    private void sqrtOf(double ex, double ey, double p, double lim, double dt) {
+        double e = Shaping.norm(ex, ey);
+        if (e > EPS) {
+            double c = sqrtController(e, p, lim, dt) / e;
+            lx = ex * c;
+            ly = ey * c;
+        } else {
+            lx = ly = 0;
         }
-        ax += jx;
-        ay += jy;
+    }
+
+    /** (x, y) shortened to at most {@code max}, into (lx, ly). */
+    private void limit(double x, double y, double max) {
+        double m = Shaping.norm(x, y);
+        if (m > max && m > 0) {
+            x *= max / m;
+            y *= max / m;
+        }
+        lx = x;
+        ly = y;
     }
 
     private void integrateXY(double dt) {

@@ -61,6 +61,7 @@ public final class WpNav {
     private double trackScalar = 1;
     private double jerkMax;
     private double snapMax;
+    private double tanX, tanY, tanZ;
 
     WpNav(Vehicle v) {
         this.v = v;
@@ -211,40 +212,27 @@ public final class WpNav {
             init(desiredSpeed);
         }
         splineThis.setSpeedAccel(desiredSpeed, climbSpeed(), descentSpeed(), v.wpAccel(), v.accelZ());
-        double ovx = 0;
-        double ovy = 0;
-        double ovz = 0;
         if (fastWaypoint) {
-            if (thisIsSpline) {
-                ovx = splineThis.destinationVelX();
-                ovy = splineThis.destinationVelY();
-                ovz = splineThis.destinationVelZ();
-            } else {
-                ovx = dx - ox;
-                ovy = dy - oy;
-                ovz = dz - oz;
-            }
+            entryTangent();
+        } else {
+            tanX = tanY = tanZ = 0;
         }
+        double ovx = tanX;
+        double ovy = tanY;
+        double ovz = tanZ;
         ox = dx;
         oy = dy;
         oz = dz;
         dx = x;
         dy = y;
         dz = z;
-        double dvx;
-        double dvy;
-        double dvz;
         if (nextSpline) {
-            dvx = nx - ox;
-            dvy = ny - oy;
-            dvz = nz - oz;
+            exitTangent(ox, oy, oz, nx, ny, nz);
         } else {
-            dvx = nx - dx;
-            dvy = ny - dy;
-            dvz = nz - dz;
+            exitTangent(dx, dy, dz, nx, ny, nz);
         }
-        fastWaypoint = dvx != 0 || dvy != 0 || dvz != 0;
-        splineThis.setOriginAndDestination(ox, oy, oz, dx, dy, dz, ovx, ovy, ovz, dvx, dvy, dvz);
+        fastWaypoint = tanX != 0 || tanY != 0 || tanZ != 0;
+        splineThis.setOriginAndDestination(ox, oy, oz, dx, dy, dz, ovx, ovy, ovz, tanX, tanY, tanZ);
         thisIsSpline = true;
         reached = false;
     }
@@ -252,32 +240,17 @@ public final class WpNav {
     /** The next leg is a spline to (x, y, z) followed by (nnx, nny, nnz) (ArduPilot's set_spline_destination_next). */
     public void setSplineDestinationNext(double x, double y, double z, double nnx, double nny, double nnz,
                                          boolean nextNextSpline) {
-        double ovx;
-        double ovy;
-        double ovz;
-        if (thisIsSpline) {
-            ovx = splineThis.destinationVelX();
-            ovy = splineThis.destinationVelY();
-            ovz = splineThis.destinationVelZ();
-        } else {
-            ovx = dx - ox;
-            ovy = dy - oy;
-            ovz = dz - oz;
-        }
-        double dvx;
-        double dvy;
-        double dvz;
+        entryTangent();
+        double ovx = tanX;
+        double ovy = tanY;
+        double ovz = tanZ;
         if (nextNextSpline) {
-            dvx = nnx - dx;
-            dvy = nny - dy;
-            dvz = nnz - dz;
+            exitTangent(dx, dy, dz, nnx, nny, nnz);
         } else {
-            dvx = nnx - x;
-            dvy = nny - y;
-            dvz = nnz - z;
+            exitTangent(x, y, z, nnx, nny, nnz);
         }
         splineNext.setSpeedAccel(desiredSpeed, climbSpeed(), descentSpeed(), v.wpAccel(), v.accelZ());
-        splineNext.setOriginAndDestination(dx, dy, dz, x, y, z, ovx, ovy, ovz, dvx, dvy, dvz);
+        splineNext.setOriginAndDestination(dx, dy, dz, x, y, z, ovx, ovy, ovz, tanX, tanY, tanZ);
         nextIsSpline = true;
         fastWaypoint = true;
         if (!thisIsSpline) {
@@ -285,6 +258,23 @@ public final class WpNav {
         } else {
             splineThis.setDestinationSpeedMax(splineNext.originSpeedMax());
         }
+    }
+
+    /** Tangent a spline starting at this leg's destination enters with: this spline's exit, or this straight leg. */
+    private void entryTangent() {
+        if (thisIsSpline) {
+            tanX = splineThis.destinationVelX();
+            tanY = splineThis.destinationVelY();
+            tanZ = splineThis.destinationVelZ();
+        } else {
+            exitTangent(ox, oy, oz, dx, dy, dz);
+        }
+    }
+
+    private void exitTangent(double fromX, double fromY, double fromZ, double toX, double toY, double toZ) {
+        tanX = toX - fromX;
+        tanY = toY - fromY;
+        tanZ = toZ - fromZ;
     }
 
     // ---------------------------------------------------------------- the step

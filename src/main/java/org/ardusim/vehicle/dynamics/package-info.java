@@ -1,2 +1,6 @@
-/** Airframe physics (point mass, drag, wind, battery) and kinematic shaping (S-curves, square-root controller). No MAVLink. */
+/**
+ * Airframe physics (point mass, SITL's frame drag, wind, battery, ArduCopter's position controller) and kinematic
+ * shaping as ArduPilot's (the position controller's target, square-root controller, snap-limited S-curve legs, spline
+ * legs). Mutable per-vehicle objects, no static state, nothing allocated per step. No MAVLink.
+ */
 package org.ardusim.vehicle.dynamics;

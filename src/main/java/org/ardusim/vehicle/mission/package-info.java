@@ -1,2 +1,5 @@
-/** Stored mission items and mission sequencing (current item, DO_JUMP counters, DO commands started with a NAV command). */
+/**
+ * Stored mission items and mission sequencing (current item, DO_JUMP counters, and, as ArduPilot, the DO commands
+ * between two navigation items run when the first completes).
+ */
 package org.ardusim.vehicle.mission;

@@ -61,8 +61,8 @@ public final class SCurve {
     private double pathJerk, pathTj, pathT2, pathT4, pathT6;
     // outputs of the last evaluation
     private double evJ, evA, evV, evP;
-    // scratch for the turn-midpoint check
-    private double turnPx, turnPy, turnPz, turnVx, turnVy, turnVz, turnAx, turnAy, turnAz;
+    /** Scratch for the turn-midpoint check. */
+    private final Target turn = new Target();
 
     public SCurve() {
         clear();
@@ -338,19 +338,18 @@ public final class SCurve {
         double toGo = timeRemaining();
         if (fastWaypoint && Math.abs(next.time) < EPS && time >= timeDecelStart() && toGo <= next.timeAccelEnd()) {
             // would the turn's midpoint, half the remaining time ahead, be close and gentle enough?
-            turnPx = -trackX;
-            turnPy = -trackY;
-            turnPz = -trackZ;
-            turnVx = turnVy = turnVz = 0;
-            turnAx = turnAy = turnAz = 0;
-            addAtInto(time + toGo * 0.5, this);
-            next.addAtInto(toGo * 0.5, this);
+            Target m = turn;
+            m.set(-trackX, -trackY, -trackZ, 0, 0, 0, 0, 0, 0);
+            evaluate(time + toGo * 0.5);
+            addState(m);
+            next.evaluate(toGo * 0.5);
+            next.addState(m);
             double speedMin = Math.min(velMax, next.velMax);
             double accelZLim = Math.min(accelZMax, next.accelZMax);
-            double turnDist = Math.sqrt(turnPx * turnPx + turnPy * turnPy + turnPz * turnPz);
-            double turnSpeed = Math.sqrt(turnVx * turnVx + turnVy * turnVy + turnVz * turnVz);
-            if (turnDist < wpRadius && turnSpeed < speedMin && Shaping.norm(turnAx, turnAy) < accelCorner
-                    && Math.abs(turnAz) < accelZLim) {
+            double turnDist = Math.sqrt(m.px * m.px + m.py * m.py + m.pz * m.pz);
+            double turnSpeed = Math.sqrt(m.vx * m.vx + m.vy * m.vy + m.vz * m.vz);
+            if (turnDist < wpRadius && turnSpeed < speedMin && Shaping.norm(m.ax, m.ay) < accelCorner
+                    && Math.abs(m.az) < accelZLim) {
                 next.moveFrom(dt, out);
             }
         } else if (Math.abs(next.time) >= EPS) {
@@ -362,24 +361,8 @@ public final class SCurve {
         return finished;
     }
 
-    /** Adds this leg's state at time t, along its direction, to {@code sink}'s turn-midpoint sums. */
-    private void addAtInto(double t, SCurve sink) {
-        evaluate(t);
-        sink.turnPx += ux * evP;
-        sink.turnPy += uy * evP;
-        sink.turnPz += uz * evP;
-        sink.turnVx += ux * evV;
-        sink.turnVy += uy * evV;
-        sink.turnVz += uz * evV;
-        sink.turnAx += ux * evA;
-        sink.turnAy += uy * evA;
-        sink.turnAz += uz * evA;
-    }
-
-    /** Advances time and adds this leg's state relative to its origin. */
-    private void moveFrom(double dt, Target out) {
-        advanceTime(dt);
-        evaluate(time);
+    /** Adds the last evaluated state, along this leg's direction, to {@code out}. */
+    private void addState(Target out) {
         out.px += ux * evP;
         out.py += uy * evP;
         out.pz += uz * evP;
@@ -389,6 +372,13 @@ public final class SCurve {
         out.ax += ux * evA;
         out.ay += uy * evA;
         out.az += uz * evA;
+    }
+
+    /** Advances time and adds this leg's state relative to its origin. */
+    private void moveFrom(double dt, Target out) {
+        advanceTime(dt);
+        evaluate(time);
+        addState(out);
         positionSq = evP * evP;
     }
 

@@ -7,7 +7,6 @@ import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mavlink.MavCmd;
 import org.ardusim.mavlink.MavFrame;
 import org.ardusim.vehicle.mission.MissionItem;
-import org.ardusim.vehicle.mode.ModeGuided;
 
 /**
  * A lockstep vehicle flying a mission as the fidelity scenarios do (GUIDED take-off, then AUTO from item 1), with
@@ -64,7 +63,7 @@ final class MissionFlight implements AutoCloseable {
         beforeTakeoff.accept(v);
         check(v.setMode(CopterMode.GUIDED));
         check(v.arm(false));
-        check(((ModeGuided) v.modes().current()).takeoff(alt));
+        check(v.modes().current().doUserTakeoff(alt, true) ? null : "take-off refused");
         double limit = 60;
         while (v.body().z - v.homeZ() < 0.97 * alt && limit > 0) {
             fleet.step(1);

@@ -68,7 +68,7 @@ final class BatchCommand implements Callable<Integer> {
                 sweep = new Sweep(runs, sweep.parameters());
             }
         } catch (ConfigException e) {
-            err.println("ardusim batch: " + String.join("; ", e.problems()));
+            err.println("ardusim batch: " + RunCommand.singleLine(String.join("; ", e.problems())));
             return Main.EXIT_USAGE;
         }
         Path outDir = Path.of(output != null ? output : sweep.runs().get(0).config().output().folder());

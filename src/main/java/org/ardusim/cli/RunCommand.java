@@ -7,10 +7,12 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
+import org.ardusim.experiment.ExperimentChecks;
 import org.ardusim.experiment.ExperimentListener;
 import org.ardusim.experiment.ExperimentProgress;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.ExperimentState;
+import org.ardusim.experiment.ReadinessProgress;
 import org.ardusim.experiment.collision.CollisionEvent;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ExperimentConfig;
@@ -101,9 +103,9 @@ final class RunCommand implements Callable<Integer> {
             err.println("ardusim run: " + e.getMessage());
             return Main.EXIT_USAGE;
         }
-        List<String> problems = config.validate();
+        List<String> problems = ExperimentChecks.problems(config);
         if (!problems.isEmpty()) {
-            err.println("ardusim run: " + String.join("; ", problems));
+            err.println("ardusim run: " + singleLine(String.join("; ", problems)));
             return Main.EXIT_USAGE;
         }
         ExperimentRunner runner = new ExperimentRunner(config).basePort(basePort);
@@ -179,6 +181,17 @@ final class RunCommand implements Callable<Integer> {
         public synchronized void collision(CollisionEvent event) {
             collisions++;
             show("COLLISION " + event.describe(), true);
+        }
+
+        @Override
+        public synchronized void readiness(ReadinessProgress p) {
+            long now = System.nanoTime();
+            boolean done = p.ready() == p.total();
+            if (tty) {
+                show(p.statusLine(), done);
+            } else if (done || lastPrint == 0 || now - lastPrint >= everyNanos) {
+                show(p.statusLine(), true);
+            }
         }
 
         @Override

@@ -22,6 +22,10 @@ public interface ExperimentListener {
     default void collision(CollisionEvent event) {
     }
 
+    /** While the UAVs start: how many are ready to arm, about once a second (and once when the wait ends). */
+    default void readiness(ReadinessProgress progress) {
+    }
+
     /** Periodic progress, about once a second. */
     default void progress(ExperimentProgress progress) {
     }

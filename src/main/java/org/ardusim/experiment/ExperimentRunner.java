@@ -31,6 +31,7 @@ import org.ardusim.experiment.output.RadioStatistics;
 import org.ardusim.experiment.output.ResultsFolder;
 import org.ardusim.experiment.output.ResultsWriter;
 import org.ardusim.experiment.output.RunSummary;
+import org.ardusim.experiment.output.UavLoss;
 import org.ardusim.experiment.output.UavResult;
 import org.ardusim.link.NioLoop;
 import org.ardusim.link.TcpClientLink;
@@ -51,9 +52,9 @@ import org.ardusim.radio.RadioFactory;
 import org.ardusim.radio.RadioStats;
 import org.ardusim.radio.SimulatedMedium;
 import org.ardusim.radio.SystemRadioClock;
-import org.ardusim.sitl.SitlBinary;
 import org.ardusim.sitl.SitlException;
 import org.ardusim.sitl.SitlHome;
+import org.ardusim.sitl.SitlInstance;
 import org.ardusim.sitl.SitlLauncher;
 import org.ardusim.sitl.SitlOptions;
 import org.ardusim.vehicle.Fleet;
@@ -83,6 +84,9 @@ public final class ExperimentRunner {
     public static final int DEFAULT_BASE_PORT = 5760;
     private static final Duration CONNECT_TIMEOUT = Duration.ofSeconds(60);
     private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
+    /** Experiment seconds every UAV not lost must stay disarmed, with one lost, before the test ends FAILED. */
+    static final double LOST_GRACE_S = 10;
+    /** Simulated seconds before an embedded vehicle has its GPS fix and EKF position (SITL takes about 30). */
     private static final double GPS_LOCK_DELAY_S = 2.0;
 
     private final ExperimentConfig config;
@@ -105,7 +109,10 @@ public final class ExperimentRunner {
         this.config = java.util.Objects.requireNonNull(config, "config");
     }
 
-    /** TCP port of vehicle 0 (vehicle i on base + 10·i); 0 = an ephemeral port each (tests). */
+    /**
+     * TCP port of vehicle 0 (vehicle i on base + 10·i); 0 = any free ports: an ephemeral port each for embedded
+     * vehicles, the first free range from 5760 for SITL.
+     */
     public ExperimentRunner basePort(int port) {
         this.basePort = port;
         return this;
@@ -173,6 +180,21 @@ public final class ExperimentRunner {
         }
     }
 
+    /**
+     * Fault injection (tests, demonstrations): cuts UAV {@code uav}'s link to its flight controller for good, as a
+     * radio or cable gone dead would — its Controller hears nothing more and declares the link lost after its
+     * missed heartbeats; the run goes on and reports the UAV lost. False when that UAV is not connected (yet).
+     */
+    public boolean cutLink(int uav) {
+        List<Controller> cs = liveControllers;
+        if (uav < 0 || uav >= cs.size()) {
+            return false;
+        }
+        log("UAV " + uav + ": link cut (fault injection)");
+        cs.get(uav).link().close();
+        return true;
+    }
+
     /** What the running protocol draws on the map, if anything (empty before the UAVs start and after the run). */
     public Optional<MapDrawing> protocolDrawing() {
         Protocol protocol = liveProtocol;
@@ -228,7 +250,7 @@ public final class ExperimentRunner {
     }
 
     private Plan prepare() throws ExperimentException {
-        List<String> problems = config.validate();
+        List<String> problems = ExperimentChecks.problems(config);
         if (!problems.isEmpty()) {
             throw new ExperimentException(String.join("; ", problems));
         }
@@ -328,7 +350,11 @@ public final class ExperimentRunner {
         NioLoop loop;
         final List<Controller> controllers = new ArrayList<>();
         SimulatedMedium medium;
+        LinkLosses losses;
+        VehicleClockMeter clocks;
         final ProtocolThreads threads = new ProtocolThreads();
+        /** SITL UAVs whose process has exited, already noted. */
+        final java.util.Set<Integer> sitlExited = new java.util.HashSet<>();
 
         @Override
         public void close() {
@@ -386,28 +412,30 @@ public final class ExperimentRunner {
             }
             s.loop = new NioLoop("ardusim-link");
             var home = config.home();
+            Clock clock = Clock.system(sim.speedup());
+            s.losses = new LinkLosses(clock, this::log);
+            s.clocks = new VehicleClockMeter(count);
             for (int i = 0; i < count; i++) {
                 Controller c = new Controller(TcpClientLink.localhost(s.loop, ports.get(i)),
                         ControllerConfig.defaults(i).withOrigin(home.latDeg(), home.lonDeg()));
+                c.addListener(s.losses);
                 s.controllers.add(c);
                 c.start();
             }
             liveControllers = List.copyOf(s.controllers);
             liveProtocol = plan.protocol();
-            if (!awaitAll(s.controllers.stream().map(sitl ? Controller::linkUpAsync : Controller::readyAsync)
-                    .toList(), "vehicles ready")) {
+            if (!awaitAll(s.controllers.stream().map(Controller::linkUpAsync).toList(), "vehicles connected")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
             }
-            // Only after its GPS lock can a UAV arm or fly GUIDED/AUTO. SITL sends HOME_POSITION only once its
-            // EKF has set the home. The embedded vehicles lock after GPS_LOCK_DELAY_S of their own time, but
-            // answer a request for HOME_POSITION before it, and the fleet publishes no event: poll its snapshots.
-            if (sitl ? !awaitHomes(s.controllers) : !awaitGpsLock(s.fleet)) {
-                return notStarted(startedAt, "interrupted while waiting for GPS lock");
+            // One rule for both backends: every vehicle says it is ready to arm (SYS_STATUS pre-arm bit, EKF using
+            // GPS, 3-D fix), read from what it publishes; SITL needs about 30 s of its own time after boot. The
+            // home is awaited too: missions are planned from it.
+            if (!awaitReadyToArm(s)) {
+                return notStarted(startedAt, "interrupted while waiting for the UAVs to be ready to arm");
             }
             if (!configureVehicles(s.controllers)) {
                 return notStarted(startedAt, "interrupted while configuring the UAVs");
             }
-            Clock clock = Clock.system(sim.speedup());
             var r = config.radio();
             RadioConfig radioConfig = new RadioConfig(r.model().name(), r.rangeM(), r.carrierSensing(),
                     r.collisionDetection(), r.bufferBytes(), r.dcf(), sim.seed());
@@ -495,11 +523,11 @@ public final class ExperimentRunner {
     private void startSitl(Started s, List<Home> homes) throws ExperimentException {
         var sim = config.simulation();
         try {
-            Path binary = SitlBinary.locate(null, config.uavs().sitlBinary(), System.getenv(), Path.of(""));
+            Path binary = ExperimentChecks.sitlBinary(config);
             List<SitlHome> sitlHomes = homes.stream()
                     .map(h -> new SitlHome(h.latDeg(), h.lonDeg(), h.altM(), h.headingDeg())).toList();
-            SitlOptions o = SitlOptions.of(binary, homes.size())
-                    .withBasePort(basePort == 0 ? SitlOptions.SITL_BASE_PORT : basePort)
+            int base = basePort == 0 ? SitlLauncher.freeBasePort(homes.size(), SitlOptions.SITL_BASE_PORT) : basePort;
+            SitlOptions o = SitlOptions.of(binary, homes.size()).withBasePort(base)
                     .withHomes(sitlHomes).withSpeedup(sim.speedup())
                     .withWind(config.wind().speedMps(), config.wind().directionDeg());
             s.sitl = SitlLauncher.start(o);
@@ -508,42 +536,36 @@ public final class ExperimentRunner {
         }
     }
 
-    private boolean awaitHomes(List<Controller> controllers) throws ExperimentException {
-        Duration wait = Duration.ofSeconds(120);
-        List<CompletableFuture<CommandResult>> homes = controllers.stream()
-                .map(c -> c.waitUntilAsync(Telemetry::hasHome, wait, "home set (EKF ready)")).toList();
-        if (!awaitAll(homes, "SITL home position", wait.plusSeconds(5))) {
+    private boolean awaitReadyToArm(Started s) throws ExperimentException {
+        double timeoutS = config.uavs().readyTimeoutS();
+        log("waiting for " + s.controllers.size() + " UAV(s) to be ready to arm (at most " + fmt(timeoutS)
+                + " s, uavs.readyTimeoutS)");
+        ReadinessWait wait = new ReadinessWait(s.controllers, true, Duration.ofMillis((long) (timeoutS * 1000)),
+                stopRequested, machine::readiness);
+        double waitedS;
+        try {
+            waitedS = wait.await();
+        } catch (ExperimentException e) {
+            throw s.sitl == null ? e : new ExperimentException(e.getMessage() + sitlExits(s.sitl));
+        }
+        if (waitedS < 0) {
             return false;
         }
-        for (int i = 0; i < homes.size(); i++) {
-            CommandResult r = homes.get(i).join();
-            if (!r.ok()) {
-                throw new ExperimentException("UAV " + i + ": SITL set no home (EKF not ready): " + r);
-            }
-        }
+        log(String.format(java.util.Locale.ROOT, "every UAV ready to arm after %.1f s", waitedS));
         return true;
     }
 
-    private boolean awaitGpsLock(Fleet fleet) throws ExperimentException {
-        long deadline = System.nanoTime() + CONNECT_TIMEOUT.toNanos();
-        double lockedAtS = GPS_LOCK_DELAY_S + 0.1;   // snapshots are published every 10 physics steps
-        for (int i = 0; i < fleet.size(); i++) {
-            while (fleet.snapshot(i).timeS() < lockedAtS) {
-                if (System.nanoTime() > deadline) {
-                    throw new ExperimentException("UAV " + i + ": no GPS lock within " + CONNECT_TIMEOUT.toSeconds()
-                            + " s");
-                }
-                try {
-                    if (stopRequested.await(5, TimeUnit.MILLISECONDS)) {
-                        return false;
-                    }
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                    return false;
-                }
+    /** Which SITL processes have exited, and their last words, for an error message ("" when none). */
+    private static String sitlExits(SitlLauncher sitl) {
+        StringBuilder b = new StringBuilder();
+        for (SitlInstance i : sitl.instances()) {
+            if (!i.isAlive()) {
+                String[] last = i.lastOutput().split("\\R");
+                b.append("; SITL UAV ").append(i.index()).append(" exited").append(i.exitCode().map(c -> " (code "
+                        + c + ")").orElse("")).append(", last output: ").append(last[last.length - 1]);
             }
         }
-        return true;
+        return b.toString();
     }
 
     /** Cruise speed and wind on every vehicle, all at once. */
@@ -625,19 +647,29 @@ public final class ExperimentRunner {
                 }
             }
         } catch (RuntimeException e) {
-            LOG.error("experiment failed", e);
+            LOG.info("protocol {} failed", protocol.name(), e);   // the trace into run.log; the outcome says it once
             outcome = Outcome.FAILED;
             reason = "protocol " + protocol.name() + " failed: " + oneLine(e);
         }
         double testDurationS = testStarted ? (clock.nanoTime() - testStart) / 1e9 : 0;
         log("test ended: " + outcome + " — " + reason);
+        String clocks = s.clocks.summary(config.simulation().speedup());
+        if (clocks != null) {
+            log(clocks);
+            double slowest = s.clocks.slowest();
+            if (slowest < 0.9 * config.simulation().speedup()) {
+                LOG.warn("the vehicles ran slower than the experiment clock ({}): the machine could not keep up with "
+                        + "simulation.speedup {}; protocol timings are off by that much", clocks,
+                        fmt(config.simulation().speedup()));
+            }
+        }
         machine.shutDown();
         List<String> alive = s.threads.stopAll(THREAD_STOP_DEADLINE);
         if (!alive.isEmpty()) {
             log("protocol threads that did not stop: " + alive);
         }
-        return writeResults(plan, s, writer, recorder, collisions, outcome, reason, startedAt, testDurationS,
-                logCapture);
+        return writeResults(plan, s, writer, recorder, collisions, outcome, reason, startedAt, testStart,
+                testDurationS, logCapture);
     }
 
     private boolean runSetup(Protocol protocol, List<UavContext> contexts) {
@@ -682,6 +714,7 @@ public final class ExperimentRunner {
         double nextCollisionS = 0;
         double nextProgressS = 0;
         boolean landedAll = false;
+        double[] groundedSince = {Double.NaN};
         long next = testStart;
         while (true) {
             double t = (clock.nanoTime() - testStart) / 1e9;
@@ -689,6 +722,7 @@ public final class ExperimentRunner {
             for (Controller c : s.controllers) {
                 snapshot.add(c.telemetry());
             }
+            s.clocks.sample(snapshot);
             for (int i = 0; i < count; i++) {
                 recorder.sample(i, t, snapshot.get(i));
             }
@@ -719,6 +753,12 @@ public final class ExperimentRunner {
                 machine.progress(new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, t, flying, count,
                         collisions.size()));
             }
+            noteSitlExits(s);
+            if (!protocol.isFinished() && everyoneElseGrounded(s, snapshot, t, groundedSince)) {
+                why[0] = "the protocol did not finish: every UAV not lost is on the ground, disarmed, for "
+                        + fmt(LOST_GRACE_S) + " s";
+                return Outcome.FAILED;
+            }
             if (protocol.isFinished()) {
                 Optional<String> failure = protocol.failure();
                 why[0] = failure.map(f -> "protocol " + protocol.name() + " failed: " + f).orElse("protocol finished");
@@ -747,6 +787,47 @@ public final class ExperimentRunner {
         }
     }
 
+    /**
+     * The guard that keeps a lost UAV from hanging the run: true once at least one UAV is lost (not regained) and
+     * every other one has been disarmed for {@link #LOST_GRACE_S} of experiment time — nothing is left flying, so
+     * a protocol still waiting for the lost one never will be done.
+     */
+    private static boolean everyoneElseGrounded(Started s, List<Telemetry> snapshot, double t,
+            double[] groundedSince) {
+        boolean anyLost = false;
+        boolean othersDown = true;
+        for (Telemetry tm : snapshot) {
+            if (s.losses.lostNow(tm.uavId())) {
+                anyLost = true;
+            } else if (tm.armed()) {
+                othersDown = false;
+            }
+        }
+        if (!anyLost || !othersDown) {
+            groundedSince[0] = Double.NaN;
+            return false;
+        }
+        if (Double.isNaN(groundedSince[0])) {
+            groundedSince[0] = t;
+        }
+        return t - groundedSince[0] >= LOST_GRACE_S;
+    }
+
+    /** Names the cause of a SITL UAV's lost link: its process exited (once per UAV). */
+    private void noteSitlExits(Started s) {
+        if (s.sitl == null) {
+            return;
+        }
+        for (SitlInstance i : s.sitl.instances()) {
+            if (!i.isAlive() && s.sitlExited.add(i.index())) {
+                String why = "SITL process " + i.pid() + " exited" + i.exitCode().map(c -> " with code " + c)
+                        .orElse("");
+                s.losses.cause(i.index(), why);
+                log("UAV " + i.index() + ": " + why);
+            }
+        }
+    }
+
     private List<UavPosition> positions(List<Telemetry> snapshot, double t) {
         double originAltM = config.home().altM();
         List<UavPosition> out = new ArrayList<>(snapshot.size());
@@ -762,8 +843,8 @@ public final class ExperimentRunner {
     }
 
     private RunResult writeResults(Plan plan, Started s, ResultsWriter writer, PathRecorder recorder,
-            List<CollisionEvent> collisions, Outcome outcome, String reason, Instant startedAt, double testDurationS,
-            RunLogCapture logCapture) {
+            List<CollisionEvent> collisions, Outcome outcome, String reason, Instant startedAt, long testStartNanos,
+            double testDurationS, RunLogCapture logCapture) {
         Protocol protocol = plan.protocol();
         String protocolText;
         try {
@@ -773,9 +854,16 @@ public final class ExperimentRunner {
         }
         Map<Integer, List<PathSample>> paths = recorder.paths();
         List<UavResult> uavs = new ArrayList<>();
+        List<String> lost = new ArrayList<>();
         for (var e : paths.entrySet()) {
-            uavs.add(UavResult.of(e.getKey(), e.getValue(), recorder.batteryUsedPercent(e.getKey())));
+            Optional<UavLoss> loss = s.losses.of(e.getKey(), testStartNanos);
+            loss.ifPresent(l -> lost.add("UAV " + e.getKey() + " " + l.describe()));
+            uavs.add(UavResult.of(e.getKey(), e.getValue(), recorder.batteryUsedPercent(e.getKey())).withLoss(loss));
         }
+        if (!lost.isEmpty()) {
+            reason = reason + "; link lost: " + String.join("; ", lost);
+        }
+        copySitlLogs(s, writer);
         Map<Integer, Map<String, Long>> perUav = new LinkedHashMap<>();
         for (int i = 0; i < s.controllers.size(); i++) {
             perUav.put(i, counters(s.medium.radio(i).stats()));
@@ -814,6 +902,21 @@ public final class ExperimentRunner {
             LOG.error("writing the results into {} failed: {}", writer.dir(), e.toString());
             return new RunResult(Outcome.FAILED, "writing results failed: " + oneLine(e) + " (folder left as "
                     + writer.dir() + ")", Optional.empty(), Optional.of(summary));
+        }
+    }
+
+    /** Each SITL process's output ({@code sitl-i.log}) into the results folder, before its directory goes. */
+    private void copySitlLogs(Started s, ResultsWriter writer) {
+        if (s.sitl == null) {
+            return;
+        }
+        for (SitlInstance i : s.sitl.instances()) {
+            try {
+                java.nio.file.Files.copy(i.logFile(), writer.dir().resolve(i.logFile().getFileName()),
+                        java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+            } catch (IOException e) {
+                log("UAV " + i.index() + ": SITL output not copied: " + oneLine(e));
+            }
         }
     }
 

@@ -98,6 +98,12 @@ public final class ExperimentStateMachine {
         }
     }
 
+    public void readiness(ReadinessProgress progress) {
+        for (ExperimentListener l : listeners) {
+            guarded(l, "readiness", () -> l.readiness(progress));
+        }
+    }
+
     private static void guarded(ExperimentListener l, String what, Runnable call) {
         try {
             call.run();

@@ -345,6 +345,16 @@ public final class RealUavRunner {
                     + "SERIAL2_PROTOCOL?)")) {
                 return notStarted("interrupted while connecting to the flight controller");
             }
+            // ready to arm as the flight controller publishes it (pre-arm checks, EKF, GPS fix), as in the simulator
+            double readyTimeoutS = experiment.uavs().readyTimeoutS();
+            log("waiting for the flight controller to be ready to arm (at most " + readyTimeoutS
+                    + " s, uavs.readyTimeoutS)");
+            double waitedS = new ReadinessWait(List.of(c), false, Duration.ofMillis((long) (readyTimeoutS * 1000)),
+                    stopRequested, this::readiness).await();
+            if (waitedS < 0) {
+                return notStarted("interrupted while waiting for the flight controller to be ready to arm");
+            }
+            log(String.format(java.util.Locale.ROOT, "ready to arm after %.1f s", waitedS));
             if (experiment.isExplicit(ConfigKeys.UAVS_FLIGHT_SPEED.name())) {
                 CompletableFuture<CommandResult> f = c.setParamAsync("WPNAV_SPEED",
                         experiment.uavs().flightSpeedMps() * 100);
@@ -462,7 +472,7 @@ public final class RealUavRunner {
                 reason = "interrupted";
             }
         } catch (RuntimeException e) {
-            LOG.error("UAV {}: experiment failed", id, e);
+            LOG.info("UAV {}: protocol {} failed", id, p.name(), e);   // the trace into run.log; the outcome says it
             outcome = Outcome.FAILED;
             reason = "protocol " + p.name() + " failed: " + oneLine(e);
         }
@@ -574,6 +584,17 @@ public final class RealUavRunner {
             } catch (ExecutionException e) {
                 throw new ExperimentException(timeoutMessage + ": " + oneLine(e.getCause()));
             }
+        }
+    }
+
+    private long lastReadinessLogNanos;
+
+    /** The readiness wait's progress, logged every 5 s with why it is not ready (the uav role has no status line). */
+    private void readiness(ReadinessProgress p) {
+        long now = System.nanoTime();
+        if (p.ready() < p.total() && (lastReadinessLogNanos == 0 || now - lastReadinessLogNanos >= 5_000_000_000L)) {
+            lastReadinessLogNanos = now;
+            log(p.statusLine() + (p.notReady().isEmpty() ? "" : " — " + String.join("; ", p.notReady())));
         }
     }
 

@@ -11,7 +11,8 @@ import java.util.List;
 import org.slf4j.LoggerFactory;
 
 /**
- * Collects the log lines of one run (every logger at INFO and above, while attached) for its run.log. Attached to
+ * Collects the log lines of one run (every logger at INFO and above, while attached, with the stack trace of a
+ * logged exception: the console shows only its first line) for its run.log. Attached to
  * logback's root logger when logback is the SLF4J backend; otherwise collects only what the runner adds itself.
  * Keeps at most {@link #MAX_LINES} lines (then counts the rest).
  */
@@ -48,6 +49,10 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
         }
         String line = TIME.format(Instant.ofEpochMilli(e.getTimeStamp())) + " " + e.getLevel() + " "
                 + e.getLoggerName() + " - " + e.getFormattedMessage();
+        if (e.getThrowableProxy() != null) {
+            line = line + System.lineSeparator()   // the console shows one line; run.log keeps the whole trace
+                    + ch.qos.logback.classic.spi.ThrowableProxyUtil.asString(e.getThrowableProxy()).stripTrailing();
+        }
         synchronized (lines) {
             if (lines.size() < MAX_LINES) {
                 lines.add(line);

@@ -131,7 +131,7 @@ public record Sweep(List<Run> runs, List<String> parameters) {
                     if (repetitions > 1) {
                         cfg = cfg.withValue("simulation.seed", cfg.simulation().seed() + r);
                     }
-                    for (String p : cfg.validate()) {
+                    for (String p : ExperimentChecks.problems(cfg)) {
                         problems.add(file + ": run " + runs.size() + " " + c + ": " + p);
                     }
                     runs.add(new Run(runs.size(), java.util.Collections.unmodifiableMap(new LinkedHashMap<>(c)), r, cfg));

@@ -41,6 +41,7 @@ import javax.swing.UIManager;
 import javax.swing.event.DocumentEvent;
 import javax.swing.event.DocumentListener;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import org.ardusim.experiment.ExperimentChecks;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ConfigKey;
 import org.ardusim.experiment.config.ConfigKeys;
@@ -496,7 +497,7 @@ public final class ConfigDialog extends JDialog {
                 found.put(ConfigKeys.PROTOCOL_OPTIONS.name(), "protocol.options must be a JSON object");
             }
         }
-        for (String problem : c.validate()) {
+        for (String problem : ExperimentChecks.problems(c)) {
             String key = keyOf(problem);
             found.putIfAbsent(key, problem);
         }
@@ -509,7 +510,8 @@ public final class ConfigDialog extends JDialog {
             String reason = found.get(e.getKey());
             e.getValue().setText(reason == null ? " " : "<html><div style='width:200px'>"
                     + escape(shorten(reason, e.getKey())) + "</div></html>");
-            e.getValue().setToolTipText(reason);
+            e.getValue().setToolTipText(reason == null ? null
+                    : "<html>" + escape(reason).replace("\n", "<br>") + "</html>");
         }
         String general = found.get("");
         generalProblems.setText(general == null ? " " : general);
@@ -537,9 +539,10 @@ public final class ConfigDialog extends JDialog {
         return best;
     }
 
-    /** The message without the key name it starts with (the field's label says which key). */
+    /** The first line of the message, without the key name it starts with (the field's label says which key). */
     private static String shorten(String reason, String key) {
         String r = reason.startsWith(key) ? reason.substring(key.length()).replaceFirst("^[:\\s]+", "") : reason;
+        r = r.lines().findFirst().orElse(r);   // the tooltip has the rest (e.g. where to get the SITL binary)
         return r.isEmpty() ? reason : Character.toUpperCase(r.charAt(0)) + r.substring(1);
     }
 

@@ -23,6 +23,7 @@ import org.ardusim.experiment.ExperimentListener;
 import org.ardusim.experiment.ExperimentProgress;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.ExperimentState;
+import org.ardusim.experiment.ReadinessProgress;
 import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.UavState;
 import org.ardusim.experiment.collision.CollisionEvent;
@@ -85,6 +86,7 @@ public final class ExperimentWindow {
     // event thread only
     private ExperimentState state = ExperimentState.CONFIGURING;
     private ExperimentProgress progress;
+    private ReadinessProgress readiness;
     private boolean setupAsked;
     private boolean startAsked;
     private boolean stopAsked;
@@ -185,6 +187,11 @@ public final class ExperimentWindow {
             }
 
             @Override
+            public void readiness(ReadinessProgress p) {
+                SwingUtilities.invokeLater(() -> onReadiness(p));
+            }
+
+            @Override
             public void collision(CollisionEvent event) {
                 collided.add(event.uavA());
                 collided.add(event.uavB());
@@ -267,7 +274,8 @@ public final class ExperimentWindow {
         } catch (ExperimentException e) {
             SwingUtilities.invokeLater(() -> ended(null, e.getMessage()));
         } catch (RuntimeException e) {
-            LOG.error("the experiment failed", e);
+            LOG.error("the experiment failed: {}", e.toString());
+            LOG.debug("the experiment failed", e);
             String m = e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage().lines().findFirst()
                     .orElse("");
             SwingUtilities.invokeLater(() -> ended(null, m));
@@ -334,6 +342,11 @@ public final class ExperimentWindow {
         updateStatus();
     }
 
+    private void onReadiness(ReadinessProgress p) {
+        readiness = p;
+        updateStatus();
+    }
+
     private void ended(RunResult r, String failure) {
         runEnded = true;
         result = r;
@@ -392,6 +405,12 @@ public final class ExperimentWindow {
     private void updateStatus() {
         StringBuilder b = new StringBuilder();
         b.append(state.name());
+        if (state == ExperimentState.STARTING_UAVS && readiness != null) {
+            b.append("   ·   ").append(readiness.statusLine());
+            if (!readiness.notReady().isEmpty()) {
+                b.append("   ·   ").append(readiness.notReady().get(0));
+            }
+        }
         if (progress != null) {
             b.append(String.format(Locale.ROOT, "   ·   t = %.0f s   ·   flying %d/%d   ·   collisions %d",
                     progress.elapsedS(), progress.uavsFlying(), progress.uavCount(), progress.collisions()));

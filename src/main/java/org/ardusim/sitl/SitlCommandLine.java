@@ -12,6 +12,12 @@ import java.util.stream.Collectors;
  * The command line and port plan of SITL instance i (pure functions, unit-tested). Instance i serves MAVLink
  * on TCP {@code basePort + 10·i} (SERIAL0, the port SITL waits on before simulating), and uses the two
  * following ports for SERIAL1/2; system id i+1.
+ *
+ * <p>ArduPilot adds 10·I to its ports only while they are at their defaults (AP_HAL_SITL/SITL_cmdline.cpp:
+ * {@code -I} shifts the base port, the RC input port and the simulator ports when they were not given); a
+ * {@code --base-port} after {@code -I} is taken as it is. So with another base port each instance gets its own
+ * {@code --base-port B + 10·i}, and its UDP RC input port moves with it ({@code --rc-in-port B + 10·i + 5}), so
+ * that every port an instance opens lies inside the caller's range.
  */
 public final class SitlCommandLine {
     private SitlCommandLine() {
@@ -20,6 +26,11 @@ public final class SitlCommandLine {
     /** The MAVLink TCP port of instance i. */
     public static int port(SitlOptions o, int i) {
         return o.basePort() + 10 * i;
+    }
+
+    /** The UDP port instance i reads RC input on: SITL's own 5501 + 10·i at the default base, else port + 5. */
+    public static int rcinPort(SitlOptions o, int i) {
+        return o.basePort() == SitlOptions.SITL_BASE_PORT ? 5501 + 10 * i : port(o, i) + 5;
     }
 
     /** Every TCP port instance i binds (SERIAL0..2), for a port-in-use check. */
@@ -69,8 +80,10 @@ public final class SitlCommandLine {
         c.add("-I");
         c.add(Integer.toString(i));
         if (o.basePort() != SitlOptions.SITL_BASE_PORT) {
-            c.add("--base-port");
-            c.add(Integer.toString(o.basePort()));
+            c.add("--base-port");   // after -I: taken exactly, so each instance names its own
+            c.add(Integer.toString(port(o, i)));
+            c.add("--rc-in-port");
+            c.add(Integer.toString(rcinPort(o, i)));
         }
         if (o.sysidFlag()) {
             c.add("--sysid");

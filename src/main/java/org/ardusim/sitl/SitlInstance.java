@@ -52,6 +52,7 @@ public final class SitlInstance {
             while ((line = in.readLine()) != null) {
                 log.write(line);
                 log.newLine();
+                log.flush();   // SITL says little after its start; the run copies this file while it runs
                 synchronized (lastLines) {
                     lastLines.addLast(line);
                     if (lastLines.size() > 20) {
@@ -59,7 +60,6 @@ public final class SitlInstance {
                     }
                 }
                 if (!listening.isDone() && line.contains(READY_MARKER)) {
-                    log.flush();
                     listening.complete(null);
                 }
             }
@@ -122,6 +122,11 @@ public final class SitlInstance {
 
     public boolean isAlive() {
         return process.isAlive();
+    }
+
+    /** The exit code once the process has ended (a signal shows as 128 + its number), else empty. */
+    public java.util.Optional<Integer> exitCode() {
+        return process.isAlive() ? java.util.Optional.empty() : java.util.Optional.of(process.exitValue());
     }
 
     /** Kills the process and its descendants (TERM, then KILL after {@code grace}); waits for the reader. */

@@ -86,6 +86,36 @@ public final class SitlLauncher implements AutoCloseable {
         return Path.of(System.getProperty("java.io.tmpdir"));
     }
 
+    /**
+     * The first base port from {@code from} upwards (in steps of 10) whose ports for {@code count} instances are
+     * all free now — for "any free ports" ({@code --base-port 0}). Another process may take them before SITL
+     * binds them; SITL then fails with "bind failed", named in the start error.
+     *
+     * @throws SitlException when no such range exists below 65535
+     */
+    public static int freeBasePort(int count, int from) throws SitlException {
+        for (int base = from; base + 10L * (count - 1) + 5 <= 65535; base += 10) {
+            if (rangeFree(base, count)) {
+                return base;
+            }
+        }
+        throw new SitlException("no free TCP port range for " + count + " SITL instances from port " + from);
+    }
+
+    private static boolean rangeFree(int base, int count) {
+        SitlOptions o = SitlOptions.of(Path.of("arducopter"), count).withBasePort(base);
+        for (int i = 0; i < count; i++) {
+            for (int p : SitlCommandLine.portsOf(o, i)) {
+                try (ServerSocket s = new ServerSocket(p, 1, InetAddress.getLoopbackAddress())) {
+                    s.getLocalPort();
+                } catch (IOException e) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
     private static void checkFree(int port, int uav) throws SitlException {
         try (ServerSocket s = new ServerSocket(port, 1, InetAddress.getLoopbackAddress())) {
             s.getLocalPort();

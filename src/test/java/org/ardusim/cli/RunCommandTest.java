@@ -10,6 +10,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.ardusim.experiment.ReadinessProgress;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -108,10 +109,26 @@ class RunCommandTest {
     void missingSitlBinaryIsOneLineSayingWhereToGetIt() {
         Outcome o = run("run", "--backend", "sitl", "--sitl", dir.resolve("arducopter").toString(), "--missions",
                 "missions/single-square.waypoints", "--output", dir.toString());
-        assertThat(o.code()).isEqualTo(RunCommand.EXIT_FAILED);
-        assertThat(o.lastErrLine()).startsWith("ardusim run: SITL: ").contains("--sitl PATH")
-                .contains("ARDUSIM_SITL");
+        assertThat(o.code()).as("bad input, found before anything starts").isEqualTo(Main.EXIT_USAGE);
+        assertThat(o.err().lines()).hasSize(1);
+        assertThat(o.lastErrLine()).startsWith("ardusim run: uavs.sitlBinary: ArduCopter SITL binary not found")
+                .contains(dir.resolve("arducopter") + " (does not exist)").contains("--sitl PATH")
+                .contains("ARDUSIM_SITL").contains("firmware.ardupilot.org");
         noStackTrace(o);
+    }
+
+    @Test
+    void theStatusLineShowsTheWaitForReadinessOnOneUpdatingLine() {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        PrintStream ps = new PrintStream(bytes, true, StandardCharsets.UTF_8);
+        RunCommand.StatusLine tty = new RunCommand.StatusLine(ps, true, 5);
+        tty.readiness(new ReadinessProgress(3, 10, 12.2, List.of("UAV 4: GPS fix 1")));
+        tty.readiness(new ReadinessProgress(7, 10, 31.4, List.of()));
+        tty.readiness(new ReadinessProgress(10, 10, 33, List.of()));
+        String text = bytes.toString(StandardCharsets.UTF_8);
+        assertThat(text).isEqualTo("\rwaiting for UAVs ready to arm: 3/10, 12 s"
+                + "\rwaiting for UAVs ready to arm: 7/10, 31 s"
+                + "\rwaiting for UAVs ready to arm: 10/10, 33 s\n");
     }
 
     @Test

@@ -137,12 +137,16 @@ class ConfigDialogTest {
     }
 
     @Test
-    void crossFieldRulesOfTheConfigurationShowBesideTheirField() {
+    void crossFieldRulesOfTheConfigurationShowBesideTheirField() throws Exception {
         ConfigDialog d = openDialog(ExperimentConfig.defaults());
         Edt.run(() -> d.setFieldText("uavs.backend", "SITL"));
-        assertThat(Edt.call(() -> d.reasonShown("uavs.sitlBinary"))).contains("SITL");
+        Edt.run(() -> d.setFieldText("uavs.sitlBinary", dir.resolve("no-such-arducopter").toString()));
+        assertThat(Edt.call(() -> d.reasonShown("uavs.sitlBinary"))).contains("SITL binary not found")
+                .contains("no-such-arducopter (does not exist)");
         assertThat(Edt.call(d::startEnabled)).isFalse();
-        Edt.run(() -> d.setFieldText("uavs.sitlBinary", "/opt/arducopter"));
+        Path binary = Files.writeString(dir.resolve("arducopter"), "#!/bin/sh\n");
+        Files.setPosixFilePermissions(binary, java.nio.file.attribute.PosixFilePermissions.fromString("rwxr-xr-x"));
+        Edt.run(() -> d.setFieldText("uavs.sitlBinary", binary.toString()));
         assertThat(Edt.call(d::startEnabled)).isTrue();
     }
 

@@ -1,24 +1,26 @@
 package org.ardusim.sitl;
 
 import java.io.IOException;
-import java.net.InetAddress;
-import java.net.ServerSocket;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.PosixFilePermissions;
-import java.util.concurrent.ThreadLocalRandom;
 
 /** Fake arducopter executables (python3 scripts) for process-handling tests, and free port plans. */
 final class FakeSitl {
     private static final String SCRIPT = """
             #!/usr/bin/env python3
             # A stand-in for arducopter SITL: listens on SITL's port for instance -I, prints like SITL.
+            # Ports as SITL_cmdline.cpp sets them: -I adds 10*I to the base port only while it is the default
+            # 5760; --base-port sets it exactly.
             import os, socket, sys
             args = sys.argv[1:]
-            inst = int(args[args.index('-I') + 1]) if '-I' in args else 0
-            base = int(args[args.index('--base-port') + 1]) if '--base-port' in args else 5760
+            port = 5760
+            for k, a in enumerate(args):
+                if a == '-I' and port == 5760:
+                    port += 10 * int(args[k + 1])
+                elif a == '--base-port':
+                    port = int(args[k + 1])
             mode = os.path.basename(sys.argv[0])
-            port = base + 10 * inst
             print('fake arducopter ' + ' '.join(args), flush=True)
             if 'crash' in mode:
                 print('Segmentation fault (fake)', flush=True)
@@ -50,27 +52,8 @@ final class FakeSitl {
         return p;
     }
 
-    /** A base port whose SITL ports for {@code count} instances are all free now. */
+    /** A base port in the runner's test range (33000–35999) whose SITL ports for {@code count} instances are free. */
     static int freeBase(int count) {
-        for (int attempt = 0; attempt < 50; attempt++) {
-            int base = 20000 + 10 * ThreadLocalRandom.current().nextInt(3000);
-            if (allFree(base, count)) {
-                return base;
-            }
-        }
-        throw new IllegalStateException("no free port range");
-    }
-
-    private static boolean allFree(int base, int count) {
-        for (int i = 0; i < count; i++) {
-            for (int d : new int[] {0, 2, 3}) {
-                try (ServerSocket s = new ServerSocket(base + 10 * i + d, 1, InetAddress.getLoopbackAddress())) {
-                    s.getLocalPort();
-                } catch (IOException e) {
-                    return false;
-                }
-            }
-        }
-        return true;
+        return org.ardusim.testing.Sitl.freeBasePort(count);
     }
 }

@@ -36,10 +36,22 @@ class SitlCommandLineTest {
     }
 
     @Test
-    void anotherBasePortUsesTheBasePortOption() {
-        List<String> c = SitlCommandLine.command(base().withBasePort(6000), 1, Path.of("/o.parm"));
-        assertThat(c).containsSubsequence("-I", "1", "--base-port", "6000");
-        assertThat(SitlCommandLine.port(base().withBasePort(6000), 1)).isEqualTo(6010);
+    void anotherBasePortGivesEachInstanceItsOwnBasePortAfterItsInstanceNumber() {
+        // SITL adds 10·I only to its default base port: a --base-port after -I is taken exactly
+        SitlOptions o = base().withBasePort(34000);
+        assertThat(SitlCommandLine.command(o, 0, Path.of("/o.parm"))).containsSubsequence("-I", "0", "--base-port",
+                "34000", "--rc-in-port", "34005");
+        assertThat(SitlCommandLine.command(o, 2, Path.of("/o.parm"))).containsSubsequence("-I", "2", "--base-port",
+                "34020", "--rc-in-port", "34025");
+        assertThat(SitlCommandLine.port(o, 1)).isEqualTo(34010);
+        assertThat(SitlCommandLine.portsOf(o, 1)).containsExactly(34010, 34012, 34013);
+    }
+
+    @Test
+    void sitlsOwnBasePortLeavesThePortsToTheInstanceNumber() {
+        assertThat(SitlCommandLine.command(base(), 1, Path.of("/o.parm"))).doesNotContain("--base-port",
+                "--rc-in-port");
+        assertThat(SitlCommandLine.rcinPort(base(), 1)).isEqualTo(5511);
     }
 
     @Test
@@ -82,14 +94,26 @@ class SitlCommandLineTest {
         assertThat(SitlBinary.locate(null, b.toString(), env, tmp)).isEqualTo(b);
         assertThat(SitlBinary.locate(null, null, env, tmp)).isEqualTo(c);
         assertThat(SitlBinary.locate(null, null, Map.of(), tmp)).isEqualTo(d);
+        assertThat(SitlBinary.locate(null, "", Map.of(SitlBinary.ENV, " "), tmp.resolve("nowhere"), tmp))
+                .as("blank values are not given; the default is looked for in each base directory").isEqualTo(d);
+    }
+
+    @Test
+    void aGivenPathThatIsNoBinaryIsAnErrorNotPassedOverForTheNext() throws Exception {
+        Path c = exe("c");
+        assertThatThrownBy(() -> SitlBinary.locate(null, "/nope/arducopter", Map.of(SitlBinary.ENV, c.toString()),
+                tmp)).isInstanceOf(SitlException.class)
+                .hasMessageContaining("uavs.sitlBinary (--sitl) names /nope/arducopter (does not exist)");
+        Path notExe = Files.writeString(tmp.resolve("plain"), "x");
+        assertThatThrownBy(() -> SitlBinary.locate(null, null, Map.of(SitlBinary.ENV, notExe.toString()), tmp))
+                .hasMessageContaining("ARDUSIM_SITL environment variable names " + notExe + " (not an executable");
     }
 
     @Test
     void missingBinarySaysWhereItLookedAndWhereToGetIt() {
-        assertThatThrownBy(() -> SitlBinary.locate("/nope/arducopter", null, Map.of(), tmp))
+        assertThatThrownBy(() -> SitlBinary.locate(null, null, Map.of(), tmp))
                 .isInstanceOf(SitlException.class)
-                .hasMessageContaining("/nope/arducopter (does not exist)")
-                .hasMessageContaining("sitl/arducopter")
+                .hasMessageContaining(tmp.resolve("sitl/arducopter") + " (does not exist)")
                 .hasMessageContaining("--sitl PATH")
                 .hasMessageContaining("ARDUSIM_SITL")
                 .hasMessageContaining("firmware.ardupilot.org");

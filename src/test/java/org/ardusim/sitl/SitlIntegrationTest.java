@@ -11,25 +11,26 @@ import java.util.concurrent.TimeUnit;
 import org.ardusim.copter.CommandResult;
 import org.ardusim.copter.Controller;
 import org.ardusim.copter.ControllerConfig;
-import org.ardusim.copter.CopterListener;
+import org.ardusim.copter.Telemetry;
 import org.ardusim.link.NioLoop;
 import org.ardusim.link.TcpClientLink;
 import org.ardusim.mavlink.CopterMode;
-import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
-import org.junit.jupiter.api.condition.EnabledIfEnvironmentVariable;
+import org.ardusim.testing.RequiresSitl;
+import org.ardusim.testing.Sitl;
 
-/** Three real ArduCopter SITL copters: take-off, goto, land. Runs only when ARDUSIM_SITL names a binary. */
-@Tag("sitl")
-@EnabledIfEnvironmentVariable(named = SitlBinary.ENV, matches = ".+",
-        disabledReason = "no SITL binary: set ARDUSIM_SITL=/path/to/arducopter to fly 3 real SITL copters")
+/**
+ * Three real ArduCopter SITL copters on a base port of their own (each instance its own {@code --base-port}):
+ * ready to arm as they publish it, then take-off, goto, land. Skipped, saying so, without a SITL binary.
+ */
+@RequiresSitl
 class SitlIntegrationTest {
 
     @Test
     @Timeout(value = 240, unit = TimeUnit.SECONDS)
     void threeSitlCoptersTakeOffGoAndLand() throws Exception {
-        Path bin = SitlBinary.locate(null, null, System.getenv(), Path.of("."));
+        Path bin = Sitl.binary().orElseThrow();
         Path parm = Path.of("sitl", "copter.parm").toAbsolutePath();
         SitlOptions o = SitlOptions.of(bin, 3).withBasePort(FakeSitl.freeBase(3)).withDefaults(List.of(parm))
                 .withSpeedup(2).withHomes(List.of(new SitlHome(39.482, -0.346, 10, 0),
@@ -37,27 +38,15 @@ class SitlIntegrationTest {
         List<Controller> cs = new ArrayList<>();
         // closing order: Controllers, then the loop, then SITL
         try (SitlLauncher sitl = SitlLauncher.start(o); NioLoop loop = new NioLoop("sitl-test-loop")) {
-            List<CompletableFuture<Void>> gps = new ArrayList<>();
             for (SitlInstance s : sitl.instances()) {
-                CompletableFuture<Void> usingGps = new CompletableFuture<>();
-                Controller c = new Controller(TcpClientLink.localhost(loop, s.port()),
-                        ControllerConfig.defaults(s.index()));
-                c.addListener(new CopterListener() {
-                    @Override
-                    public void onStatusText(int uavId, int severity, String text) {
-                        if (text.contains("using GPS")) {
-                            usingGps.complete(null);
-                        }
-                    }
-                });
-                cs.add(c.start());
-                gps.add(usingGps);
+                assertThat(s.port()).isEqualTo(o.basePort() + 10 * s.index());
+                cs.add(new Controller(TcpClientLink.localhost(loop, s.port()), ControllerConfig.defaults(s.index()))
+                        .start());
             }
-            for (int i = 0; i < cs.size(); i++) {
-                Controller c = cs.get(i);
+            for (Controller c : cs) {
                 assertThat(c.awaitLinkUp(Duration.ofSeconds(60))).isTrue();
-                gps.get(i).get(120, TimeUnit.SECONDS);
-                assertThat(c.awaitReady(Duration.ofSeconds(30))).isTrue();
+                CommandResult ready = c.waitUntil(Telemetry::readyToArm, Duration.ofSeconds(120), "ready to arm");
+                assertThat(ready.ok()).as("%s: %s", ready, c.telemetry().readiness().why()).isTrue();
             }
             List<CompletableFuture<CommandResult>> flights = new ArrayList<>();
             for (Controller c : cs) {

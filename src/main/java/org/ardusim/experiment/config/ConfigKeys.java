@@ -33,9 +33,13 @@ public final class ConfigKeys {
     public static final ConfigKey UAVS_BACKEND = enumKey("uavs.backend", Backend.EMBEDDED,
             "flight controllers: EMBEDDED (built-in virtual ArduCopter) or SITL (one ArduPilot SITL process a UAV)");
     public static final ConfigKey UAVS_SITL_BINARY = string("uavs.sitlBinary", "",
-            "path of the ArduPilot SITL arducopter binary; required when uavs.backend is SITL");
+            "path of the ArduPilot SITL arducopter binary for uavs.backend SITL; when empty, the ARDUSIM_SITL "
+                    + "environment variable, then sitl/arducopter in the working directory");
     public static final ConfigKey UAVS_FLIGHT_SPEED = number("uavs.flightSpeedMps", 10, 0, false, 50, true, "m/s",
             "horizontal cruise speed of every vehicle (its WPNAV_SPEED) and the speed protocols fly at");
+    public static final ConfigKey UAVS_READY_TIMEOUT = number("uavs.readyTimeoutS", 120, 0, false, 3600, true, "s",
+            "longest wall-clock wait, after the UAVs connect, until every one says it is ready to arm (pre-arm "
+                    + "checks passing, EKF using GPS, 3-D fix); ArduCopter SITL needs about 30 s of its own time");
 
     public static final ConfigKey HOME_LAT = number("home.latDeg", DEFAULT_HOME_LAT_DEG, -90, true, 90, true, "deg",
             "latitude of the experiment origin and of the UAVs' home when no mission sets it (WGS84)");
@@ -107,7 +111,8 @@ public final class ConfigKeys {
             "direction the wind blows from, clockwise from north (ArduPilot SIM_WIND_DIR)");
 
     public static final ConfigKey SIM_SPEEDUP = number("simulation.speedup", 1, 0, false, 100, true, "×",
-            "simulated seconds per wall-clock second (embedded backend; SITL runs at 1)");
+            "simulated seconds per wall-clock second: the embedded vehicles' physics, SITL's --speedup, and the "
+                    + "experiment clock protocols read");
     public static final ConfigKey SIM_PHYSICS_RATE = integer("simulation.physicsRateHz", 100, 10, 1000, "Hz",
             "steps per simulated second of the embedded vehicles' shared physics loop");
     public static final ConfigKey SIM_SEED = longKey("simulation.seed", 1,
@@ -124,6 +129,7 @@ public final class ConfigKeys {
             "map drawing quality RQ1 (fastest) .. RQ4 (best), the paper's levels");
 
     private static final List<ConfigKey> ALL = List.of(UAVS_COUNT, UAVS_BACKEND, UAVS_SITL_BINARY, UAVS_FLIGHT_SPEED,
+            UAVS_READY_TIMEOUT,
             HOME_LAT, HOME_LON, HOME_ALT, HOME_HEADING,
             MISSIONS_PATH, MISSIONS_END, MISSIONS_RTL_ALT, MISSIONS_MIN_ALT, MISSIONS_ALT_OVERRIDE, MISSIONS_WP_DELAY,
             MISSIONS_ACCEPTANCE, MISSIONS_YAW, MISSIONS_SPEED,

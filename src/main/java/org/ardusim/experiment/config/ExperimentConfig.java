@@ -247,17 +247,14 @@ public final class ExperimentConfig {
 
     /**
      * Every bad value, one line each naming the key ({@code uavs.count must be 1..1000, got 0}); empty when the
-     * configuration can be run. Also checks that the SITL binary is named for the SITL backend, that the missions
-     * path exists when given and that names are not blank. Reads the file system for the missions path only.
+     * configuration can be run. Also checks that the missions path exists when given and that names are not blank.
+     * Reads the file system for the missions path only. Whether the backend can start (the SITL binary, found by
+     * its lookup order) is checked by the experiment package ({@code ExperimentChecks}), which knows the backends.
      */
     public List<String> validate() {
         List<String> problems = new ArrayList<>();
         for (ConfigKey k : ConfigKeys.all()) {
             k.rangeProblem(values.get(k.name())).ifPresent(problems::add);
-        }
-        if (uavs().backend() == Backend.SITL && uavs().sitlBinary().isBlank()) {
-            problems.add(ConfigKeys.UAVS_SITL_BINARY.name()
-                    + " must name the ArduPilot SITL arducopter binary when uavs.backend is SITL");
         }
         String missions = missions().path();
         if (!missions.isBlank()) {
@@ -281,7 +278,7 @@ public final class ExperimentConfig {
     // ---- typed views ---------------------------------------------------------------------------------------
 
     /** Key group {@code uavs}. */
-    public record Uavs(int count, Backend backend, String sitlBinary, double flightSpeedMps) {
+    public record Uavs(int count, Backend backend, String sitlBinary, double flightSpeedMps, double readyTimeoutS) {
     }
 
     /** Key group {@code home}. */
@@ -343,7 +340,7 @@ public final class ExperimentConfig {
 
     public Uavs uavs() {
         return new Uavs(i(ConfigKeys.UAVS_COUNT), (Backend) values.get(ConfigKeys.UAVS_BACKEND.name()),
-                s(ConfigKeys.UAVS_SITL_BINARY), d(ConfigKeys.UAVS_FLIGHT_SPEED));
+                s(ConfigKeys.UAVS_SITL_BINARY), d(ConfigKeys.UAVS_FLIGHT_SPEED), d(ConfigKeys.UAVS_READY_TIMEOUT));
     }
 
     public Home home() {

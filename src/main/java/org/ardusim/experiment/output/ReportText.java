@@ -44,6 +44,14 @@ public final class ReportText {
                             u.batteryUsedPercent())));
         }
 
+        List<UavResult> lost = s.uavs().stream().filter(u -> u.loss().isPresent()).toList();
+        if (!lost.isEmpty()) {
+            r.append("\nLinks lost: ").append(lost.size()).append('\n');
+            for (UavResult u : lost) {
+                r.append("  UAV ").append(u.uav()).append(' ').append(u.loss().get().describe()).append('\n');
+            }
+        }
+
         r.append("\nCollisions: ").append(s.collisions().size()).append('\n');
         for (CollisionEvent e : s.collisions()) {
             r.append("  ").append(e.describe()).append('\n');

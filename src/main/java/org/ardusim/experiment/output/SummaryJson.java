@@ -40,6 +40,13 @@ public final class SummaryJson {
             o.add("maxHeightM", number(f.maxHeightM()));
             o.add("batteryUsedPercent", number(u.batteryUsedPercent()));
             o.addProperty("samples", f.samples());
+            o.add("linkLost", u.loss().<com.google.gson.JsonElement>map(l -> {
+                JsonObject lost = new JsonObject();
+                lost.add("atS", number(l.atS()));
+                lost.addProperty("reason", l.reason());
+                lost.add("regainedAtS", number(l.regainedAtS()));
+                return lost;
+            }).orElse(JsonNull.INSTANCE));
             uavs.add(o);
         }
         root.add("uavs", uavs);

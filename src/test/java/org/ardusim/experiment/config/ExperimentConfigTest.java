@@ -29,7 +29,7 @@ class ExperimentConfigTest {
     @Test
     void defaultsMatchTheDesign() {
         ExperimentConfig c = ExperimentConfig.defaults();
-        assertThat(c.uavs()).isEqualTo(new ExperimentConfig.Uavs(1, Backend.EMBEDDED, "", 10));
+        assertThat(c.uavs()).isEqualTo(new ExperimentConfig.Uavs(1, Backend.EMBEDDED, "", 10, 120));
         assertThat(c.home()).isEqualTo(new ExperimentConfig.Home(39.482, -0.346, 0, 0));
         assertThat(c.radio()).isEqualTo(new ExperimentConfig.Radio(RadioModel.UNRESTRICTED, 800, true, true, 163840,
                 false));
@@ -193,11 +193,10 @@ class ExperimentConfigTest {
     }
 
     @Test
-    void validateAsksForTheSitlBinaryWithTheSitlBackend() {
+    void validateLeavesTheSitlBinaryToItsLookupOrder() {
+        // a blank uavs.sitlBinary may still be found through ARDUSIM_SITL or sitl/arducopter (ExperimentChecks)
         ExperimentConfig c = with(ExperimentConfig.defaults(), "uavs.backend", "SITL");
-        assertThat(c.validate()).containsExactly(
-                "uavs.sitlBinary must name the ArduPilot SITL arducopter binary when uavs.backend is SITL");
-        assertThat(with(c, "uavs.sitlBinary", "/opt/arducopter").validate()).isEmpty();
+        assertThat(c.validate()).isEmpty();
     }
 
     @Test

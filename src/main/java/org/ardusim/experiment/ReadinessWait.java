@@ -1,0 +1,144 @@
+package org.ardusim.experiment;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.function.Consumer;
+import org.ardusim.copter.CommandResult;
+import org.ardusim.copter.Copter;
+import org.ardusim.copter.ControllerState;
+import org.ardusim.copter.Telemetry;
+
+/**
+ * The one rule both backends and a real UAV start by: wait until every vehicle says it is ready to arm, read from
+ * what ArduPilot publishes ({@link Telemetry#readyToArm()}: the SYS_STATUS pre-arm bit, EKF_STATUS_REPORT, the GPS
+ * fix, a position) and, where the run needs it, its home. Each vehicle is awaited by
+ * {@link Copter#waitUntilAsync} (woken by its telemetry, no polling of the fleet); about once a second a
+ * {@link ReadinessProgress} is published for the progress line. A timeout names the UAVs not ready and why
+ * (their last PreArm text, {@link org.ardusim.copter.Readiness#why()}); a link lost during the wait names the UAV.
+ */
+final class ReadinessWait {
+    private static final long PROGRESS_NANOS = 1_000_000_000L;
+
+    private final List<? extends Copter> copters;
+    private final boolean needHome;
+    private final Duration timeout;
+    private final CountDownLatch stop;
+    private final Consumer<ReadinessProgress> progress;
+
+    /**
+     * @param copters  the vehicles, in UAV order
+     * @param needHome also wait for HOME_POSITION (the simulator plans missions from it)
+     * @param timeout  longest wait (wall clock)
+     * @param stop     counted down to give up (a stop, Ctrl-C)
+     * @param progress told about once a second, and once at the end; fast, never throws
+     */
+    ReadinessWait(List<? extends Copter> copters, boolean needHome, Duration timeout, CountDownLatch stop,
+            Consumer<ReadinessProgress> progress) {
+        this.copters = List.copyOf(copters);
+        this.needHome = needHome;
+        this.timeout = timeout;
+        this.stop = stop;
+        this.progress = progress;
+    }
+
+    /** Whether one snapshot is ready. */
+    boolean ready(Telemetry t) {
+        return t.readyToArm() && (!needHome || t.hasHome());
+    }
+
+    /** Why one snapshot is not ready, in a few words. */
+    String why(Telemetry t) {
+        if (t.state() == ControllerState.LINK_LOST || t.state() == ControllerState.CONNECTING) {
+            return "no link";
+        }
+        if (!t.readiness().ready()) {
+            return t.readiness().why();
+        }
+        if (!t.hasPosition()) {
+            return "no position yet";
+        }
+        return needHome && !t.hasHome() ? "no home yet" : "ready";
+    }
+
+    /**
+     * Waits.
+     *
+     * @return the wall-clock seconds waited; negative when the stop latch ended the wait
+     * @throws ExperimentException on the timeout (naming the UAVs not ready and why) or a link lost meanwhile
+     */
+    double await() throws ExperimentException {
+        long start = System.nanoTime();
+        List<CompletableFuture<CommandResult>> waits = new ArrayList<>(copters.size());
+        for (Copter c : copters) {
+            waits.add(c.waitUntilAsync(this::ready, timeout, "ready to arm"));
+        }
+        CompletableFuture<Void> all = CompletableFuture.allOf(waits.toArray(CompletableFuture[]::new));
+        while (true) {
+            double waitedS = (System.nanoTime() - start) / 1e9;
+            progress.accept(snapshot(waitedS));
+            try {
+                all.get(PROGRESS_NANOS, TimeUnit.NANOSECONDS);
+                break;
+            } catch (TimeoutException e) {
+                if (stop.getCount() == 0) {
+                    return -1;
+                }
+                if (waits.stream().anyMatch(w -> w.isDone() && !w.join().ok())) {
+                    break;   // one failed (link lost, timeout): report now, not when the others are done
+                }
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return -1;
+            } catch (ExecutionException e) {
+                throw new ExperimentException("waiting for the UAVs to be ready to arm: " + e.getCause());
+            }
+        }
+        double waitedS = (System.nanoTime() - start) / 1e9;
+        progress.accept(snapshot(waitedS));
+        for (int i = 0; i < waits.size(); i++) {
+            CompletableFuture<CommandResult> w = waits.get(i);
+            if (w.isDone() && !w.join().ok() && w.join().status() != CommandResult.Status.TIMEOUT) {
+                Telemetry t = copters.get(i).telemetry();
+                throw new ExperimentException("UAV " + t.uavId() + ": " + w.join().message()
+                        + " while waiting to be ready to arm");
+            }
+        }
+        waits.forEach(w -> w.cancel(false));
+        if (!waits.stream().allMatch(w -> w.isDone() && !w.isCancelled() && w.join().ok())) {
+            throw new ExperimentException(timeoutMessage(waitedS));
+        }
+        return waitedS;
+    }
+
+    private ReadinessProgress snapshot(double waitedS) {
+        int ready = 0;
+        List<String> notReady = new ArrayList<>();
+        for (Copter c : copters) {
+            Telemetry t = c.telemetry();
+            if (ready(t)) {
+                ready++;
+            } else if (notReady.size() < ReadinessProgress.MAX_LISTED) {
+                notReady.add("UAV " + t.uavId() + ": " + why(t));
+            }
+        }
+        return new ReadinessProgress(ready, copters.size(), waitedS, notReady);
+    }
+
+    /** {@code 2 of 10 UAVs not ready to arm within 120 s (uavs.readyTimeoutS): UAV 3: ...; UAV 7: ...}. */
+    private String timeoutMessage(double waitedS) {
+        ReadinessProgress p = snapshot(waitedS);
+        int missing = p.total() - p.ready();
+        String more = missing > p.notReady().size() ? "; and " + (missing - p.notReady().size()) + " more" : "";
+        double s = timeout.toMillis() / 1000.0;
+        return String.format(Locale.ROOT, "%d of %d UAVs not ready to arm within %s s (uavs.readyTimeoutS): %s%s",
+                missing, p.total(), s == Math.rint(s) ? String.valueOf((long) s) : String.valueOf(s),
+                String.join("; ", p.notReady()), more);
+    }
+}

@@ -858,7 +858,9 @@ public final class ExperimentRunner {
         for (var e : paths.entrySet()) {
             Optional<UavLoss> loss = s.losses.of(e.getKey(), testStartNanos);
             loss.ifPresent(l -> lost.add("UAV " + e.getKey() + " " + l.describe()));
-            uavs.add(UavResult.of(e.getKey(), e.getValue(), recorder.batteryUsedPercent(e.getKey())).withLoss(loss));
+            double groundZM = plan.homes().get(e.getKey()).altM() - config.home().altM();
+            uavs.add(UavResult.of(e.getKey(), e.getValue(), recorder.batteryUsedPercent(e.getKey()), groundZM)
+                    .withLoss(loss));
         }
         if (!lost.isEmpty()) {
             reason = reason + "; link lost: " + String.join("; ", lost);

@@ -64,10 +64,11 @@ public final class SitlCommandLine {
     }
 
     /**
-     * The argument vector (no shell) for instance i whose override file is {@code overrideFile}.
+     * The argument vector (no shell) for instance i: {@code builtInDefaults} (ArduSim's parameters, null for none)
+     * first in {@code --defaults}, then the options' files, then its own {@code overrideFile}.
      * SITL is started directly by the JVM: it exits silently when its parent does.
      */
-    public static List<String> command(SitlOptions o, int i, Path overrideFile) {
+    public static List<String> command(SitlOptions o, int i, Path builtInDefaults, Path overrideFile) {
         List<String> c = new ArrayList<>();
         c.add(o.binary().toString());
         c.add("-S");
@@ -90,6 +91,9 @@ public final class SitlCommandLine {
             c.add(Integer.toString(i + 1));
         }
         List<String> defaults = new ArrayList<>();
+        if (builtInDefaults != null) {
+            defaults.add(builtInDefaults.toAbsolutePath().toString());
+        }
         for (Path p : o.defaultsFiles()) {
             defaults.add(p.toAbsolutePath().toString());
         }

@@ -33,6 +33,12 @@ import org.slf4j.LoggerFactory;
 public final class SitlLauncher implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(SitlLauncher.class);
     private static final Duration GRACE = Duration.ofSeconds(2);
+    /**
+     * ArduSim's SITL parameters (a resource beside this class): the airframe, the calibration values SITL's
+     * pre-arm checks ask for, deterministic sensors, no RC/GCS failsafes, logging off. Written into the temp
+     * root at start and passed first in {@code --defaults}.
+     */
+    public static final String BUILT_IN_DEFAULTS = "copter.parm";
 
     private final SitlOptions options;
     private final Path root;
@@ -67,6 +73,7 @@ public final class SitlLauncher implements AutoCloseable {
         SitlLauncher l = new SitlLauncher(o, root);
         Runtime.getRuntime().addShutdownHook(l.hook);
         try {
+            writeBuiltInDefaults(root.resolve(BUILT_IN_DEFAULTS));
             l.launchAll();
             return l;
         } catch (SitlException | RuntimeException e) {
@@ -75,9 +82,41 @@ public final class SitlLauncher implements AutoCloseable {
         }
     }
 
-    private static Path workRoot(SitlOptions o) {
+    /** ArduSim's SITL parameters, as shipped in the jar. */
+    public static String builtInDefaultsText() {
+        try (var in = SitlLauncher.class.getResourceAsStream(BUILT_IN_DEFAULTS)) {
+            if (in == null) {
+                throw new IllegalStateException("resource " + BUILT_IN_DEFAULTS + " missing beside "
+                        + SitlLauncher.class.getName());
+            }
+            return new String(in.readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private static void writeBuiltInDefaults(Path file) throws SitlException {
+        try {
+            Files.writeString(file, builtInDefaultsText());
+        } catch (IOException e) {
+            throw new SitlException("cannot write SITL's parameters into " + file + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** System property naming the parent of the SITL working directories when the options give none. */
+    public static final String WORK_ROOT_PROPERTY = "ardusim.sitl.workRoot";
+
+    private static Path workRoot(SitlOptions o) throws SitlException {
         if (o.workRoot() != null) {
             return o.workRoot();
+        }
+        String property = System.getProperty(WORK_ROOT_PROPERTY);
+        if (property != null && !property.isBlank()) {
+            try {
+                return Files.createDirectories(Path.of(property));
+            } catch (IOException e) {
+                throw new SitlException(WORK_ROOT_PROPERTY + " " + property + ": " + e.getMessage(), e);
+            }
         }
         Path shm = Path.of("/dev/shm");
         if (Files.isDirectory(shm) && Files.isWritable(shm)) {
@@ -166,7 +205,7 @@ public final class SitlLauncher implements AutoCloseable {
         Files.writeString(overrides, SitlCommandLine.overrideFileText(options, i));
         Path logDir = options.logDir() != null ? Files.createDirectories(options.logDir()) : dir;
         Path log = logDir.resolve("sitl-" + i + ".log");
-        List<String> cmd = SitlCommandLine.command(options, i, overrides);
+        List<String> cmd = SitlCommandLine.command(options, i, root.resolve(BUILT_IN_DEFAULTS), overrides);
         ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true);
         pb.redirectInput(ProcessBuilder.Redirect.PIPE);
         LOG.debug("UAV {}: {}", i, String.join(" ", cmd));

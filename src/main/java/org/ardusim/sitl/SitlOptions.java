@@ -13,7 +13,8 @@ import java.util.Map;
  * @param basePort        TCP port of instance 0 (5760 = SITL's own; others use {@code --base-port})
  * @param speedup         {@code --speedup}
  * @param homes           home per UAV (the last repeats)
- * @param defaultsFiles   parameter files passed first to {@code --defaults} (ours: sitl/copter.parm)
+ * @param defaultsFiles   the user's parameter files, passed to {@code --defaults} after ArduSim's built-in ones
+ *                        ({@link SitlLauncher#BUILT_IN_DEFAULTS}) and before the per-UAV overrides
  * @param overrides       parameters for every UAV, written to its own file after the defaults
  * @param windSpeedMps    SIM_WIND_SPD
  * @param windDirDeg      SIM_WIND_DIR (where the wind comes from)
@@ -48,12 +49,10 @@ public record SitlOptions(Path binary, int count, int basePort, double speedup, 
         startTimeout = startTimeout == null ? Duration.ofSeconds(60) : startTimeout;
     }
 
-    /** Defaults: base port 5760, speed-up 1, Valencia home, sitl/copter.parm when present, no wind, 4 at once. */
+    /** Defaults: base port 5760, speed-up 1, Valencia home, no extra parameter files, no wind, 4 at once. */
     public static SitlOptions of(Path binary, int count) {
-        Path parm = Path.of("sitl", "copter.parm");
-        return new SitlOptions(binary, count, SITL_BASE_PORT, 1, List.of(SitlHome.VALENCIA),
-                parm.toFile().isFile() ? List.of(parm.toAbsolutePath()) : List.of(), Map.of(), 0, 0, false, null, null,
-                4, Duration.ofSeconds(60), true);
+        return new SitlOptions(binary, count, SITL_BASE_PORT, 1, List.of(SitlHome.VALENCIA), List.of(), Map.of(), 0,
+                0, false, null, null, 4, Duration.ofSeconds(60), true);
     }
 
     public SitlOptions withBasePort(int p) {

@@ -21,10 +21,11 @@ class SitlCommandLineTest {
 
     @Test
     void instanceCommandLineHasEveryOptionTheIssueAsks() {
-        List<String> c = SitlCommandLine.command(base().withSpeedup(5), 2, Path.of("/w/uav-2/o.parm"));
+        List<String> c = SitlCommandLine.command(base().withSpeedup(5), 2, Path.of("/w/copter.parm"),
+                Path.of("/w/uav-2/o.parm"));
         assertThat(c).containsExactly("/opt/sitl/arducopter", "-S", "--model", "+", "--speedup", "5", "--home",
                 "39.4820000,-0.3460000,10.00,0.0", "-I", "2", "--sysid", "3", "--defaults",
-                "/p/copter.parm,/w/uav-2/o.parm");
+                "/w/copter.parm,/p/copter.parm,/w/uav-2/o.parm");
     }
 
     @Test
@@ -39,9 +40,9 @@ class SitlCommandLineTest {
     void anotherBasePortGivesEachInstanceItsOwnBasePortAfterItsInstanceNumber() {
         // SITL adds 10·I only to its default base port: a --base-port after -I is taken exactly
         SitlOptions o = base().withBasePort(34000);
-        assertThat(SitlCommandLine.command(o, 0, Path.of("/o.parm"))).containsSubsequence("-I", "0", "--base-port",
+        assertThat(SitlCommandLine.command(o, 0, null, Path.of("/o.parm"))).containsSubsequence("-I", "0", "--base-port",
                 "34000", "--rc-in-port", "34005");
-        assertThat(SitlCommandLine.command(o, 2, Path.of("/o.parm"))).containsSubsequence("-I", "2", "--base-port",
+        assertThat(SitlCommandLine.command(o, 2, null, Path.of("/o.parm"))).containsSubsequence("-I", "2", "--base-port",
                 "34020", "--rc-in-port", "34025");
         assertThat(SitlCommandLine.port(o, 1)).isEqualTo(34010);
         assertThat(SitlCommandLine.portsOf(o, 1)).containsExactly(34010, 34012, 34013);
@@ -49,15 +50,30 @@ class SitlCommandLineTest {
 
     @Test
     void sitlsOwnBasePortLeavesThePortsToTheInstanceNumber() {
-        assertThat(SitlCommandLine.command(base(), 1, Path.of("/o.parm"))).doesNotContain("--base-port",
+        assertThat(SitlCommandLine.command(base(), 1, null, Path.of("/o.parm"))).doesNotContain("--base-port",
                 "--rc-in-port");
         assertThat(SitlCommandLine.rcinPort(base(), 1)).isEqualTo(5511);
     }
 
     @Test
+    void theBuiltInParametersHaveWhatSitlsPreArmChecksAskFor() {
+        String parm = SitlLauncher.builtInDefaultsText();
+        // "PreArm: Motors: Check frame class and type" without the airframe; "3D Accel calibration needed" while
+        // an accelerometer's offsets or scale factors are exactly zero (AP_InertialSensor::accel_calibrated_ok_all)
+        assertThat(parm).containsPattern("(?m)^FRAME_CLASS\\s+1$").containsPattern("(?m)^FRAME_TYPE\\s+0$");
+        for (String acc : List.of("INS_ACC", "INS_ACC2")) {
+            for (String axis : List.of("X", "Y", "Z")) {
+                assertThat(parm).containsPattern("(?m)^" + acc + "OFFS_" + axis + "\\s+0\\.001$")
+                        .containsPattern("(?m)^" + acc + "SCAL_" + axis + "\\s+1\\.001$");
+            }
+        }
+        assertThat(parm).containsPattern("(?m)^FS_THR_ENABLE\\s+0$").containsPattern("(?m)^LOG_BACKEND_TYPE\\s+0$");
+    }
+
+    @Test
     void homesRepeatTheLastOne() {
         SitlOptions o = base().withHomes(List.of(new SitlHome(40, -3, 600, 90)));
-        assertThat(SitlCommandLine.command(o, 2, Path.of("/o"))).contains("40.0000000,-3.0000000,600.00,90.0");
+        assertThat(SitlCommandLine.command(o, 2, null, Path.of("/o"))).contains("40.0000000,-3.0000000,600.00,90.0");
     }
 
     @Test
@@ -71,7 +87,7 @@ class SitlCommandLineTest {
     @Test
     void withoutTheSysidFlagTheSystemIdGoesIntoTheParameters() {
         SitlOptions o = base().withSysidFlag(false);
-        assertThat(SitlCommandLine.command(o, 4, Path.of("/o"))).doesNotContain("--sysid");
+        assertThat(SitlCommandLine.command(o, 4, null, Path.of("/o"))).doesNotContain("--sysid");
         assertThat(SitlCommandLine.overridesOf(o, 4)).containsEntry("SYSID_THISMAV", 5.0);
     }
 

@@ -31,8 +31,7 @@ class SitlIntegrationTest {
     @Timeout(value = 240, unit = TimeUnit.SECONDS)
     void threeSitlCoptersTakeOffGoAndLand() throws Exception {
         Path bin = Sitl.binary().orElseThrow();
-        Path parm = Path.of("sitl", "copter.parm").toAbsolutePath();
-        SitlOptions o = SitlOptions.of(bin, 3).withBasePort(FakeSitl.freeBase(3)).withDefaults(List.of(parm))
+        SitlOptions o = SitlOptions.of(bin, 3).withBasePort(FakeSitl.freeBase(3))
                 .withSpeedup(2).withHomes(List.of(new SitlHome(39.482, -0.346, 10, 0),
                         new SitlHome(39.482, -0.3458, 10, 0), new SitlHome(39.482, -0.3456, 10, 0)));
         List<Controller> cs = new ArrayList<>();

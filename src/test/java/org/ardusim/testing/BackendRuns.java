@@ -8,13 +8,13 @@ import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.config.Backend;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.sitl.SitlLauncher;
 
 /**
  * One end-to-end run on either backend, for the suites parameterized over {@link Backend}: the same configuration
@@ -25,11 +25,21 @@ import org.ardusim.experiment.config.ExperimentConfig;
  */
 public final class BackendRuns {
     private final Backend backend;
-    private final Set<Path> workDirsBefore;
+    private final Path workRoot;
 
     private BackendRuns(Backend backend) {
         this.backend = backend;
-        this.workDirsBefore = sitlWorkDirs();
+        try {
+            // this run's SITL directories under a root of its own, so another process's SITL runs never count
+            Path shm = Path.of("/dev/shm");
+            this.workRoot = backend != Backend.SITL ? null : Files.isDirectory(shm) && Files.isWritable(shm)
+                    ? Files.createTempDirectory(shm, "ardusim-test-sitl-") : Files.createTempDirectory("ardusim-test-sitl-");
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+        if (workRoot != null) {
+            System.setProperty(SitlLauncher.WORK_ROOT_PROPERTY, workRoot.toString());
+        }
     }
 
     /** Skips (SITL without a binary) or prepares a run on {@code backend}. */
@@ -63,39 +73,58 @@ public final class BackendRuns {
         return new ExperimentRunner(config).basePort(backend == Backend.SITL ? Sitl.freeBasePort(uavs) : 0);
     }
 
-    /** The SITL processes still running under this JVM and the working directories that appeared since. */
+    /** The SITL processes still running under this JVM and what is left in this run's SITL directory. */
     public List<String> leftovers() {
         List<String> left = ProcessHandle.current().descendants()
                 .filter(p -> p.info().command().map(c -> c.endsWith("arducopter")).orElse(false))
                 .filter(ProcessHandle::isAlive).map(p -> "process " + p.pid() + " " + p.info().commandLine()
                         .orElse("")).collect(Collectors.toList());
-        for (Path d : sitlWorkDirs()) {
-            if (!workDirsBefore.contains(d)) {
-                left.add("directory " + d);
+        if (workRoot != null) {
+            try (Stream<Path> s = Files.list(workRoot)) {
+                s.forEach(p -> left.add("directory " + p));
+            } catch (IOException e) {
+                left.add("cannot list " + workRoot + ": " + e.getMessage());
             }
         }
         return left;
     }
 
-    /** Asserts that nothing of SITL is left (always true for embedded vehicles). */
-    public void assertNothingLeft() {
+    /**
+     * Asserts that nothing of SITL is left (no process, no working directory; always true for embedded vehicles),
+     * then removes this run's (empty) SITL root.
+     */
+    public void assertNothingLeft() throws IOException {
         assertThat(leftovers()).as("SITL processes and working directories left behind").isEmpty();
+        if (workRoot != null) {
+            Files.deleteIfExists(workRoot);
+            System.clearProperty(SitlLauncher.WORK_ROOT_PROPERTY);
+        }
     }
 
-    /** The SITL launcher's temp roots ({@code ardusim-sitl-*} on /dev/shm and in the temp dir). */
-    private static Set<Path> sitlWorkDirs() {
-        Set<Path> dirs = new java.util.HashSet<>();
-        for (Path root : List.of(Path.of("/dev/shm"), Path.of(System.getProperty("java.io.tmpdir")))) {
-            if (!Files.isDirectory(root)) {
-                continue;
-            }
-            try (Stream<Path> s = Files.list(root)) {
-                s.filter(p -> p.getFileName().toString().startsWith("ardusim-sitl-")).forEach(dirs::add);
-            } catch (IOException e) {
-                // unreadable: nothing to compare
-            }
-        }
-        return dirs;
+    /**
+     * CPU used by this JVM and its SITL children since {@link #startCpu()}, in seconds; call {@link #sampleCpu()}
+     * while the children live (they are gone when the run returns).
+     */
+    private final Map<Long, Double> childCpuS = new java.util.concurrent.ConcurrentHashMap<>();
+    private double jvmCpuAtStartS;
+
+    public void startCpu() {
+        jvmCpuAtStartS = cpuS(ProcessHandle.current());
+    }
+
+    /** Notes the CPU time of every SITL child now (e.g. from a progress listener, once a second). */
+    public void sampleCpu() {
+        ProcessHandle.current().descendants().forEach(p -> childCpuS.merge(p.pid(), cpuS(p), Math::max));
+    }
+
+    /** {@code [jvm s, children s]} since {@link #startCpu()}. */
+    public double[] cpuUsedS() {
+        return new double[] {cpuS(ProcessHandle.current()) - jvmCpuAtStartS,
+            childCpuS.values().stream().mapToDouble(Double::doubleValue).sum()};
+    }
+
+    private static double cpuS(ProcessHandle p) {
+        return p.info().totalCpuDuration().map(d -> d.toNanos() / 1e9).orElse(0.0);
     }
 
     /** The SITL processes under this JVM (to kill one mid-flight): instance {@code -I i}. */

@@ -7,12 +7,13 @@ import java.util.List;
  *
  * <ul>
  * <li>{@code flightTimeS}: time airborne, summing every interval between consecutive samples of which at least one
- * end is airborne; airborne means more than {@value #AIRBORNE_HEIGHT_M} m above the UAV's first sample (it starts
- * on the ground).</li>
+ * end is airborne; airborne means more than {@value #AIRBORNE_HEIGHT_M} m above the ground: the z of the UAV's home
+ * when the runner knows it, else the lower of its first and last samples (a UAV may take off in a protocol's setup
+ * step, before the test and its path begin, and land at the end).</li>
  * <li>{@code distanceM}: 3-D length of the sampled path (x, y, z); {@code horizontalDistanceM} the same in x, y.</li>
  * <li>{@code maxSpeedMps}: the highest reported ground speed; samples without one ({@code NaN}) count with the
  * speed derived from the positions around them.</li>
- * <li>{@code maxHeightM}: the highest z above the first sample.</li>
+ * <li>{@code maxHeightM}: the highest z above the ground.</li>
  * </ul>
  *
  * @param samples              number of samples
@@ -21,24 +22,35 @@ import java.util.List;
 public record FlightStatistics(int samples, double durationS, double flightTimeS, double distanceM,
         double horizontalDistanceM, double maxSpeedMps, double maxHeightM) {
 
-    /** Height above the first sample from which a UAV counts as airborne, metres. */
+    /** Height above the ground from which a UAV counts as airborne, metres. */
     public static final double AIRBORNE_HEIGHT_M = 0.5;
 
     /** Every figure zero. */
     public static final FlightStatistics EMPTY = new FlightStatistics(0, 0, 0, 0, 0, 0, 0);
 
-    /** The figures of one UAV's samples, in time order (an out-of-order sample is a bug and throws). */
+    /**
+     * The figures of one UAV's samples, in time order (an out-of-order sample is a bug and throws), the ground taken
+     * as the lower of the first and last samples.
+     */
     public static FlightStatistics of(List<PathSample> path) {
         if (path.isEmpty()) {
             return EMPTY;
         }
+        return of(path, Math.min(path.get(0).zM(), path.get(path.size() - 1).zM()));
+    }
+
+    /** The figures of one UAV's samples, in time order, with its ground at {@code groundZM} (z of its home). */
+    public static FlightStatistics of(List<PathSample> path, double groundZM) {
+        if (path.isEmpty()) {
+            return EMPTY;
+        }
         PathSample first = path.get(0);
-        double ground = first.zM();
+        double ground = groundZM;
         double flight = 0;
         double distance = 0;
         double horizontal = 0;
         double maxSpeed = Double.isNaN(first.speedMps()) ? 0 : first.speedMps();
-        double maxHeight = 0;
+        double maxHeight = Math.max(0, first.zM() - ground);
         PathSample prev = first;
         for (int i = 1; i < path.size(); i++) {
             PathSample s = path.get(i);

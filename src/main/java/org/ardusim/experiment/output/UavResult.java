@@ -17,6 +17,11 @@ public record UavResult(int uav, FlightStatistics flight, double batteryUsedPerc
         return new UavResult(uav, FlightStatistics.of(path), batteryUsedPercent, Optional.empty());
     }
 
+    /** The same, with the z of the UAV's home as its ground ({@link FlightStatistics#of(List, double)}). */
+    public static UavResult of(int uav, List<PathSample> path, double batteryUsedPercent, double groundZM) {
+        return new UavResult(uav, FlightStatistics.of(path, groundZM), batteryUsedPercent, Optional.empty());
+    }
+
     /** The same result with its link's loss. */
     public UavResult withLoss(Optional<UavLoss> l) {
         return new UavResult(uav, flight, batteryUsedPercent, l);

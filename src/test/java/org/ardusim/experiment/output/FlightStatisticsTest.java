@@ -40,6 +40,17 @@ class FlightStatisticsTest {
     }
 
     @Test
+    void aUavThatTookOffBeforeTheTestAndLandedCountsItsWholeFlight() {
+        // a protocol's setup step (follow-me) takes off before the test and its path begin
+        List<PathSample> path = List.of(s(0, 0, 0, 10, 0), s(10, 50, 0, 10, 5), s(20, 50, 0, 0, 0));
+        assertThat(FlightStatistics.of(path).flightTimeS()).isEqualTo(20);
+        assertThat(FlightStatistics.of(path).maxHeightM()).isEqualTo(10);
+        assertThat(FlightStatistics.of(path, 0).flightTimeS()).as("the home's z as the ground").isEqualTo(20);
+        assertThat(FlightStatistics.of(path.subList(0, 2), 0).flightTimeS()).as("still flying at the end")
+                .isEqualTo(10);
+    }
+
+    @Test
     void anUnknownSpeedIsDerivedFromPositions() {
         List<PathSample> path = List.of(s(0, 0, 0, 10, Double.NaN), s(2, 8, 6, 10, Double.NaN));
         assertThat(FlightStatistics.of(path).maxSpeedMps()).isEqualTo(5);

@@ -3,35 +3,69 @@ package org.ardusim.experiment.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import com.google.gson.JsonObject;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Locale;
+import org.ardusim.experiment.ExperimentListener;
+import org.ardusim.experiment.ExperimentProgress;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.ExperimentState;
+import org.ardusim.experiment.ReadinessProgress;
 import org.ardusim.experiment.RunResult;
+import org.ardusim.experiment.config.Backend;
 import org.ardusim.experiment.config.ExperimentConfig;
 import org.ardusim.experiment.output.Outcome;
 import org.ardusim.experiment.output.PathSample;
 import org.ardusim.mission.Mission;
 import org.ardusim.mission.MissionFiles;
 import org.ardusim.mission.MissionItem;
-import org.junit.jupiter.api.Test;
+import org.ardusim.testing.BackendRuns;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 
-/** End to end, headless, embedded vehicles over real TCP: the shipped 10-UAV set flown to its end. */
+/**
+ * End to end, headless, over real TCP: the shipped 10-UAV set flown to its end by embedded vehicles and by ten
+ * ArduCopter SITL processes sped up (skipped without a binary), with the same assertions. The SITL case also
+ * measures wall time, time to ready and CPU, printed and written to target/sitl-measurements.txt.
+ */
 class TenUavMissionTest {
+    /** SITL's speed-up on the 2-core machine: ten ArduPilot processes keep up with it. */
+    static final double SITL_SPEEDUP = 2;
+
     @TempDir
     Path out;
 
-    @Test
-    @Timeout(180)
-    void tenUavsFlyTheShippedSetToTheEndAndEveryResultsFileParses() throws Exception {
-        ExperimentConfig config = ExperimentConfig.defaults().withAll(java.util.Map.of(
+    @ParameterizedTest
+    @EnumSource(Backend.class)
+    @Timeout(600)
+    void tenUavsFlyTheShippedSetToTheEndAndEveryResultsFileParses(Backend backend) throws Exception {
+        BackendRuns on = BackendRuns.on(backend);
+        ExperimentConfig config = on.config(java.util.Map.of(
                 "missions.path", "missions/ten",
-                "simulation.speedup", "10",
-                "output.folder", out.toString()));
-        ExperimentRunner runner = new ExperimentRunner(config).basePort(0);
+                "output.folder", out.toString()), 10, SITL_SPEEDUP);
+        ExperimentRunner runner = on.runner(config);
+        double[] readyAfterS = {Double.NaN};
+        runner.machine().addListener(new ExperimentListener() {
+            @Override
+            public void readiness(ReadinessProgress p) {
+                on.sampleCpu();
+                if (p.ready() == p.total()) {
+                    readyAfterS[0] = p.waitedS();
+                }
+            }
+
+            @Override
+            public void progress(ExperimentProgress p) {
+                on.sampleCpu();
+            }
+        });
+        on.startCpu();
+        long t0 = System.nanoTime();
         RunResult r = runner.run();
+        double wallS = (System.nanoTime() - t0) / 1e9;
 
         assertThat(r.outcome()).as(r.reason()).isEqualTo(Outcome.COMPLETED);
         assertThat(runner.machine().history()).containsExactly(ExperimentState.CONFIGURING,
@@ -60,5 +94,19 @@ class TenUavMissionTest {
             assertThat(summary.getAsJsonArray("uavs").get(i).getAsJsonObject().get("flightTimeS").getAsDouble())
                     .isGreaterThan(20);
         }
+        String log = Files.readString(folder.resolve("run.log"));
+        String clocks = log.lines().filter(l -> l.contains("vehicle clocks")).findFirst().orElse("");
+        assertThat(clocks).as("the vehicles' own clocks were measured").isNotEmpty();
+        double[] cpu = on.cpuUsedS();
+        String figures = String.format(Locale.ROOT, "%s: 10 UAVs, speed-up %s: wall %.1f s, ready after %.1f s, "
+                + "test %.1f s (experiment), CPU %.1f s JVM + %.1f s SITL = %.2f cores; %s", backend,
+                config.simulation().speedup(), wallS, readyAfterS[0], summary.get("testDurationS").getAsDouble(),
+                cpu[0], cpu[1], (cpu[0] + cpu[1]) / wallS, clocks.replaceFirst(".* - ", ""));
+        System.out.println(figures);
+        if (backend == Backend.SITL) {
+            Files.writeString(Path.of("target", "sitl-measurements.txt"), figures + System.lineSeparator(),
+                    java.nio.file.StandardOpenOption.CREATE, java.nio.file.StandardOpenOption.APPEND);
+        }
+        on.assertNothingLeft();
     }
 }

@@ -9,20 +9,29 @@ import java.util.List;
 import java.util.Map;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.RunResult;
+import org.ardusim.experiment.config.Backend;
 import org.ardusim.experiment.config.ExperimentConfig;
 import org.ardusim.experiment.output.Outcome;
+import org.ardusim.testing.BackendRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 
-/** Follow-me end to end on embedded vehicles: a master flies a square, three followers keep a formation. */
+/**
+ * Follow-me end to end: a master replays a recorded flight, three followers keep a formation — on embedded
+ * vehicles and on ArduCopter SITL (skipped without a binary), with the same assertions.
+ */
 class FollowMeRunTest {
     @TempDir
     Path dir;
 
-    @Test
-    @Timeout(180)
-    void followersKeepTheFormationAroundTheMasterReplayingARecordedPath() throws Exception {
+    @ParameterizedTest
+    @EnumSource(Backend.class)
+    @Timeout(400)
+    void followersKeepTheFormationAroundTheMasterReplayingARecordedPath(Backend backend) throws Exception {
+        BackendRuns on = BackendRuns.on(backend);
         // a recorded flight: 160 m north of the origin, then 60 m east (one turn)
         double lat = 39.482;
         double lon = -0.346;
@@ -43,10 +52,10 @@ class FollowMeRunTest {
                 "protocol.options.formation", "matrix",
                 "protocol.options.spacingM", "12",
                 "uavs.count", "4",
-                "simulation.speedup", "5",   // the followers steer at 5 Hz: keep 25 wall Hz on a loaded machine
                 "simulation.timeLimitS", "600",
                 "output.folder", dir.toString()));
-        ExperimentRunner runner = new ExperimentRunner(ExperimentConfig.defaults().withAll(c)).basePort(0);
+        // the followers steer at 5 Hz: keep 25 wall Hz on a loaded machine (embedded at 5×; SITL at 2×)
+        ExperimentRunner runner = on.runner(on.config(c, 5, 2));
         RunResult r = runner.run();
         String text = r.summary().map(s -> s.protocolResult()).orElse(r.reason());
         assertThat(r.outcome()).as(text).isEqualTo(Outcome.COMPLETED);
@@ -67,6 +76,7 @@ class FollowMeRunTest {
         double settled = leg.stream().filter(x -> x[0] > t0 + 12 && x[0] < t0 + 26).mapToDouble(x -> x[1]).max()
                 .orElseThrow();
         assertThat(settled).as("largest error on the straight leg after settling").isLessThan(3);
+        on.assertNothingLeft();
     }
 
     private static double stat(String text, String key) {

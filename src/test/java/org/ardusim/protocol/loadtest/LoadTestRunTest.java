@@ -9,29 +9,37 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.RunResult;
-import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.config.Backend;
 import org.ardusim.experiment.output.Outcome;
+import org.ardusim.testing.BackendRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 
-/** The load test end to end on embedded vehicles: a short path, sped up. */
+/**
+ * The load test end to end, a short path sped up: on embedded vehicles, and (the reference-run case) on ArduCopter
+ * SITL, skipped without a binary, with the same assertions.
+ */
 class LoadTestRunTest {
     @TempDir
     Path dir;
 
     private RunResult run(int uavs, Map<String, String> options, String out) throws Exception {
+        return run(BackendRuns.on(Backend.EMBEDDED), uavs, options, out);
+    }
+
+    private RunResult run(BackendRuns on, int uavs, Map<String, String> options, String out) throws Exception {
         Map<String, String> c = new HashMap<>(Map.of(
                 "protocol.name", LoadTestProtocol.NAME,
                 "uavs.count", String.valueOf(uavs),
-                "simulation.speedup", "10",
                 "simulation.timeLimitS", "600",
                 "collision.enabled", "false",
                 "output.folder", dir.resolve(out).toString()));
         options.forEach((k, v) -> c.put("protocol.options." + k, v));
-        RunResult r = new ExperimentRunner(ExperimentConfig.defaults().withAll(c)).basePort(0).run();
+        RunResult r = on.runner(on.config(c, 10, 3)).run();
         assertThat(r.outcome()).as(r.reason()).isEqualTo(Outcome.COMPLETED);
         return r;
     }
@@ -41,10 +49,12 @@ class LoadTestRunTest {
         return lines.subList(1, lines.size()).stream().map(l -> l.split(",")).toList();
     }
 
-    @Test
-    @Timeout(180)
-    void threeUavsAgainstAReferenceFlightWriteOneLagPerUavAndMark() throws Exception {
-        RunResult r = run(3, Map.of("lengthM", "40", "reference", "run"), "ref-run");
+    @ParameterizedTest
+    @EnumSource(Backend.class)
+    @Timeout(400)
+    void threeUavsAgainstAReferenceFlightWriteOneLagPerUavAndMark(Backend backend) throws Exception {
+        BackendRuns on = BackendRuns.on(backend);
+        RunResult r = run(on, 3, Map.of("lengthM", "40", "reference", "run"), "ref-run");
         Path folder = r.folder().orElseThrow();
         List<String[]> lag = csv(folder.resolve("lag.csv"));
         assertThat(Files.readAllLines(folder.resolve("lag.csv")).get(0)).isEqualTo("uav,mark_m,lag_s");
@@ -65,6 +75,7 @@ class LoadTestRunTest {
         assertThat(text).contains("3 of 3 UAVs flew the 7 marks").contains("mean").contains("median")
                 .contains("max").contains("per-UAV mean lag").contains("reference flight of UAV 0");
         assertThat(Files.readString(folder.resolve("report.txt"))).contains("median");
+        on.assertNothingLeft();
     }
 
     @Test

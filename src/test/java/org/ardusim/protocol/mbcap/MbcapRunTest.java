@@ -8,15 +8,20 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.RunResult;
-import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.config.Backend;
 import org.ardusim.experiment.output.Outcome;
+import org.ardusim.testing.BackendRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
 
-/** Two UAVs on crossing missions: they collide without a protocol, MBCAP keeps them apart. */
+/**
+ * Two UAVs on crossing missions: they collide without a protocol, MBCAP keeps them apart — the latter on embedded
+ * vehicles and on ArduCopter SITL (skipped without a binary), with the same assertions.
+ */
 class MbcapRunTest {
     @TempDir
     Path dir;
@@ -37,6 +42,10 @@ class MbcapRunTest {
     }
 
     private RunResult run(boolean avoid, String out) throws Exception {
+        return run(BackendRuns.on(Backend.EMBEDDED), avoid, out);
+    }
+
+    private RunResult run(BackendRuns on, boolean avoid, String out) throws Exception {
         Path missions = Files.createDirectories(dir.resolve("crossing"));
         Files.writeString(missions.resolve("a.waypoints"), mission(-70, 0, 70, 0));   // eastward
         Files.writeString(missions.resolve("b.waypoints"), mission(0, -70, 0, 70));   // northward
@@ -44,11 +53,10 @@ class MbcapRunTest {
                 "protocol.name", MbcapProtocol.NAME,
                 "protocol.options.avoid", String.valueOf(avoid),
                 "missions.path", missions.toString(),
-                "simulation.speedup", "10",
                 "simulation.timeLimitS", "400",
                 "collision.periodS", "0.1",
                 "output.folder", dir.resolve(out).toString()));
-        RunResult r = new ExperimentRunner(ExperimentConfig.defaults().withAll(c)).basePort(0).run();
+        RunResult r = on.runner(on.config(c, 10, 3)).run();
         assertThat(r.outcome()).as(r.reason()).isEqualTo(Outcome.COMPLETED);
         return r;
     }
@@ -61,10 +69,12 @@ class MbcapRunTest {
                 + r.summary().orElseThrow().protocolResult()).isNotEmpty();
     }
 
-    @Test
-    @Timeout(150)
-    void mbcapKeepsCrossingUavsApart() throws Exception {
-        RunResult r = run(true, "mbcap");
+    @ParameterizedTest
+    @EnumSource(Backend.class)
+    @Timeout(300)
+    void mbcapKeepsCrossingUavsApart(Backend backend) throws Exception {
+        BackendRuns on = BackendRuns.on(backend);
+        RunResult r = run(on, true, "mbcap");
         String text = r.summary().orElseThrow().protocolResult();
         assertThat(r.summary().orElseThrow().collisions()).as(text).isEmpty();
         assertThat(text).contains("2 of 2 UAVs ended their missions").contains("emergency landings 0");
@@ -78,5 +88,6 @@ class MbcapRunTest {
         List<String> states = Files.readAllLines(r.folder().orElseThrow().resolve("mbcap.csv"));
         assertThat(String.join("\n", states)).contains("NORMAL,STAND_STILL").contains("STAND_STILL,GO_ON_PLEASE")
                 .contains("STAND_STILL,OVERTAKING").contains("OVERTAKING,NORMAL");
+        on.assertNothingLeft();
     }
 }

@@ -238,6 +238,11 @@ public final class ExperimentWindow {
         return status.getText();
     }
 
+    /** The last readiness progress the status line showed (waiting for the UAVs ready to arm), else null. */
+    public ReadinessProgress readinessShown() {
+        return readiness;
+    }
+
     JButton button(String name) {
         return switch (name) {
             case "setup" -> setup;

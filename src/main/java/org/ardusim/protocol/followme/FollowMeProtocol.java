@@ -30,6 +30,7 @@ import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.geo.LocalFrame;
 import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
+import org.ardusim.protocol.GuidedSpeed;
 import org.ardusim.protocol.Protocol;
 import org.ardusim.protocol.ProtocolOptions;
 import org.ardusim.protocol.StartPosition;
@@ -415,7 +416,7 @@ public final class FollowMeProtocol implements Protocol {
             r = c.takeOff(toAltM);
         }
         if (r.ok()) {
-            r = c.setSpeed(master ? speedMps : 2 * speedMps);
+            r = GuidedSpeed.set(c, master ? speedMps : 2 * speedMps);   // not DO_CHANGE_SPEED: see GuidedSpeed
         }
         return r;
     }

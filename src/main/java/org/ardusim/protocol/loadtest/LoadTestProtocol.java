@@ -23,6 +23,7 @@ import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.geo.LocalFrame;
 import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
+import org.ardusim.protocol.GuidedSpeed;
 import org.ardusim.protocol.Protocol;
 import org.ardusim.protocol.ProtocolOptions;
 import org.ardusim.protocol.StartPosition;
@@ -278,7 +279,7 @@ public final class LoadTestProtocol implements Protocol {
             r = c.takeOff(altitudeM);
         }
         if (r.ok()) {
-            r = c.setSpeed(speedMps);
+            r = GuidedSpeed.set(c, speedMps);   // not DO_CHANGE_SPEED, which ArduCopter ignores in GUIDED moves
         }
         if (!r.ok()) {
             fail(uav, "take-off: " + r);

@@ -97,6 +97,9 @@ class TenUavMissionTest {
         String log = Files.readString(folder.resolve("run.log"));
         String clocks = log.lines().filter(l -> l.contains("vehicle clocks")).findFirst().orElse("");
         assertThat(clocks).as("the vehicles' own clocks were measured").isNotEmpty();
+        double slowest = Double.parseDouble(clocks.replaceFirst(".*, ([0-9.]+)× slowest.*", "$1"));
+        assertThat(slowest).as("the slowest vehicle really ran sped up, near the experiment clock: " + clocks)
+                .isGreaterThan(1).isGreaterThanOrEqualTo(0.75 * config.simulation().speedup());
         double[] cpu = on.cpuUsedS();
         String figures = String.format(Locale.ROOT, "%s: 10 UAVs, speed-up %s: wall %.1f s, ready after %.1f s, "
                 + "test %.1f s (experiment), CPU %.1f s JVM + %.1f s SITL = %.2f cores; %s", backend,

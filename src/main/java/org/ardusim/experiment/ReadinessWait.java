@@ -53,16 +53,13 @@ final class ReadinessWait {
         return t.readyToArm() && (!needHome || t.hasHome());
     }
 
-    /** Why one snapshot is not ready, in a few words. */
+    /** Why one snapshot is not ready, in a few words ({@link Telemetry#whyNotReadyToArm}, or no link, no home). */
     String why(Telemetry t) {
         if (t.state() == ControllerState.LINK_LOST || t.state() == ControllerState.CONNECTING) {
             return "no link";
         }
-        if (!t.readiness().ready()) {
-            return t.readiness().why();
-        }
-        if (!t.hasPosition()) {
-            return "no position yet";
+        if (!t.readyToArm()) {
+            return t.whyNotReadyToArm();
         }
         return needHome && !t.hasHome() ? "no home yet" : "ready";
     }

@@ -43,12 +43,7 @@ class ExperimentWindowTest {
 
     @AfterEach
     void close() {
-        Edt.run(() -> {
-            for (Window w : Window.getWindows()) {
-                ExperimentWindow.of(w).ifPresent(ExperimentWindow::exit);
-            }
-        });
-        Edt.disposeAll();
+        ExperimentWindows.closeAll();
     }
 
     @Test
@@ -69,15 +64,7 @@ class ExperimentWindowTest {
         Edt.await("Start enabled in the dialog", WAIT, d::startEnabled);
         Edt.run(() -> ((JButton) ConfigDialogTest.find(d, "start")).doClick());
 
-        ExperimentWindow w = Edt.call(() -> {
-            for (Window x : Window.getWindows()) {
-                Optional<ExperimentWindow> e = ExperimentWindow.of(x);
-                if (e.isPresent() && x.isShowing()) {
-                    return e.get();
-                }
-            }
-            return null;
-        });
+        ExperimentWindow w = ExperimentWindows.showing();
         assertThat(w).as("the experiment window").isNotNull();
         Edt.await("vehicles started and waiting for Start", RUN, () -> w.state() == ExperimentState.READY_FOR_TEST
                 && w.button("start").isEnabled());

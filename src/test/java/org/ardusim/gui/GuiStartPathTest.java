@@ -2,11 +2,9 @@ package org.ardusim.gui;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.awt.Window;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
-import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.Executors;
@@ -41,12 +39,7 @@ class GuiStartPathTest {
 
     @AfterEach
     void close() {
-        Edt.run(() -> {
-            for (Window w : Window.getWindows()) {
-                ExperimentWindow.of(w).ifPresent(ExperimentWindow::exit);
-            }
-        });
-        Edt.disposeAll();
+        ExperimentWindows.closeAll();
     }
 
     @ParameterizedTest
@@ -70,15 +63,7 @@ class GuiStartPathTest {
         });
         Edt.await("Start enabled in the dialog", WAIT, d::startEnabled);
         Edt.run(() -> ((JButton) ConfigDialogTest.find(d, "start")).doClick());
-        ExperimentWindow w = Edt.call(() -> {
-            for (Window x : Window.getWindows()) {
-                Optional<ExperimentWindow> e = ExperimentWindow.of(x);
-                if (e.isPresent() && x.isShowing()) {
-                    return e.get();
-                }
-            }
-            return null;
-        });
+        ExperimentWindow w = ExperimentWindows.showing();
         assertThat(w).as("the experiment window").isNotNull();
         List<String> statuses = new CopyOnWriteArrayList<>();
         ScheduledExecutorService watch = Executors.newSingleThreadScheduledExecutor();

@@ -29,13 +29,7 @@ class ReadinessRunTest {
         ExperimentConfig c = ExperimentConfig.defaults().withAll(Map.of("missions.path", "missions/ten",
                 "uavs.count", "3", "uavs.readyTimeoutS", "0.4", "output.folder", dir.resolve("out").toString()));
         List<ReadinessProgress> heard = new CopyOnWriteArrayList<>();
-        ExperimentRunner runner = new ExperimentRunner(c).basePort(0);
-        runner.machine().addListener(new ExperimentListener() {
-            @Override
-            public void readiness(ReadinessProgress p) {
-                heard.add(p);
-            }
-        });
+        ExperimentRunner runner = listening(new ExperimentRunner(c).basePort(0), heard);
         assertThatThrownBy(runner::run).isInstanceOf(ExperimentException.class)
                 .hasMessageStartingWith("3 of 3 UAVs not ready to arm within 0.4 s (uavs.readyTimeoutS): UAV 0: GPS fix")
                 .hasMessageContaining("UAV 1: GPS fix").hasMessageContaining("UAV 2: GPS fix")
@@ -52,13 +46,7 @@ class ReadinessRunTest {
                 "uavs.count", "2", "simulation.speedup", "10", "simulation.timeLimitS", "1",
                 "output.folder", dir.toString()));
         List<ReadinessProgress> heard = new CopyOnWriteArrayList<>();
-        ExperimentRunner runner = new ExperimentRunner(c).basePort(0);
-        runner.machine().addListener(new ExperimentListener() {
-            @Override
-            public void readiness(ReadinessProgress p) {
-                heard.add(p);
-            }
-        });
+        ExperimentRunner runner = listening(new ExperimentRunner(c).basePort(0), heard);
         var r = runner.run();
         ReadinessProgress last = heard.get(heard.size() - 1);
         assertThat(last.ready()).isEqualTo(2);
@@ -66,5 +54,15 @@ class ReadinessRunTest {
         assertThat(heard.stream().filter(p -> p.ready() == p.total())).hasSize(1);
         assertThat(Files.readString(r.folder().orElseThrow().resolve("run.log")))
                 .contains("every UAV ready to arm after");
+    }
+
+    private static ExperimentRunner listening(ExperimentRunner runner, List<ReadinessProgress> heard) {
+        runner.machine().addListener(new ExperimentListener() {
+            @Override
+            public void readiness(ReadinessProgress p) {
+                heard.add(p);
+            }
+        });
+        return runner;
     }
 }

@@ -35,11 +35,14 @@ class ConfigDialogTest {
         Edt.disposeAll();
     }
 
-    /** A configuration where every key differs from its default. */
-    static ExperimentConfig everythingChanged() throws Exception {
+    /** A configuration where every key differs from its default (the SITL binary: an executable in {@code dir}). */
+    private ExperimentConfig everythingChanged() throws Exception {
+        Path binary = Files.writeString(dir.resolve("arducopter"), "#!/bin/sh\n");
+        Files.setPosixFilePermissions(binary, java.nio.file.attribute.PosixFilePermissions.fromString("rwxr-xr-x"));
         return ExperimentConfig.defaults().withAll(new java.util.LinkedHashMap<>(Map.ofEntries(
                 Map.entry("uavs.count", "7"), Map.entry("uavs.backend", "SITL"),
-                Map.entry("uavs.sitlBinary", "/opt/ardupilot/arducopter"), Map.entry("uavs.flightSpeedMps", "12.5"),
+                Map.entry("uavs.sitlBinary", binary.toString()), Map.entry("uavs.flightSpeedMps", "12.5"),
+                Map.entry("uavs.readyTimeoutS", "90"),
                 Map.entry("home.latDeg", "39.5"), Map.entry("home.lonDeg", "-0.35"), Map.entry("home.altM", "12"),
                 Map.entry("home.headingDeg", "90"), Map.entry("missions.path", "missions/ten"),
                 Map.entry("missions.end", "RTL"), Map.entry("missions.rtlAltitudeM", "25"),

@@ -64,6 +64,9 @@ class FollowMeRunTest {
         assertThat(lines.get(0)).isEqualTo("uav,time_s,error_m,master_moving");
         assertThat(lines.stream().skip(1).map(l -> l.split(",")[0]).distinct()).containsExactlyInAnyOrder("1", "2",
                 "3");
+        // the master flies at speedMps (default 5 m/s) on both backends: ArduCopter takes GUIDED speed from WPNAV_SPEED
+        double masterMaxSpeed = r.summary().orElseThrow().uavs().get(0).flight().maxSpeedMps();
+        assertThat(masterMaxSpeed).as("the master's top speed").isBetween(4.5, 5.6);
         double mean = stat(text, "mean ");
         double max = stat(text, "max ");
         assertThat(mean).as(text).isLessThan(4);

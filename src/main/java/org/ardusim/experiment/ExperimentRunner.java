@@ -39,7 +39,6 @@ import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mission.Mission;
 import org.ardusim.mission.MissionFiles;
 import org.ardusim.mission.MissionFormatException;
-import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.MapDrawing;
 import org.ardusim.protocol.Protocol;
@@ -51,7 +50,6 @@ import org.ardusim.radio.RadioConfig;
 import org.ardusim.radio.RadioFactory;
 import org.ardusim.radio.RadioStats;
 import org.ardusim.radio.SimulatedMedium;
-import org.ardusim.radio.SystemRadioClock;
 import org.ardusim.sitl.SitlException;
 import org.ardusim.sitl.SitlHome;
 import org.ardusim.sitl.SitlInstance;
@@ -67,11 +65,15 @@ import org.slf4j.LoggerFactory;
  * Runs one experiment from its {@link ExperimentConfig}, headless, on the calling thread ({@link #run()}), through
  * the lifecycle of {@link ExperimentState}: loads the missions (one UAV per mission when {@code uavs.count} is not
  * given), starts the embedded fleet with each vehicle's home at its mission's take-off point (or the protocol's
- * start positions), connects a Controller per UAV, builds the simulated radio medium (positions from the
- * Controllers' telemetry, local metres around the experiment origin), runs the protocol, and while the test runs
+ * start positions) or one ArduPilot SITL process per UAV, connects a Controller per UAV, waits until every UAV says
+ * it is ready to arm ({@link ReadinessWait}: the one rule for both backends), builds the simulated radio medium
+ * (positions from the Controllers' telemetry, local metres around the experiment origin), runs the protocol, and
+ * while the test runs
  * samples paths at {@code output.pathSampleRateHz}, checks collisions every {@code collision.periodS} and
  * publishes progress once a second. The test ends when the protocol says so, at the time limit, or on
  * {@link #stop} (Ctrl-C, a Stop button); the results folder is then written with the matching {@link Outcome}.
+ * A UAV whose link is lost meanwhile (its SITL process gone) is recorded as lost ({@link LinkLosses}); with every
+ * other UAV disarmed for {@link #LOST_GRACE_S} the test ends rather than wait for it.
  * Every controller, the fleet, the radio and every protocol thread are closed on every path.
  *
  * <p>Threads: the caller's thread is the supervisor (sampling, collisions, end condition); the fleet's physics
@@ -352,6 +354,7 @@ public final class ExperimentRunner {
         SimulatedMedium medium;
         LinkLosses losses;
         VehicleClockMeter clocks;
+        ClockPacer pacer;
         final ProtocolThreads threads = new ProtocolThreads();
         /** SITL UAVs whose process has exited, already noted. */
         final java.util.Set<Integer> sitlExited = new java.util.HashSet<>();
@@ -359,6 +362,9 @@ public final class ExperimentRunner {
         @Override
         public void close() {
             threads.stopAll(THREAD_STOP_DEADLINE);
+            if (pacer != null) {
+                pacer.close();
+            }
             if (medium != null) {
                 quietly(medium::close, "radio");
             }
@@ -412,7 +418,7 @@ public final class ExperimentRunner {
             }
             s.loop = new NioLoop("ardusim-link");
             var home = config.home();
-            Clock clock = Clock.system(sim.speedup());
+            PacedClock clock = new PacedClock(sim.speedup());   // follows the vehicles' time (ClockPacer)
             s.losses = new LinkLosses(clock, this::log);
             s.clocks = new VehicleClockMeter(count);
             for (int i = 0; i < count; i++) {
@@ -424,6 +430,7 @@ public final class ExperimentRunner {
             }
             liveControllers = List.copyOf(s.controllers);
             liveProtocol = plan.protocol();
+            s.pacer = new ClockPacer(clock, sim.speedup(), s.controllers, this::log);
             if (!awaitAll(s.controllers.stream().map(Controller::linkUpAsync).toList(), "vehicles connected")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
             }
@@ -446,7 +453,7 @@ public final class ExperimentRunner {
                 out[0] = finiteOr0(t.localEastM());
                 out[1] = finiteOr0(t.localNorthM());
                 out[2] = finiteOr0(t.altitudeAmslM() - originAltM);
-            }, new SystemRadioClock(sim.speedup()));
+            }, clock);
             machine.moveTo(ExperimentState.UAVS_CONFIGURED);
             log("every UAV connected and configured");
 
@@ -595,7 +602,7 @@ public final class ExperimentRunner {
         return true;
     }
 
-    private RunResult test(Plan plan, Started s, Clock clock, ResultsWriter writer, Instant startedAt,
+    private RunResult test(Plan plan, Started s, PacedClock clock, ResultsWriter writer, Instant startedAt,
             RunLogCapture logCapture) {
         Protocol protocol = plan.protocol();
         int count = plan.info().uavCount();
@@ -604,6 +611,7 @@ public final class ExperimentRunner {
         Outcome outcome;
         String reason;
         long testStart = clock.nanoTime();
+        long testStartWall = System.nanoTime();
         boolean testStarted = false;
         try {
             protocol.initialize(plan.info());
@@ -634,6 +642,7 @@ public final class ExperimentRunner {
             } else {
                 machine.moveTo(ExperimentState.TEST_IN_PROGRESS);
                 testStart = clock.nanoTime();
+                testStartWall = System.nanoTime();
                 testStarted = true;
                 log("test started");
                 for (UavContext c : contexts) {
@@ -653,16 +662,7 @@ public final class ExperimentRunner {
         }
         double testDurationS = testStarted ? (clock.nanoTime() - testStart) / 1e9 : 0;
         log("test ended: " + outcome + " — " + reason);
-        String clocks = s.clocks.summary(config.simulation().speedup());
-        if (clocks != null) {
-            log(clocks);
-            double slowest = s.clocks.slowest();
-            if (slowest < 0.9 * config.simulation().speedup()) {
-                LOG.warn("the vehicles ran slower than the experiment clock ({}): the machine could not keep up with "
-                        + "simulation.speedup {}; protocol timings are off by that much", clocks,
-                        fmt(config.simulation().speedup()));
-            }
-        }
+        logClocks(s, testStarted ? testDurationS / ((System.nanoTime() - testStartWall) / 1e9) : Double.NaN);
         machine.shutDown();
         List<String> alive = s.threads.stopAll(THREAD_STOP_DEADLINE);
         if (!alive.isEmpty()) {
@@ -670,6 +670,28 @@ public final class ExperimentRunner {
         }
         return writeResults(plan, s, writer, recorder, collisions, outcome, reason, startedAt, testStart,
                 testDurationS, logCapture);
+    }
+
+    /**
+     * How fast the vehicles' clocks ran (from their heartbeats) and the experiment clock over the test; a warning
+     * when the vehicles could not keep up with the asked speed-up (the experiment clock then followed them).
+     */
+    private void logClocks(Started s, double experimentRate) {
+        double asked = config.simulation().speedup();
+        String vehicles = s.clocks.summary(asked);
+        if (vehicles == null) {
+            return;
+        }
+        log(vehicles + (Double.isNaN(experimentRate) ? ""
+                : String.format(java.util.Locale.ROOT, "; experiment clock %.2f× over the test", experimentRate)));
+        String paced = s.pacer.summary();
+        if (paced != null) {
+            log(paced);
+        }
+        if (s.clocks.slowest() < 0.9 * asked) {
+            LOG.warn("the vehicles could not keep up with simulation.speedup {} ({}): the experiment clock followed "
+                    + "them; the run took longer in wall time", fmt(asked), vehicles);
+        }
     }
 
     private boolean runSetup(Protocol protocol, List<UavContext> contexts) {
@@ -702,12 +724,11 @@ public final class ExperimentRunner {
     }
 
     /** The supervisor loop: samples, collisions, progress, end condition. Returns the outcome, why in why[0]. */
-    private Outcome supervise(Protocol protocol, Started s, Clock clock, long testStart, PathRecorder recorder,
+    private Outcome supervise(Protocol protocol, Started s, PacedClock clock, long testStart, PathRecorder recorder,
             List<CollisionEvent> collisions, String[] why) {
         var collision = config.collision();
         CollisionDetector detector = new CollisionDetector(collision.distanceM(), collision.altitudeDifferenceM(),
                 collision.oncePerContact());
-        double speedup = config.simulation().speedup();
         double timeLimitS = config.simulation().timeLimitS();
         long periodNanos = (long) (1e9 / config.output().pathSampleRateHz());
         int count = s.controllers.size();
@@ -773,7 +794,7 @@ public final class ExperimentRunner {
             if (next <= now) {
                 next = now + periodNanos;   // behind (a loaded machine): skip the missed samples, never bunch them
             }
-            long waitWallNanos = (long) ((next - clock.nanoTime()) / speedup);
+            long waitWallNanos = clock.wallNanos(next - clock.nanoTime());
             try {
                 if (stopRequested.await(Math.max(0, waitWallNanos), TimeUnit.NANOSECONDS)) {
                     why[0] = stopReason;

@@ -28,7 +28,8 @@ import org.junit.jupiter.params.provider.EnumSource;
 
 /**
  * End to end, headless, over real TCP: the shipped 10-UAV set flown to its end by embedded vehicles and by ten
- * ArduCopter SITL processes sped up (skipped without a binary), with the same assertions. The SITL case also
+ * ArduCopter SITL processes sped up (skipped without a binary), with the same assertions — among them that the
+ * vehicles really ran faster than real time and that the experiment clock kept their time. The SITL case also
  * measures wall time, time to ready and CPU, printed and written to target/sitl-measurements.txt.
  */
 class TenUavMissionTest {
@@ -98,8 +99,12 @@ class TenUavMissionTest {
         String clocks = log.lines().filter(l -> l.contains("vehicle clocks")).findFirst().orElse("");
         assertThat(clocks).as("the vehicles' own clocks were measured").isNotEmpty();
         double slowest = Double.parseDouble(clocks.replaceFirst(".*, ([0-9.]+)× slowest.*", "$1"));
-        assertThat(slowest).as("the slowest vehicle really ran sped up, near the experiment clock: " + clocks)
-                .isGreaterThan(1).isGreaterThanOrEqualTo(0.75 * config.simulation().speedup());
+        double mean = Double.parseDouble(clocks.replaceFirst(".*: ([0-9.]+)× mean.*", "$1"));
+        double experiment = Double.parseDouble(clocks.replaceFirst(".*experiment clock ([0-9.]+)× over the test.*",
+                "$1"));
+        assertThat(slowest).as("every vehicle really ran faster than real time: " + clocks).isGreaterThan(1);
+        assertThat(experiment).as("the experiment clock kept the vehicles' time: " + clocks)
+                .isCloseTo(mean, org.assertj.core.api.Assertions.withinPercentage(5));
         double[] cpu = on.cpuUsedS();
         String figures = String.format(Locale.ROOT, "%s: 10 UAVs, speed-up %s: wall %.1f s, ready after %.1f s, "
                 + "test %.1f s (experiment), CPU %.1f s JVM + %.1f s SITL = %.2f cores; %s", backend,

@@ -38,6 +38,7 @@ public final class BackendRuns {
             throw new java.io.UncheckedIOException(e);
         }
         if (workRoot != null) {
+            workRoot.toFile().deleteOnExit();   // (empty) when a test failed before assertNothingLeft
             System.setProperty(SitlLauncher.WORK_ROOT_PROPERTY, workRoot.toString());
         }
     }

@@ -112,7 +112,7 @@ public final class ConfigKeys {
 
     public static final ConfigKey SIM_SPEEDUP = number("simulation.speedup", 1, 0, false, 100, true, "×",
             "simulated seconds per wall-clock second: the embedded vehicles' physics, SITL's --speedup, and the "
-                    + "experiment clock protocols read");
+                    + "experiment clock protocols read (which slows with the vehicles when the machine cannot keep up)");
     public static final ConfigKey SIM_PHYSICS_RATE = integer("simulation.physicsRateHz", 100, 10, 1000, "Hz",
             "steps per simulated second of the embedded vehicles' shared physics loop");
     public static final ConfigKey SIM_SEED = longKey("simulation.seed", 1,

@@ -15,7 +15,6 @@ import org.ardusim.vehicle.dynamics.Wind;
 import org.ardusim.vehicle.mission.MissionItem;
 import org.ardusim.vehicle.mission.MissionRunner;
 import org.ardusim.vehicle.mode.Mode;
-import org.ardusim.vehicle.mode.ModeAuto;
 import org.ardusim.vehicle.mode.ModeSwitcher;
 import org.ardusim.vehicle.net.Connection;
 import org.ardusim.vehicle.net.LinkListener;
@@ -66,9 +65,6 @@ public final class Vehicle implements LinkListener {
     public static final int P_FS_THR_ENABLE = PARAMS.require("FS_THR_ENABLE");
     public static final int P_FS_THR_VALUE = PARAMS.require("FS_THR_VALUE");
     public static final int P_FS_OPTIONS = PARAMS.require("FS_OPTIONS");
-    public static final int P_FS_BATT_ENABLE = PARAMS.require("FS_BATT_ENABLE");
-    public static final int P_FS_BATT_MAH = PARAMS.require("FS_BATT_MAH");
-    public static final int P_FS_BATT_VOLTAGE = PARAMS.require("FS_BATT_VOLTAGE");
     public static final int P_BATT_CAPACITY = PARAMS.require("BATT_CAPACITY");
     public static final int P_BATT_LOW_MAH = PARAMS.require("BATT_LOW_MAH");
     public static final int P_BATT_LOW_VOLT = PARAMS.require("BATT_LOW_VOLT");
@@ -101,7 +97,7 @@ public final class Vehicle implements LinkListener {
     private final double originLonDeg;
     private final double originAltM;
     private final double cosOriginLat;
-    private final double gpsLockDelayS;
+    private final BootSequence boot;
     private final Multicopter body = new Multicopter();
     private final Target target = new Target();
     private final Wind wind;
@@ -123,10 +119,31 @@ public final class Vehicle implements LinkListener {
     private double landedTimerS;
     private double disarmTimerS;
     private boolean gpsLock;
+    /**
+     * Time a take-off stays on the ground after the command (MOT_SPOOL_TIME 0.5 s, then the throttle ramp of
+     * TKOFF_SLEW_TIME until the land detector clears), measured on SITL 4.7 by scripts/conformance.
+     */
+    static final double TAKEOFF_GROUND_S = 1.0;
+    /**
+     * Touchdown to "landed" (ON_GROUND, STANDBY): ArduCopter's land detector wants its conditions (throttle at the
+     * lower limit, not accelerating, slow descent) for LAND_DETECTOR_TRIGGER_SEC = 1 s, and they hold about 0.5 s
+     * after touchdown: 1.5 s on SITL 4.7.
+     */
+    static final double LAND_DETECT_S = 1.5;
+    /** Landed to disarmed in LAND and RTL: the motors spool down to ground idle first (0.7–1.0 s on SITL 4.7). */
+    static final double SPOOL_DOWN_S = 1.0;
+    private double takeoffSpoolS;
+    private long landedSinceTick;
+    private boolean preArmPassed;
+    private boolean reportPreArmSoon;
+    private double lastPreArmDisplayS;
+    private double nextArmingCheckS = 1.0;
     private boolean homeSet;
     private double homeX, homeY, homeZ;
     private double homeHeadingDeg;
     private double speedOverrideMps = -1;
+    private double climbOverrideMps = -1;
+    private double descentOverrideMps = -1;
     private boolean rtlSpeed;
     private boolean missionSpeed;
     private double yawWantDeg = Double.NaN;
@@ -148,7 +165,7 @@ public final class Vehicle implements LinkListener {
         this.originLonDeg = home.lonDeg();
         this.originAltM = home.altM();
         this.cosOriginLat = Math.cos(Math.toRadians(home.latDeg()));
-        this.gpsLockDelayS = gpsLockDelayS;
+        this.boot = new BootSequence(gpsLockDelayS);
         this.homeHeadingDeg = home.headingDeg();
         this.wind = new Wind(seed);
         body.placeOnGround(0, 0, home.headingDeg());
@@ -165,11 +182,9 @@ public final class Vehicle implements LinkListener {
     void step() {
         drainInbox();
         double t = timeS();
-        if (!gpsLock && t >= gpsLockDelayS) {
-            gpsLock = true;
-            homeSet = true;
-            statustext(MavSeverity.INFO, "EKF3 IMU0 is using GPS");
-            gcs.homeChanged();
+        BootSequence.Stage entered = boot.update(t);
+        if (entered != null) {
+            bootStage(entered);
         }
         updateRc();
         checkFailsafes();
@@ -195,6 +210,7 @@ public final class Vehicle implements LinkListener {
         detectLanding(m);
         battery.step(body.thrustOverWeight(), armed, param(P_SIM_BATT_VOLTAGE), capacityMah(), dt);
         autoDisarm(m);
+        updateArmingChecks(t);
         tick++;
         gcs.afterStep(tick);
         if (tick % 10 == 0) {
@@ -230,6 +246,7 @@ public final class Vehicle implements LinkListener {
         if (!armed) {
             landed = true;
             landedTimerS = 0;
+            takeoffSpoolS = 0;
             return;
         }
         if (landed) {
@@ -241,8 +258,9 @@ public final class Vehicle implements LinkListener {
             down = body.z <= 0.02 && Math.abs(body.vz) < 0.15 && body.manualThrustOverWeight < 0.9;
         }
         landedTimerS = down ? landedTimerS + dt : 0;
-        if (landedTimerS >= 1.0) {
+        if (landedTimerS >= LAND_DETECT_S) {
             landed = true;
+            landedSinceTick = tick;
             landedTimerS = 0;
             gcs.landedStateChanged();
         }
@@ -396,11 +414,11 @@ public final class Vehicle implements LinkListener {
         if (!battFailsafe && armed) {
             double capMah = capacityMah();
             double remaining = capMah - battery.consumedMah();
-            double mahLimit = param(P_FS_BATT_MAH) > 0 ? param(P_FS_BATT_MAH) : param(P_BATT_LOW_MAH);
-            double voltLimit = param(P_FS_BATT_VOLTAGE) > 0 ? param(P_FS_BATT_VOLTAGE) : param(P_BATT_LOW_VOLT);
+            double mahLimit = param(P_BATT_LOW_MAH);
+            double voltLimit = param(P_BATT_LOW_VOLT);
             battLowVoltS = voltLimit > 0 && battery.voltageV() < voltLimit ? battLowVoltS + dt : 0;
             boolean low = (mahLimit > 0 && remaining < mahLimit) || battLowVoltS > param(P_BATT_LOW_TIMER);
-            int action = (int) (param(P_FS_BATT_ENABLE) > 0 ? param(P_FS_BATT_ENABLE) : param(P_BATT_FS_LOW_ACT));
+            int action = (int) param(P_BATT_FS_LOW_ACT);
             if (low) {
                 battFailsafe = true;
                 statustext(MavSeverity.CRITICAL, String.format(java.util.Locale.ROOT,
@@ -445,7 +463,74 @@ public final class Vehicle implements LinkListener {
         return param(P_SIM_BATT_CAP_AH) > 0 ? param(P_SIM_BATT_CAP_AH) * 1000 : param(P_BATT_CAPACITY);
     }
 
-    // ---------------------------------------------------------------- arming
+    // ---------------------------------------------------------------- readiness and arming
+
+    /**
+     * A boot stage was reached: SITL's texts for it; at READY (the readiness delay has passed) what SITL publishes
+     * once its EKF uses GPS: the EKF origin (GPS_GLOBAL_ORIGIN) and home; the pre-arm checks then pass.
+     */
+    private void bootStage(BootSequence.Stage stage) {
+        for (String text : ArduCopterTexts.boot(stage, originAltM)) {
+            statustext(MavSeverity.INFO, text);
+        }
+        if (stage == BootSequence.Stage.READY) {
+            gpsLock = true;
+            homeSet = true;
+            gcs.originSet();
+            gcs.homeChanged();
+        }
+    }
+
+    BootSequence.Stage bootStage() {
+        return boot.stage();
+    }
+
+    /**
+     * ArduPilot's pre-arm checks (AP_Notify's pre_arm_check flag): the first failing one, or null when they pass.
+     * Without prefix: ArduPilot reports it as "PreArm: ..." on its own and as "Arm: ..." when arming is refused.
+     */
+    String preArmFailure() {
+        if (!gpsLock) {
+            return ArduCopterTexts.NOT_READY;
+        }
+        if (battFailsafe) {
+            return "Battery failsafe";
+        }
+        if (modes.current().id() == CopterMode.AUTO && !runner.hasNavItems()) {
+            return "Mode requires mission"; // AP_Arming_Copter's mode check
+        }
+        return null;
+    }
+
+    /** True once the pre-arm checks passed at their last run (the healthy pre-arm bit of SYS_STATUS). */
+    boolean preArmChecksPassed() {
+        return preArmPassed;
+    }
+
+    /**
+     * AP_Arming::update at 1 Hz: runs the pre-arm checks and, while they fail and the vehicle is disarmed, reports
+     * the failure every 30 s (the first time 30 s after boot), or 4 s after checks that passed start failing.
+     */
+    private void updateArmingChecks(double t) {
+        if (t < nextArmingCheckS) {
+            return;
+        }
+        nextArmingCheckS = t + 1.0;
+        String failure = preArmFailure();
+        boolean pass = failure == null;
+        if (preArmPassed && !pass) {
+            reportPreArmSoon = true;
+        }
+        preArmPassed = pass;
+        boolean display = (reportPreArmSoon && t - lastPreArmDisplayS > 4) || t - lastPreArmDisplayS > 30;
+        if (display) {
+            reportPreArmSoon = false;
+            lastPreArmDisplayS = t;
+            if (!pass && !armed && param(P_ARMING_CHECK) != 0) {
+                statustext(MavSeverity.CRITICAL, "PreArm: " + failure);
+            }
+        }
+    }
 
     /** Arms after the checks (or forced); null on success, else the message to report. */
     String arm(boolean force) {
@@ -454,17 +539,15 @@ public final class Vehicle implements LinkListener {
         }
         Mode m = modes.current();
         if (!force && param(P_ARMING_CHECK) != 0) {
+            String failure = preArmFailure();
+            if (failure != null) {
+                return "Arm: " + failure;
+            }
             if (!m.allowsArming()) {
                 return "Arm: Mode not armable";
             }
-            if (!gpsLock && m.requiresPosition()) {
-                return "PreArm: Need Position Estimate";
-            }
             if (m.usesPilotThrottle() && rc(3) > param(P_RC3_MIN) + 100) {
                 return "Arm: Throttle too high";
-            }
-            if (battFailsafe) {
-                return "PreArm: Battery failsafe";
             }
         } else if (!m.allowsArming() && !force) {
             return "Arm: Mode not armable";
@@ -480,8 +563,7 @@ public final class Vehicle implements LinkListener {
             homeSet = true;
             gcs.homeChanged();
         }
-        statustext(MavSeverity.INFO, "Arming motors");
-        gcs.heartbeatNow();
+        statustext(MavSeverity.INFO, "Arming motors"); // no extra HEARTBEAT: ArduCopter sends one on mode changes only
         return null;
     }
 
@@ -494,8 +576,8 @@ public final class Vehicle implements LinkListener {
         landed = true;
         body.thrust = 0;
         target.resetTo(body);
+        runner.reset(); // as AP_Arming_Copter::disarm
         statustext(MavSeverity.INFO, "Disarming motors");
-        gcs.heartbeatNow();
     }
 
     // ---------------------------------------------------------------- API for the modes
@@ -520,12 +602,29 @@ public final class Vehicle implements LinkListener {
         return landed;
     }
 
+    /** Landed for long enough that the motors reached ground idle: LAND and RTL disarm then, as ArduCopter. */
+    public boolean spooledDownAfterLanding() {
+        return landed && tick - landedSinceTick >= Math.round(SPOOL_DOWN_S / dt);
+    }
+
     public void setLanded(boolean l) {
+        takeoffSpoolS = 0;
         if (landed != l) {
             landed = l;
+            landedSinceTick = tick;
             landedTimerS = 0;
             gcs.landedStateChanged();
         }
+    }
+
+    /**
+     * A take-off from the ground: true once the motors have spooled up and the throttle ramp would lift the
+     * vehicle ({@link #TAKEOFF_GROUND_S} after the first call), as ArduCopter's land detector keeps the vehicle
+     * landed until then. Call every step while the take-off waits on the ground.
+     */
+    public boolean takeoffSpooledUp(double dtS) {
+        takeoffSpoolS += dtS;
+        return takeoffSpoolS >= TAKEOFF_GROUND_S;
     }
 
     public boolean hasPosition() {
@@ -589,6 +688,8 @@ public final class Vehicle implements LinkListener {
         missionSpeed = on;
         if (!on) {
             speedOverrideMps = -1;
+            climbOverrideMps = -1;
+            descentOverrideMps = -1;
         }
     }
 
@@ -613,11 +714,11 @@ public final class Vehicle implements LinkListener {
     }
 
     public double climbSpeed() {
-        return param(P_WPNAV_SPEED_UP) / 100.0;
+        return climbOverrideMps > 0 ? climbOverrideMps : param(P_WPNAV_SPEED_UP) / 100.0;
     }
 
     public double descentSpeed() {
-        return param(P_WPNAV_SPEED_DN) / 100.0;
+        return descentOverrideMps > 0 ? descentOverrideMps : param(P_WPNAV_SPEED_DN) / 100.0;
     }
 
     public double heightAboveGround() {
@@ -674,20 +775,36 @@ public final class Vehicle implements LinkListener {
         return homeHeadingDeg;
     }
 
+    /** A mission item completed (ModeAuto for navigation items; DO commands complete as they start). */
     public void missionItemReached(int seq) {
-        gcs.missionItemReached(seq);
+        gcs.missionItemReached(seq, runner.item(seq).command());
     }
 
+    /** A navigation item started: AP_Mission's "Mission: N Type" and MISSION_CURRENT. */
     public void missionCurrentChanged(int seq) {
+        gcs.missionCommandStarted(runner.item(seq));
         gcs.missionCurrentChanged(seq);
     }
 
-    public void missionComplete() {
-        statustext(MavSeverity.INFO, "Mission complete");
+    /** A DO_JUMP was taken: AP_Mission's "Mission: N Jump runs/total". */
+    public void missionJumped(MissionItem jump, int runs) {
+        int total = (int) jump.param2();
+        statustext(MavSeverity.INFO, "Mission: " + jump.seq() + " Jump " + runs + "/"
+                + (total < 0 ? "unlimited" : Integer.toString(total)));
     }
 
-    /** DO commands of a running mission. */
+    /** The mission ran out of items: ArduCopter sends no text for it; the streamed MISSION_CURRENT says COMPLETE. */
+    public void missionComplete() {
+    }
+
+    /** DO commands of a running mission: started ("Mission: N Type"), run, and complete at once (reached). */
     public void runMissionDo(MissionItem it) {
+        gcs.missionCommandStarted(it);
+        runDoCommand(it);
+        gcs.missionItemReached(it.seq(), it.command());
+    }
+
+    private void runDoCommand(MissionItem it) {
         switch (it.command()) {
             case MavCmd.DO_CHANGE_SPEED:
                 changeSpeed(it.param1(), it.param2());
@@ -704,13 +821,34 @@ public final class Vehicle implements LinkListener {
         }
     }
 
-    /** DO_CHANGE_SPEED: speed type 0/1 (air/ground) sets the horizontal navigation speed; -1 or 0 leaves it. */
+    /** DO_CHANGE_SPEED in a mission: speed type 0/1 (air/ground) sets the horizontal speed, 2/3 climb/descent. */
     boolean changeSpeed(float type, float speedMps) {
-        if (speedMps <= 0 || (type != 0 && type != 1)) {
-            return speedMps <= 0 || type == 2 || type == 3;
+        if (!(speedMps > 0)) {
+            return false;
         }
-        speedOverrideMps = Math.max(0.2, Math.min(speedMps, 50));
+        if (type == 0 || type == 1) {
+            overrideSpeedXY(speedMps);
+        } else if (type == 2) {
+            overrideSpeedUp(speedMps);
+        } else if (type == 3) {
+            overrideSpeedDown(speedMps);
+        }
         return true;
+    }
+
+    /** The navigation speed until the mode is left (the modes' {@code setSpeedXY} hooks). */
+    public void overrideSpeedXY(double speedMps) {
+        speedOverrideMps = Math.max(0.2, Math.min(speedMps, 50));
+    }
+
+    /** The climb speed of navigation until the mode is left. */
+    public void overrideSpeedUp(double speedMps) {
+        climbOverrideMps = Math.max(0.1, Math.min(speedMps, 10));
+    }
+
+    /** The descent speed of navigation until the mode is left. */
+    public void overrideSpeedDown(double speedMps) {
+        descentOverrideMps = Math.max(0.1, Math.min(speedMps, 5));
     }
 
     void conditionYaw(double angleDeg, boolean relative, double dir) {
@@ -756,6 +894,13 @@ public final class Vehicle implements LinkListener {
         return mission;
     }
 
+    /** MISSION_CLEAR_ALL: only home is left and the mission is stopped. */
+    void clearMission() {
+        mission = new ArrayList<>(List.of(homeItem()));
+        runner.clear(mission);
+        modes.current().missionReplaced();
+    }
+
     /** Installs an uploaded mission (item 0 replaced by home). */
     void installMission(List<MissionItem> items) {
         List<MissionItem> m = new ArrayList<>(items.size());
@@ -764,14 +909,8 @@ public final class Vehicle implements LinkListener {
             m.add(items.get(i).withSeq(i));
         }
         mission = m;
-        int cur = runner.reported();
         runner.load(mission);
-        if (cur > 0 && cur < mission.size()) {
-            runner.setCurrent(cur);
-        }
-        if (modes.current() instanceof ModeAuto) {
-            ((ModeAuto) modes.current()).restartAt(runner.current());
-        }
+        modes.current().missionReplaced();
     }
 
     ModeSwitcher modes() {
@@ -790,13 +929,15 @@ public final class Vehicle implements LinkListener {
     /** Called by the switcher after a successful change. */
     public void onModeChanged(Mode old, Mode now) {
         clearYawOverride();
-        if (old.id() == CopterMode.AUTO) {
-            speedOverrideMps = -1;
-        }
+        // as ArduCopter, every mode starts from the parameters' speeds (its init re-initialises the navigation)
+        speedOverrideMps = -1;
+        climbOverrideMps = -1;
+        descentOverrideMps = -1;
         gcs.heartbeatNow();
     }
 
-    void statustext(int severity, String text) {
+    /** A STATUSTEXT to every link (modes use it for ArduCopter's own texts). */
+    public void statustext(int severity, String text) {
         gcs.statustext(severity, text);
     }
 

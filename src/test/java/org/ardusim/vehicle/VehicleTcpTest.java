@@ -1,6 +1,10 @@
 package org.ardusim.vehicle;
 
 import static org.ardusim.vehicle.FleetHarness.T;
+import static org.ardusim.vehicle.FleetHarness.eastOf;
+import static org.ardusim.vehicle.FleetHarness.latE7;
+import static org.ardusim.vehicle.FleetHarness.lonE7;
+import static org.ardusim.vehicle.FleetHarness.northOf;
 import static org.ardusim.vehicle.FleetHarness.setMode;
 import static org.ardusim.vehicle.FleetHarness.streams;
 import static org.ardusim.vehicle.FleetHarness.takeoff;
@@ -46,8 +50,6 @@ import org.junit.jupiter.api.Test;
 
 /** The embedded fleet seen from a ground station over real TCP sockets (speed-up 20). */
 class VehicleTcpTest {
-    private static final double LAT = 39.482;
-    private static final double LON = -0.346;
     private FleetHarness h;
 
     @BeforeEach
@@ -58,22 +60,6 @@ class VehicleTcpTest {
     @AfterEach
     void tearDown() throws Exception {
         h.close();
-    }
-
-    private static int latE7(double north) {
-        return (int) Math.round((LAT + Math.toDegrees(north / 6378137.0)) * 1e7);
-    }
-
-    private static int lonE7(double east) {
-        return (int) Math.round((LON + Math.toDegrees(east / (6378137.0 * Math.cos(Math.toRadians(LAT))))) * 1e7);
-    }
-
-    private static double northOf(GlobalPositionInt p) {
-        return Math.toRadians(p.lat() / 1e7 - LAT) * 6378137.0;
-    }
-
-    private static double eastOf(GlobalPositionInt p) {
-        return Math.toRadians(p.lon() / 1e7 - LON) * 6378137.0 * Math.cos(Math.toRadians(LAT));
     }
 
     @Test
@@ -97,10 +83,7 @@ class VehicleTcpTest {
         g.mark();
         g.command(MavCmd.REQUEST_MESSAGE, AutopilotVersion.ID);
         AutopilotVersion av = g.next(AutopilotVersion.class, T);
-        assertThat(av.capabilities() & 4).as("MISSION_INT").isNotZero();
-        assertThat(av.capabilities() & 8).as("COMMAND_INT").isNotZero();
-        assertThat(av.capabilities() & 8192).as("MAVLINK2").isNotZero();
-        assertThat(av.capabilities() & 131072).as("PARAM_ENCODE_C_CAST").isNotZero();
+        assertThat(av.capabilities()).as("exactly ArduCopter SITL 4.7's capability bits").isEqualTo(0xfbefL);
     }
 
     @Test
@@ -151,11 +134,11 @@ class VehicleTcpTest {
         assertThat(g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.ACRO.number()))
                 .isEqualTo(MavResult.FAILED);
         assertThat(g.awaitText("Mode change to ACRO failed", T).text()).contains("not supported");
-        // AUTO without a mission is refused with the reason
+        // in flight, AUTO without a mission is refused with ArduCopter's words
         g.mark();
         assertThat(g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.AUTO.number()))
                 .isEqualTo(MavResult.FAILED);
-        g.awaitText("Mode change to AUTO failed: no mission", T);
+        g.awaitText("Mode change to AUTO failed: init failed", T);
     }
 
     @Test
@@ -193,13 +176,18 @@ class VehicleTcpTest {
         g.send(new ParamSet(2, 1, "WPNAV_SPEED", 750, 9));
         assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(750f);
         g.send(new ParamRequestRead(2, 1, "WPNAV_SPEED", -1));
-        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(750f);
+        ParamValue byName = g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T);
+        assertThat(byName.paramValue()).isEqualTo(750f);
+        assertThat(byName.paramIndex()).as("ArduPilot answers a read by name with index -1").isEqualTo(65535);
         g.send(new ParamRequestRead(2, 1, "", wp.paramIndex()));
         ParamValue byIndex = g.next(ParamValue.class, p -> p.paramIndex() == wp.paramIndex(), T);
         assertThat(byIndex.paramId()).isEqualTo("WPNAV_SPEED");
         assertThat(byIndex.paramValue()).isEqualTo(750f);
+        g.mark();
         g.send(new ParamRequestRead(2, 1, "SYSID_THISMAV", -1));
-        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("SYSID_THISMAV"), T).paramValue()).isEqualTo(2f);
+        g.send(new ParamRequestRead(2, 1, "MAV_SYSID", -1));
+        assertThat(g.next(ParamValue.class, T).paramId()).as("4.7 has no SYSID_THISMAV: only MAV_SYSID answers")
+                .isEqualTo("MAV_SYSID");
     }
 
     @Test
@@ -209,8 +197,13 @@ class VehicleTcpTest {
         g.send(new ParamSet(1, 1, "ANGLE_MAX", 20_000, 4));
         g.awaitText("out of range", T);
         assertThat(g.next(ParamValue.class, p -> p.paramId().equals("ANGLE_MAX"), T).paramValue()).isEqualTo(3000f);
+        g.mark();
         g.send(new ParamSet(1, 1, "WPNAV_SPEED", Float.NaN, 9));
-        assertThat(g.next(ParamValue.class, p -> p.paramId().equals("WPNAV_SPEED"), T).paramValue()).isEqualTo(1000f);
+        g.send(new ParamRequestRead(1, 1, "WPNAV_SPEED", -1));
+        ParamValue after = g.next(ParamValue.class, T);
+        assertThat(after.paramIndex()).as("NaN is ignored without an answer: the first reply is the read's")
+                .isEqualTo(65535);
+        assertThat(after.paramValue()).isEqualTo(1000f);
     }
 
     private void upload(TestGcs g, List<MissionItemInt> items) throws IOException {
@@ -218,7 +211,7 @@ class VehicleTcpTest {
         g.send(new MissionCount(1, 1, items.size(), 0));
         for (int i = 0; i < items.size(); i++) {
             final int seq = i;
-            g.next(MissionRequestInt.class, r -> r.seq() == seq, T);
+            g.next(MissionRequest.class, r -> r.seq() == seq, T);
             g.send(items.get(i));
         }
         assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.ACCEPTED);
@@ -253,9 +246,11 @@ class VehicleTcpTest {
             final int seq = i;
             MissionItemInt got = g.next(MissionItemInt.class, x -> x.seq() == seq, T);
             assertThat(got.command()).isEqualTo(items.get(i).command());
-            assertThat(got.x()).isEqualTo(items.get(i).x());
-            assertThat(got.y()).isEqualTo(items.get(i).y());
-            assertThat(got.z()).isEqualTo(items.get(i).z());
+            // as ArduCopter: commands without a location (RTL, DO_CHANGE_SPEED) come back at 0, 0, 0
+            boolean located = got.command() != MavCmd.NAV_RETURN_TO_LAUNCH && got.command() != MavCmd.DO_CHANGE_SPEED;
+            assertThat(got.x()).isEqualTo(located ? items.get(i).x() : 0);
+            assertThat(got.y()).isEqualTo(located ? items.get(i).y() : 0);
+            assertThat(got.z()).isEqualTo(located ? items.get(i).z() : 0);
             assertThat(got.param2()).isEqualTo(items.get(i).param2());
         }
         // legacy float download of item 2
@@ -274,26 +269,22 @@ class VehicleTcpTest {
     }
 
     @Test
-    void missionItemOutOfSequenceIsRequestedAgain() throws Exception {
+    void missionItemOutOfSequenceIsRefusedAndTheUploadGoesOn() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);
         List<MissionItemInt> items = squareMission();
         g.send(new MissionCount(1, 1, items.size(), 0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        g.next(MissionRequest.class, r -> r.seq() == 0, T);
         g.send(items.get(0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.next(MissionRequest.class, r -> r.seq() == 1, T);
         g.mark();
-        g.send(items.get(3)); // skips ahead
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
-        g.mark();
-        g.send(new MissionItemInt(1, 1, 40, MavFrame.GLOBAL_RELATIVE_ALT_INT, MavCmd.NAV_WAYPOINT, 0, 1,
-                0, 0, 0, 0, 0, 0, 0, 0));
+        g.send(items.get(3)); // skips ahead: ArduPilot answers INVALID_SEQUENCE and keeps waiting for item 1
         assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.INVALID_SEQUENCE);
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.next(MissionRequest.class, r -> r.seq() == 1, T); // repeated after a second
         for (int i = 1; i < items.size(); i++) {
             final int seq = i;
             if (i > 1) {
-                g.next(MissionRequestInt.class, r -> r.seq() == seq, T);
+                g.next(MissionRequest.class, r -> r.seq() == seq, T);
             }
             g.send(items.get(i));
         }
@@ -301,9 +292,9 @@ class VehicleTcpTest {
         // a bad command aborts the upload with UNSUPPORTED
         g.mark();
         g.send(new MissionCount(1, 1, 2, 0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        g.next(MissionRequest.class, r -> r.seq() == 0, T);
         g.send(items.get(0));
-        g.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        g.next(MissionRequest.class, r -> r.seq() == 1, T);
         g.send(new MissionItemInt(1, 1, 1, MavFrame.GLOBAL_RELATIVE_ALT_INT, 31_000, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0));
         assertThat(g.next(MissionAck.class, T).type()).isEqualTo(MavMissionResult.UNSUPPORTED);
         g.mark();
@@ -319,7 +310,8 @@ class VehicleTcpTest {
         takeoff(g, 10);
         g.send(new MissionSetCurrent(1, 1, 2));
         setMode(g, CopterMode.AUTO);
-        for (int seq : new int[] {2, 4, 5}) {
+        // as ArduCopter: waypoint 2 and the DO_CHANGE_SPEED after it complete in one step, only 3 is reported
+        for (int seq : new int[] {3, 4, 5}) {
             g.next(MissionItemReached.class, r -> r.seq() == seq, Duration.ofSeconds(60));
         }
         g.awaitHeartbeat(x -> (x.baseMode() & MavModeFlag.SAFETY_ARMED) == 0, Duration.ofSeconds(60));
@@ -409,8 +401,8 @@ class VehicleTcpTest {
     void batteryFailsafeTriggersRtl() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);
-        g.send(new ParamSet(1, 1, "FS_BATT_ENABLE", 2, 2));
-        g.send(new ParamSet(1, 1, "FS_BATT_MAH", 3250, 9));
+        g.send(new ParamSet(1, 1, "BATT_FS_LOW_ACT", 2, 2));
+        g.send(new ParamSet(1, 1, "BATT_LOW_MAH", 3250, 9));
         takeoff(g, 10);
         g.awaitText("Battery 1 is low", Duration.ofSeconds(60));
         g.awaitHeartbeat(x -> x.customMode() == CopterMode.RTL.number(), T);
@@ -489,9 +481,9 @@ class VehicleTcpTest {
         TestGcs a = h.gcs(0);
         upload(a, squareMission());
         a.send(new MissionCount(1, 1, 4, 0));
-        a.next(MissionRequestInt.class, r -> r.seq() == 0, T);
+        a.next(MissionRequest.class, r -> r.seq() == 0, T);
         a.send(squareMission().get(0));
-        a.next(MissionRequestInt.class, r -> r.seq() == 1, T);
+        a.next(MissionRequest.class, r -> r.seq() == 1, T);
         a.close();
         TestGcs b = h.gcs(0);
         b.next(Heartbeat.class, T);
@@ -529,10 +521,10 @@ class VehicleTcpTest {
     void armingIsRefusedWithReasonInLand() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);
-        g.next(Heartbeat.class, T);
+        g.awaitText("EKF3 IMU0 is using GPS", T); // ready: the pre-arm checks pass, the arm checks come next
         setMode(g, CopterMode.LAND);
         assertThat(g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1)).isEqualTo(MavResult.FAILED);
-        g.awaitText("Mode not armable", T);
+        assertThat(g.awaitText("Mode not armable", T).text()).isEqualTo("Arm: Mode not armable");
         // armed on the ground without take-off: disarms by itself after DISARM_DELAY
         long deadline = System.nanoTime() + T.toNanos();
         while (g.commandAck(MavCmd.DO_SET_MODE, MavModeFlag.CUSTOM_MODE_ENABLED, CopterMode.GUIDED.number())

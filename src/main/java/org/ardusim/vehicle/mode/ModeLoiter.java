@@ -23,7 +23,7 @@ public final class ModeLoiter extends Mode {
     }
 
     @Override
-    public String init() {
+    public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         holding = false;
         return null;
@@ -72,6 +72,11 @@ public final class ModeLoiter extends Mode {
 
     @Override
     public boolean requiresPosition() {
+        return true;
+    }
+
+    @Override
+    public boolean runsPositionController() {
         return true;
     }
 

@@ -106,6 +106,13 @@
         <directory>src/main/resources-filtered</directory>
         <filtering>true</filtering>
       </resource>
+      <!-- ArduSim's ArduCopter SITL parameters: one file, sitl/copter.parm, also inside the jar for the launcher -->
+      <resource>
+        <directory>sitl</directory>
+        <includes><include>copter.parm</include></includes>
+        <targetPath>org/ardusim/sitl</targetPath>
+        <filtering>false</filtering>
+      </resource>
     </resources>
     <plugins>
       <plugin>

@@ -22,7 +22,7 @@ import org.ardusim.copter.Copter;
 final class GatedCopter {
     /** Methods that only read or wait: never refused. */
     private static final Set<String> READS = Set.of("readyAsync", "linkUpAsync", "getParamAsync", "getMissionAsync",
-            "waitUntilAsync");
+            "waitUntilAsync", "readyToArmAsync", "runPreArmChecksAsync");
 
     private GatedCopter() {
     }

@@ -41,6 +41,10 @@ class GatedCopterTest {
 
             assertThat(gated.telemetry().hasPosition()).as("telemetry still read").isTrue();
             assertThat(gated.getParam("WPNAV_SPEED").result().ok()).as("parameter reads still work").isTrue();
+            assertThat(gated.readyToArm(Duration.ofSeconds(10)).ok()).as("waiting for ready-to-arm only reads")
+                    .isTrue();
+            assertThat(gated.runPreArmChecks().status()).as("asking for the pre-arm checks is no flight command")
+                    .isNotEqualTo(CommandResult.Status.DENIED);
             assertThat(gated.uavId()).isZero();
             assertThat(c.land().ok()).as("the runner's own Controller is not gated").isTrue();
         }

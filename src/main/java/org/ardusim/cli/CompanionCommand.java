@@ -11,16 +11,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
-import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
 import java.util.regex.Pattern;
-import javax.swing.SwingUtilities;
 import org.ardusim.experiment.remote.CompanionStation;
 import org.ardusim.experiment.remote.ControlConfig;
 import org.ardusim.experiment.remote.ControlKey;
-import org.ardusim.gui.ArduSimGui;
-import org.ardusim.gui.CompanionWindow;
-import org.ardusim.gui.map.TileSource;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -151,15 +146,8 @@ final class CompanionCommand implements Callable<Integer> {
     }
 
     private int window(CompanionStation station, ControlConfig config) {
-        ArduSimGui.installLookAndFeel();
-        CompletableFuture<Void> closed = new CompletableFuture<>();
-        SwingUtilities.invokeLater(() -> {
-            CompanionWindow w = new CompanionWindow(station, broadcast + ":" + config.port(),
-                    TileSource.fromEnvironment(), () -> closed.complete(null));
-            w.setVisible(true);
-        });
         try {
-            closed.get();
+            GuiCommand.companionWindow(station, broadcast + ":" + config.port()).get();
             return 0;
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();

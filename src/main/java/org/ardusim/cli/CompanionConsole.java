@@ -24,7 +24,7 @@ import org.ardusim.experiment.remote.CompanionStation;
 import org.ardusim.experiment.remote.ControlCommand;
 import org.ardusim.experiment.remote.HeardUav;
 import org.ardusim.experiment.remote.UavStatus;
-import org.ardusim.gui.CompanionRules;
+import org.ardusim.experiment.remote.CompanionRules;
 
 /**
  * The headless PC companion: prints a line when a UAV is first heard, changes state, goes silent or is heard

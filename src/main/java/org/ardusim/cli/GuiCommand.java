@@ -6,13 +6,17 @@ import java.util.concurrent.ExecutionException;
 import javax.swing.SwingUtilities;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.remote.CompanionStation;
 import org.ardusim.gui.ArduSimGui;
+import org.ardusim.gui.CompanionWindow;
 import org.ardusim.gui.ErrorDialogs;
+import org.ardusim.gui.map.TileSource;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 /**
- * The {@code gui} role (also {@code ardusim} with no role when a display exists): the configuration dialog,
+ * The command line's one door into the {@code gui} package (a layering test holds every other class of
+ * {@code cli} to plain packages). The {@code gui} role (also {@code ardusim} with no role when a display exists): the configuration dialog,
  * filled from {@code --config FILE} when given, then the experiment window. Returns when the user is done (the
  * dialog cancelled or the window closed), every thread of the run stopped.
  */
@@ -64,5 +68,17 @@ final class GuiCommand implements Callable<Integer> {
             System.err.println("ardusim gui: " + Main.oneLine(e.getCause()));
             return 1;
         }
+    }
+
+    /**
+     * Opens the companion's window on {@code station} ({@code title} names where its commands go); the future
+     * completes when the user closed it. Any thread.
+     */
+    static java.util.concurrent.CompletableFuture<Void> companionWindow(CompanionStation station, String title) {
+        ArduSimGui.installLookAndFeel();
+        var closed = new java.util.concurrent.CompletableFuture<Void>();
+        SwingUtilities.invokeLater(() -> new CompanionWindow(station, title, TileSource.fromEnvironment(),
+                () -> closed.complete(null)).setVisible(true));
+        return closed;
     }
 }

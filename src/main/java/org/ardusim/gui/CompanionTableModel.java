@@ -1,6 +1,7 @@
 package org.ardusim.gui;
 
 import java.util.List;
+import org.ardusim.experiment.remote.CompanionRules;
 import org.ardusim.experiment.remote.HeardUav;
 import org.ardusim.experiment.remote.UavStatus;
 

@@ -35,6 +35,7 @@ import javax.swing.WindowConstants;
 import javax.swing.table.DefaultTableCellRenderer;
 import javax.swing.table.TableRowSorter;
 import org.ardusim.experiment.remote.CommandTicket;
+import org.ardusim.experiment.remote.CompanionRules;
 import org.ardusim.experiment.remote.CompanionStation;
 import org.ardusim.experiment.remote.ControlCommand;
 import org.ardusim.experiment.remote.HeardUav;

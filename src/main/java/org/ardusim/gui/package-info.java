@@ -3,7 +3,7 @@
  * ({@link org.ardusim.gui.ConfigDialog}, built from the configuration keys and validated by them), the UAV status
  * table, the log pane fed by a Logback appender, the map window, and the PC companion's window
  * ({@link org.ardusim.gui.CompanionWindow}: real UAVs heard by a station, on the same map; its rules and texts,
- * shared with the headless console, in {@link org.ardusim.gui.CompanionRules}); the map itself is in
+ * shared with the headless console, in {@link org.ardusim.experiment.remote.CompanionRules}); the map itself is in
  * {@code gui.map}.
  * Everything here runs on the Swing event thread; the simulation is seen only through immutable snapshots
  * ({@link org.ardusim.gui.map.MapSource}), never called from Swing, and never calls Swing.

@@ -70,6 +70,19 @@ class LayeringTest {
                 "java.net..");
     }
 
+    /**
+     * The command line reaches the GUI through one door, {@code GuiCommand} (the simulator's windows and the
+     * companion's window); every other role and helper of {@code cli} uses plain packages only.
+     */
+    @Test
+    void cliReachesTheGuiOnlyThroughGuiCommand() {
+        noClasses().that().resideInAPackage("org.ardusim.cli")
+                .and().haveNameNotMatching("org\\.ardusim\\.cli\\.GuiCommand(\\$.*)?")
+                .should().dependOnClassesThat().resideInAPackage("org.ardusim.gui..")
+                .allowEmptyShould(true)
+                .check(classes);
+    }
+
     @Test
     void nothingImportsTheGui() {
         noClasses().that().resideOutsideOfPackages("org.ardusim.gui..", "org.ardusim.cli..")

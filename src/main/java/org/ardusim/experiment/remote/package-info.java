@@ -8,5 +8,7 @@
  * {@code ControlWire}, the authentication in {@link org.ardusim.experiment.remote.ControlKey}. Commands carry the
  * companion's session and a sequence number: a UAV acts on each once, acknowledges it in its status beacon, and
  * ignores older ones; the companion resends a command until every target acknowledged it.
+ * {@link org.ardusim.experiment.remote.CompanionRules} holds what the companion's two faces (the GUI window and the
+ * headless console) agree on: who is present, when Setup and Start make sense, and the texts they print.
  */
 package org.ardusim.experiment.remote;

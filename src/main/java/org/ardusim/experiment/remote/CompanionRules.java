@@ -1,4 +1,4 @@
-package org.ardusim.gui;
+package org.ardusim.experiment.remote;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -6,10 +6,6 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.OptionalInt;
 import java.util.TreeSet;
-import org.ardusim.experiment.remote.CommandTicket;
-import org.ardusim.experiment.remote.CompanionStation;
-import org.ardusim.experiment.remote.ControlCommand;
-import org.ardusim.experiment.remote.HeardUav;
 
 /**
  * What the PC companion's two faces (the window and the headless console) agree on, without Swing: which UAVs

@@ -1,4 +1,4 @@
-package org.ardusim.gui;
+package org.ardusim.experiment.remote;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -8,10 +8,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.OptionalInt;
 import java.util.Set;
-import org.ardusim.experiment.remote.CommandTicket;
-import org.ardusim.experiment.remote.ControlCommand;
-import org.ardusim.experiment.remote.HeardUav;
-import org.ardusim.experiment.remote.UavStatus;
 import org.junit.jupiter.api.Test;
 
 /** The companion's state rule and texts, on made-up statuses and tickets at a fixed time. */

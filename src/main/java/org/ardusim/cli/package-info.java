@@ -1,0 +1,9 @@
+/**
+ * The entry point and the roles, one picocli subcommand each: {@code gui}, {@code run}, {@code batch},
+ * {@code vehicles}, {@code uav}, {@code companion}. Bad input is one line on standard error and a non-zero exit, never a stack trace.
+ *
+ * <p>May import every package below it. Only {@link org.ardusim.cli.GuiCommand} imports {@code gui} (it opens
+ * the simulator's and the companion's windows); the rest of {@code cli} is plain logic over {@code experiment},
+ * {@code vehicle} and {@code sitl}, so the headless roles never load Swing.
+ */
+package org.ardusim.cli;

@@ -18,6 +18,13 @@ public interface ExperimentListener {
     default void logLine(String line) {
     }
 
+    /**
+     * A line the person running the experiment must see even with the log quieted, e.g. that the vehicles moved
+     * to other ports ({@code port 5760 busy: vehicles on 5800, 5810, …}); it is in the log too.
+     */
+    default void notice(String line) {
+    }
+
     /** The collision detector found a collision. */
     default void collision(CollisionEvent event) {
     }

@@ -10,6 +10,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.OptionalInt;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
@@ -82,8 +83,10 @@ import org.slf4j.LoggerFactory;
  */
 public final class ExperimentRunner {
     private static final Logger LOG = LoggerFactory.getLogger(ExperimentRunner.class);
-    /** TCP port of vehicle 0 when not told otherwise, as SITL instance 0. */
+    /** TCP port of vehicle 0 when not told otherwise, as SITL instance 0 (the default of uavs.basePort). */
     public static final int DEFAULT_BASE_PORT = 5760;
+    /** Times the embedded fleet looks further when a port it chose was taken before it bound it. */
+    private static final int PORT_RACE_RETRIES = 3;
     private static final Duration CONNECT_TIMEOUT = Duration.ofSeconds(60);
     private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
     /** Experiment seconds every UAV not lost must stay disarmed, with one lost, before the test ends FAILED. */
@@ -96,7 +99,8 @@ public final class ExperimentRunner {
     private final CountDownLatch stopRequested = new CountDownLatch(1);
     private final CountDownLatch finished = new CountDownLatch(1);
     private volatile String stopReason = "stopped";
-    private volatile int basePort = DEFAULT_BASE_PORT;
+    private volatile Integer basePortOverride;
+    private volatile PortRule portRule = PortRule.NEXT_FREE_BLOCK;
     private volatile RunResult result;
     private final RunLogCapture runLog = new RunLogCapture();
     private final CountDownLatch setupGate = new CountDownLatch(1);
@@ -112,12 +116,28 @@ public final class ExperimentRunner {
     }
 
     /**
-     * TCP port of vehicle 0 (vehicle i on base + 10·i); 0 = any free ports: an ephemeral port each for embedded
-     * vehicles, the first free range from 5760 for SITL.
+     * TCP port of vehicle 0 (vehicle i on base + 10·i) instead of {@code uavs.basePort}, pinned
+     * ({@link PortRule#PINNED}); 0 = any free ports: an ephemeral port each for embedded vehicles, the first free
+     * block from 5760 for SITL. Tests use it.
      */
     public ExperimentRunner basePort(int port) {
-        this.basePort = port;
+        this.basePortOverride = port;
+        this.portRule = PortRule.PINNED;
         return this;
+    }
+
+    /**
+     * What to do when a port of {@code uavs.basePort}'s block is busy: take the next free block (the default) or
+     * fail ({@link PortRule}).
+     */
+    public ExperimentRunner portRule(PortRule rule) {
+        this.portRule = java.util.Objects.requireNonNull(rule, "rule");
+        return this;
+    }
+
+    private int configuredBasePort() {
+        Integer o = basePortOverride;
+        return o != null ? o : config.uavs().basePort();
     }
 
     /**
@@ -408,12 +428,7 @@ public final class ExperimentRunner {
                     ports.add(s.sitl.port(i));
                 }
             } else {
-                try {
-                    s.fleet = Fleet.start(new FleetConfig(count, "127.0.0.1", basePort, plan.homes(),
-                            sim.physicsRateHz(), sim.speedup(), false, GPS_LOCK_DELAY_S, sim.seed()));
-                } catch (IOException e) {
-                    throw new ExperimentException("cannot start the vehicles: " + e.getMessage());
-                }
+                s.fleet = startFleet(plan.homes());
                 ports.addAll(s.fleet.ports());
             }
             s.loop = new NioLoop("ardusim-link");
@@ -527,17 +542,89 @@ public final class ExperimentRunner {
         }
     }
 
+    /**
+     * The embedded fleet on {@code uavs.basePort}'s block, or the next free one ({@link PortRule}); when a port of
+     * the chosen block is taken before the fleet binds it, the search goes on from the next block a few times.
+     */
+    private Fleet startFleet(List<Home> homes) throws ExperimentException {
+        var sim = config.simulation();
+        int count = homes.size();
+        int base = configuredBasePort();
+        boolean search = base != 0 && portRule == PortRule.NEXT_FREE_BLOCK;
+        Optional<PortBlocks.Port> firstBusy = Optional.empty();
+        for (int attempt = 0; ; attempt++) {
+            if (search) {
+                PortBlocks.Choice c = chooseBlock(base, count, PortBlocks.Layout.EMBEDDED);
+                firstBusy = firstBusy.or(c::busy);
+                base = c.basePort();
+            }
+            try {
+                Fleet fleet = Fleet.start(new FleetConfig(count, "127.0.0.1", base, homes, sim.physicsRateHz(),
+                        sim.speedup(), false, GPS_LOCK_DELAY_S, sim.seed()));
+                if (firstBusy.isPresent()) {
+                    notice(new PortBlocks.Choice(base, count, firstBusy));
+                }
+                return fleet;
+            } catch (IllegalArgumentException e) {
+                throw new ExperimentException(ConfigKeys.UAVS_BASE_PORT.name() + ": " + e.getMessage());
+            } catch (IOException e) {
+                boolean taken = e.getCause() instanceof java.net.BindException;
+                OptionalInt next = PortBlocks.nextBase(base, count, PortBlocks.Layout.EMBEDDED);
+                if (!search || !taken || attempt == PORT_RACE_RETRIES || next.isEmpty()) {
+                    String hint = taken && !search && base != 0 ? " (the base port is pinned: choose a free one, or "
+                            + "leave --base-port out so that the run takes the next free block)" : "";
+                    throw new ExperimentException("cannot start the vehicles: " + e.getMessage() + hint);
+                }
+                log("a port of the block at " + base + " was taken before the vehicles bound it: looking further");
+                int bound = base;
+                firstBusy = firstBusy.or(() -> PortBlocks.firstBusy(bound, count, PortBlocks.Layout.EMBEDDED,
+                        PortBlocks.LOOPBACK)).or(() -> Optional.of(new PortBlocks.Port(PortBlocks.Kind.TCP, bound)));
+                base = next.getAsInt();
+            }
+        }
+    }
+
+    /** The rule of {@link PortRule#NEXT_FREE_BLOCK}: the first free block from {@code base}, or why none is. */
+    private static PortBlocks.Choice chooseBlock(int base, int count, PortBlocks.Layout layout)
+            throws ExperimentException {
+        if (!PortBlocks.fits(base, count, layout)) {
+            throw new ExperimentException(ConfigKeys.UAVS_BASE_PORT.name() + " " + base + ": the ports of " + count
+                    + " UAV(s) from it do not fit below 65536");
+        }
+        return PortBlocks.firstFreeBlock(base, count, layout, PortBlocks.LOOPBACK).orElseThrow(
+                () -> new ExperimentException("no free block of ports for " + count + " UAV(s) from port " + base
+                        + " up to 65535 (" + ConfigKeys.UAVS_BASE_PORT.name() + ")"));
+    }
+
+    /** Says, once, where the vehicles went when their block was busy: the run's log and the listeners. */
+    private void notice(PortBlocks.Choice choice) {
+        choice.notice().ifPresent(line -> {
+            log(line);
+            machine.notice(line);
+        });
+    }
+
     private void startSitl(Started s, List<Home> homes) throws ExperimentException {
         var sim = config.simulation();
         try {
             Path binary = ExperimentChecks.sitlBinary(config);
             List<SitlHome> sitlHomes = homes.stream()
                     .map(h -> new SitlHome(h.latDeg(), h.lonDeg(), h.altM(), h.headingDeg())).toList();
-            int base = basePort == 0 ? SitlLauncher.freeBasePort(homes.size(), SitlOptions.SITL_BASE_PORT) : basePort;
+            int base = configuredBasePort();
+            PortBlocks.Choice choice = null;
+            if (base == 0) {
+                base = chooseBlock(SitlOptions.SITL_BASE_PORT, homes.size(), PortBlocks.Layout.SITL).basePort();
+            } else if (portRule == PortRule.NEXT_FREE_BLOCK) {
+                choice = chooseBlock(base, homes.size(), PortBlocks.Layout.SITL);
+                base = choice.basePort();
+            }
             SitlOptions o = SitlOptions.of(binary, homes.size()).withBasePort(base)
                     .withHomes(sitlHomes).withSpeedup(sim.speedup())
                     .withWind(config.wind().speedMps(), config.wind().directionDeg());
             s.sitl = SitlLauncher.start(o);
+            if (choice != null) {
+                notice(choice);
+            }
         } catch (SitlException | IllegalArgumentException e) {
             throw new ExperimentException("SITL: " + e.getMessage());
         }

@@ -86,6 +86,12 @@ public final class ExperimentStateMachine {
         }
     }
 
+    public void notice(String line) {
+        for (ExperimentListener l : listeners) {
+            guarded(l, "notice", () -> l.notice(line));
+        }
+    }
+
     public void collision(CollisionEvent event) {
         for (ExperimentListener l : listeners) {
             guarded(l, "collision", () -> l.collision(event));

@@ -85,6 +85,7 @@ public final class ConfigDialog extends JDialog {
             Map.entry("uavs.count", "Number of UAVs"), Map.entry("uavs.backend", "Flight controllers"),
             Map.entry("uavs.sitlBinary", "SITL binary"), Map.entry("uavs.flightSpeedMps", "Flight speed"),
             Map.entry("uavs.readyTimeoutS", "Wait for ready to arm"),
+            Map.entry("uavs.basePort", "TCP port of UAV 0"),
             Map.entry("home.latDeg", "Home latitude"), Map.entry("home.lonDeg", "Home longitude"),
             Map.entry("home.altM", "Home altitude (MSL)"), Map.entry("home.headingDeg", "Heading on the ground"),
             Map.entry("missions.path", "Mission file or folder"), Map.entry("missions.end", "Mission end"),

@@ -42,7 +42,7 @@ class ConfigDialogTest {
         return ExperimentConfig.defaults().withAll(new java.util.LinkedHashMap<>(Map.ofEntries(
                 Map.entry("uavs.count", "7"), Map.entry("uavs.backend", "SITL"),
                 Map.entry("uavs.sitlBinary", binary.toString()), Map.entry("uavs.flightSpeedMps", "12.5"),
-                Map.entry("uavs.readyTimeoutS", "90"),
+                Map.entry("uavs.readyTimeoutS", "90"), Map.entry("uavs.basePort", "33100"),
                 Map.entry("home.latDeg", "39.5"), Map.entry("home.lonDeg", "-0.35"), Map.entry("home.altM", "12"),
                 Map.entry("home.headingDeg", "90"), Map.entry("missions.path", "missions/ten"),
                 Map.entry("missions.end", "RTL"), Map.entry("missions.rtlAltitudeM", "25"),

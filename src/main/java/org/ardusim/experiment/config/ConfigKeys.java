@@ -41,6 +41,11 @@ public final class ConfigKeys {
             "longest wall-clock wait, after the UAVs connect, until every one says it is ready to arm (pre-arm "
                     + "checks passing, EKF using GPS, 3-D fix); ArduCopter SITL needs about 30 s of its own time");
 
+    public static final ConfigKey UAVS_BASE_PORT = integer("uavs.basePort", 5760, 0, 65535, "",
+            "TCP port of UAV 0's flight controller (UAV i on basePort + 10·i, as SITL instance i); when a port of "
+                    + "that block is busy the run takes the next free block and says so (the --base-port flag "
+                    + "pins it instead: busy is an error); 0 = any free ports");
+
     public static final ConfigKey HOME_LAT = number("home.latDeg", DEFAULT_HOME_LAT_DEG, -90, true, 90, true, "deg",
             "latitude of the experiment origin and of the UAVs' home when no mission sets it (WGS84)");
     public static final ConfigKey HOME_LON = number("home.lonDeg", DEFAULT_HOME_LON_DEG, -180, true, 180, true,
@@ -129,7 +134,7 @@ public final class ConfigKeys {
             "map drawing quality RQ1 (fastest) .. RQ4 (best), the paper's levels");
 
     private static final List<ConfigKey> ALL = List.of(UAVS_COUNT, UAVS_BACKEND, UAVS_SITL_BINARY, UAVS_FLIGHT_SPEED,
-            UAVS_READY_TIMEOUT,
+            UAVS_READY_TIMEOUT, UAVS_BASE_PORT,
             HOME_LAT, HOME_LON, HOME_ALT, HOME_HEADING,
             MISSIONS_PATH, MISSIONS_END, MISSIONS_RTL_ALT, MISSIONS_MIN_ALT, MISSIONS_ALT_OVERRIDE, MISSIONS_WP_DELAY,
             MISSIONS_ACCEPTANCE, MISSIONS_YAW, MISSIONS_SPEED,

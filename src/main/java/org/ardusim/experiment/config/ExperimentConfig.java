@@ -266,6 +266,11 @@ public final class ExperimentConfig {
                 problems.add(ConfigKeys.MISSIONS_PATH.name() + " is not a valid path: " + missions);
             }
         }
+        Uavs uavs = uavs();
+        if (uavs.basePort() > 0 && uavs.basePort() + 10L * (uavs.count() - 1) > 65535) {
+            problems.add(ConfigKeys.UAVS_BASE_PORT.name() + " " + uavs.basePort() + ": the ports of " + uavs.count()
+                    + " UAVs (basePort + 10·i) go past 65535");
+        }
         if (protocol().name().isBlank()) {
             problems.add(ConfigKeys.PROTOCOL_NAME.name() + " must not be empty");
         }
@@ -278,7 +283,8 @@ public final class ExperimentConfig {
     // ---- typed views ---------------------------------------------------------------------------------------
 
     /** Key group {@code uavs}. */
-    public record Uavs(int count, Backend backend, String sitlBinary, double flightSpeedMps, double readyTimeoutS) {
+    public record Uavs(int count, Backend backend, String sitlBinary, double flightSpeedMps, double readyTimeoutS,
+            int basePort) {
     }
 
     /** Key group {@code home}. */
@@ -340,7 +346,8 @@ public final class ExperimentConfig {
 
     public Uavs uavs() {
         return new Uavs(i(ConfigKeys.UAVS_COUNT), (Backend) values.get(ConfigKeys.UAVS_BACKEND.name()),
-                s(ConfigKeys.UAVS_SITL_BINARY), d(ConfigKeys.UAVS_FLIGHT_SPEED), d(ConfigKeys.UAVS_READY_TIMEOUT));
+                s(ConfigKeys.UAVS_SITL_BINARY), d(ConfigKeys.UAVS_FLIGHT_SPEED), d(ConfigKeys.UAVS_READY_TIMEOUT),
+                i(ConfigKeys.UAVS_BASE_PORT));
     }
 
     public Home home() {

@@ -29,7 +29,7 @@ class ExperimentConfigTest {
     @Test
     void defaultsMatchTheDesign() {
         ExperimentConfig c = ExperimentConfig.defaults();
-        assertThat(c.uavs()).isEqualTo(new ExperimentConfig.Uavs(1, Backend.EMBEDDED, "", 10, 120));
+        assertThat(c.uavs()).isEqualTo(new ExperimentConfig.Uavs(1, Backend.EMBEDDED, "", 10, 120, 5760));
         assertThat(c.home()).isEqualTo(new ExperimentConfig.Home(39.482, -0.346, 0, 0));
         assertThat(c.radio()).isEqualTo(new ExperimentConfig.Radio(RadioModel.UNRESTRICTED, 800, true, true, 163840,
                 false));

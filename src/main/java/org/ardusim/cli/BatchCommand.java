@@ -44,13 +44,8 @@ final class BatchCommand implements Callable<Integer> {
     @Parameters(paramLabel = "FILE", description = "The batch file.")
     Path file;
 
-    @Option(names = "--output", paramLabel = "DIR",
-            description = "Folder for every run's results folder and index.csv (output.folder of each run).")
-    String output;
-
-    @Option(names = "--base-port", paramLabel = "PORT", defaultValue = "5760",
-            description = "TCP port of vehicle 0; 0 = any free ports (default ${DEFAULT-VALUE}).")
-    int basePort;
+    @CommandLine.Mixin
+    ExperimentFlags flags;
 
     @Override
     public Integer call() {
@@ -58,20 +53,12 @@ final class BatchCommand implements Callable<Integer> {
         ConsoleLog.warningsOnly();
         Sweep sweep;
         try {
-            sweep = Sweep.load(file);
-            if (output != null) {
-                List<Sweep.Run> runs = new ArrayList<>();
-                for (Sweep.Run r : sweep.runs()) {
-                    runs.add(new Sweep.Run(r.index(), r.values(), r.repetition(),
-                            r.config().with("output.folder", output)));
-                }
-                sweep = new Sweep(runs, sweep.parameters());
-            }
+            sweep = Sweep.load(file, flags.overrides());
         } catch (ConfigException e) {
             err.println("ardusim batch: " + RunCommand.singleLine(String.join("; ", e.problems())));
             return Main.EXIT_USAGE;
         }
-        Path outDir = Path.of(output != null ? output : sweep.runs().get(0).config().output().folder());
+        Path outDir = Path.of(sweep.runs().get(0).config().output().folder());
         AtomicBoolean interrupted = new AtomicBoolean();
         AtomicReference<ExperimentRunner> current = new AtomicReference<>();
         CtrlC ctrlC = CtrlC.onSignal("batch", () -> {
@@ -91,7 +78,7 @@ final class BatchCommand implements Callable<Integer> {
                 }
                 err.printf(Locale.ROOT, "run %d/%d %s repetition %d%n", run.index() + 1, sweep.runs().size(),
                         run.values(), run.repetition());
-                ExperimentRunner runner = new ExperimentRunner(run.config()).basePort(basePort);
+                ExperimentRunner runner = new ExperimentRunner(run.config()).portRule(flags.portRule());
                 current.set(runner);
                 if (interrupted.get()) {
                     runner.stop("interrupted by a signal (Ctrl-C)");

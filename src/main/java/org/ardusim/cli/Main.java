@@ -42,7 +42,24 @@ public final class Main implements java.util.concurrent.Callable<Integer> {
             cmd.getErr().println("ardusim: " + oneLine(ex));
             return 1;
         });
+        cli.setParameterExceptionHandler((ex, rejected) -> {
+            ex.getCommandLine().getErr().println(usageError(ex));
+            return EXIT_USAGE;
+        });
         return cli.execute(args);
+    }
+
+    /**
+     * A flag picocli refused, in one line naming the role, the reason, the likely flag meant and where the flags
+     * are listed: {@code ardusim gui: Unknown option: '--mission'; did you mean --missions? (see ardusim gui --help)}.
+     */
+    static String usageError(CommandLine.ParameterException ex) {
+        String role = ex.getCommandLine().getCommandSpec().qualifiedName();
+        StringBuilder b = new StringBuilder(role).append(": ").append(oneLine(ex));
+        if (ex instanceof CommandLine.UnmatchedArgumentException u && !u.getSuggestions().isEmpty()) {
+            b.append("; did you mean ").append(String.join(" or ", u.getSuggestions())).append('?');
+        }
+        return b.append(" (see ").append(role).append(" --help)").toString();
     }
 
     static String oneLine(Throwable ex) {

@@ -1,11 +1,7 @@
 package org.ardusim.cli;
 
 import java.io.PrintStream;
-import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
 import org.ardusim.experiment.ExperimentChecks;
 import org.ardusim.experiment.ExperimentListener;
@@ -38,45 +34,8 @@ final class RunCommand implements Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
-    @Option(names = "--config", paramLabel = "FILE", description = "Configuration file (JSON, see docs/config.md).")
-    Path configFile;
-
-    @Option(names = "--uavs", paramLabel = "N", description = "Number of UAVs (uavs.count); default: one per mission.")
-    String uavs;
-
-    @Option(names = "--backend", paramLabel = "embedded|sitl", description = "Flight controllers (uavs.backend).")
-    String backend;
-
-    @Option(names = "--sitl", paramLabel = "PATH", description = "ArduPilot SITL arducopter binary (uavs.sitlBinary).")
-    String sitl;
-
-    @Option(names = "--protocol", paramLabel = "NAME", description = "Protocol to run (protocol.name).")
-    String protocol;
-
-    @Option(names = "--missions", paramLabel = "FILE|DIR",
-            description = "Mission file, or folder of .waypoints (one per UAV, name order) or KML (missions.path).")
-    String missions;
-
-    @Option(names = "--output", paramLabel = "DIR", description = "Folder the results folder goes into (output.folder).")
-    String output;
-
-    @Option(names = "--speedup", paramLabel = "K", description = "Simulated seconds per wall second (simulation.speedup).")
-    String speedup;
-
-    @Option(names = "--seed", paramLabel = "S", description = "Root random seed (simulation.seed).")
-    String seed;
-
-    @Option(names = "--time-limit", paramLabel = "SECONDS",
-            description = "End the test after this many simulated seconds (simulation.timeLimitS).")
-    String timeLimit;
-
-    @Option(names = "--set", paramLabel = "KEY=VALUE",
-            description = "Set any configuration key, e.g. --set radio.model=FIXED_RANGE (repeatable).")
-    List<String> sets = new ArrayList<>();
-
-    @Option(names = "--base-port", paramLabel = "PORT", defaultValue = "5760",
-            description = "TCP port of vehicle 0, vehicle i on PORT+10*i; 0 = any free ports (default ${DEFAULT-VALUE}).")
-    int basePort;
+    @CommandLine.Mixin
+    ConfigFlags flags;
 
     @Option(names = "--status-every", paramLabel = "SECONDS", defaultValue = "5",
             description = "When standard error is not a terminal, a status line every this many wall seconds "
@@ -94,13 +53,9 @@ final class RunCommand implements Callable<Integer> {
         }
         ExperimentConfig config;
         try {
-            config = configFile == null ? ExperimentConfig.defaults() : ExperimentConfig.load(configFile);
-            config = config.withAll(overrides());
+            config = flags.config();
         } catch (ConfigException e) {
-            err.println("ardusim run: " + String.join("; ", e.problems()));
-            return Main.EXIT_USAGE;
-        } catch (IllegalArgumentException e) {
-            err.println("ardusim run: " + e.getMessage());
+            err.println("ardusim run: " + singleLine(String.join("; ", e.problems())));
             return Main.EXIT_USAGE;
         }
         List<String> problems = ExperimentChecks.problems(config);
@@ -108,7 +63,7 @@ final class RunCommand implements Callable<Integer> {
             err.println("ardusim run: " + singleLine(String.join("; ", problems)));
             return Main.EXIT_USAGE;
         }
-        ExperimentRunner runner = new ExperimentRunner(config).basePort(basePort);
+        ExperimentRunner runner = new ExperimentRunner(config).portRule(flags.experiment.portRule());
         StatusLine status = new StatusLine(err, System.console() != null, statusEveryS);
         runner.machine().addListener(status);
         CtrlC ctrlC = CtrlC.onSignal("run", () -> runner.stop("interrupted by a signal (Ctrl-C)"));
@@ -124,33 +79,6 @@ final class RunCommand implements Callable<Integer> {
     static String singleLine(String message) {
         return message == null ? "" : message.strip().replaceAll("([:;.])\\s*\\R\\s*", "$1 ")
                 .replaceAll("\\s*\\R\\s*", "; ");
-    }
-
-    Map<String, String> overrides() {
-        Map<String, String> m = new LinkedHashMap<>();
-        put(m, "uavs.count", uavs);
-        put(m, "uavs.backend", backend);
-        put(m, "uavs.sitlBinary", sitl);
-        put(m, "protocol.name", protocol);
-        put(m, "missions.path", missions);
-        put(m, "output.folder", output);
-        put(m, "simulation.speedup", speedup);
-        put(m, "simulation.seed", seed);
-        put(m, "simulation.timeLimitS", timeLimit);
-        for (String s : sets) {
-            int eq = s.indexOf('=');
-            if (eq <= 0) {
-                throw new IllegalArgumentException("--set needs KEY=VALUE, got '" + s + "'");
-            }
-            m.put(s.substring(0, eq).trim(), s.substring(eq + 1).trim());
-        }
-        return m;
-    }
-
-    private static void put(Map<String, String> m, String key, String value) {
-        if (value != null) {
-            m.put(key, value);
-        }
     }
 
     /** The one-line status: redrawn with \r on a terminal, else a line every few seconds and at each state. */
@@ -175,6 +103,11 @@ final class RunCommand implements Callable<Integer> {
             } else {
                 show(to.name(), !tty);
             }
+        }
+
+        @Override
+        public synchronized void notice(String line) {
+            show(line, true);
         }
 
         @Override

@@ -49,6 +49,15 @@ public record Sweep(List<Run> runs, List<String> parameters) {
 
     /** Reads and expands a batch file; every problem is one line of the exception. */
     public static Sweep load(Path file) throws ConfigException {
+        return load(file, Map.of());
+    }
+
+    /**
+     * Reads and expands a batch file with {@code overrides} (key to value as text, e.g. from command-line flags)
+     * set on its base before the runs are expanded: so a seed override still gives repetition r seed + r. A key
+     * both overridden and varied is refused.
+     */
+    public static Sweep load(Path file, Map<String, String> overrides) throws ConfigException {
         String text;
         try {
             text = Files.readString(file, StandardCharsets.UTF_8);
@@ -82,6 +91,7 @@ public record Sweep(List<Run> runs, List<String> parameters) {
         } else if (b != null && !b.isJsonNull()) {
             throw new ConfigException(file + ": base must be a configuration file name or object");
         }
+        base = base.withAll(overrides);
         int repetitions = 1;
         if (root.has("repetitions")) {
             try {
@@ -105,6 +115,10 @@ public record Sweep(List<Run> runs, List<String> parameters) {
                 List<String> values = new ArrayList<>();
                 for (JsonElement v : (JsonArray) e.getValue()) {
                     values.add(v.isJsonPrimitive() ? v.getAsString() : v.isJsonNull() ? "none" : v.toString());
+                }
+                if (overrides.containsKey(e.getKey())) {
+                    throw new ConfigException(file + ": " + e.getKey() + " is varied by the batch file and set on "
+                            + "the command line: keep one of them");
                 }
                 vary.put(e.getKey(), values);
             }

@@ -5,8 +5,11 @@ import java.awt.Window;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.function.Consumer;
+import java.util.function.Function;
 import javax.swing.SwingUtilities;
 import javax.swing.UIManager;
+import org.ardusim.experiment.ExperimentRunner;
+import org.ardusim.experiment.PortRule;
 import org.ardusim.experiment.config.ExperimentConfig;
 import org.ardusim.gui.map.TileSource;
 
@@ -52,25 +55,36 @@ public final class ArduSimGui {
 
     /**
      * Shows the configuration dialog with {@code initial}; on Start, opens the {@link ExperimentWindow} running
-     * the experiment (vehicles on the default ports). Returns at once; any thread. The returned future completes
-     * when the user is done: the dialog cancelled, or the experiment window closed (Exit) with every thread of
-     * its run stopped.
+     * the experiment (vehicles on the dialog's {@code uavs.basePort}, or the next free block when it is busy).
+     * Returns at once; any thread. The returned future completes when the user is done: the dialog cancelled, or
+     * the experiment window closed (Exit) with every thread of its run stopped.
      */
     public static java.util.concurrent.CompletableFuture<Void> launch(ExperimentConfig initial) {
-        return launch(initial, org.ardusim.experiment.ExperimentRunner.DEFAULT_BASE_PORT);
+        return launch(initial, PortRule.NEXT_FREE_BLOCK);
     }
 
-    /** As {@link #launch(ExperimentConfig)}, vehicle 0 on TCP port {@code basePort} (0 = ephemeral, tests). */
+    /** As {@link #launch(ExperimentConfig)}, the dialog's {@code uavs.basePort} taken by {@code rule}. */
+    public static java.util.concurrent.CompletableFuture<Void> launch(ExperimentConfig initial, PortRule rule) {
+        Objects.requireNonNull(rule, "rule");
+        return launchWith(initial, c -> new ExperimentRunner(c).portRule(rule));
+    }
+
+    /** As {@link #launch(ExperimentConfig)}, vehicle 0 on TCP port {@code basePort}, pinned (0 = ephemeral, tests). */
     public static java.util.concurrent.CompletableFuture<Void> launch(ExperimentConfig initial, int basePort) {
+        return launchWith(initial, c -> new ExperimentRunner(c).basePort(basePort));
+    }
+
+    private static java.util.concurrent.CompletableFuture<Void> launchWith(ExperimentConfig initial,
+            Function<ExperimentConfig, ExperimentRunner> runners) {
         Objects.requireNonNull(initial, "initial");
         var done = new java.util.concurrent.CompletableFuture<Void>();
         installLookAndFeel();
-        SwingUtilities.invokeLater(() -> session(initial, basePort, done));
+        SwingUtilities.invokeLater(() -> session(initial, runners, done));
         return done;
     }
 
     /** Configuration dialog, then the experiment window; New experiment… comes back here. Event thread. */
-    private static void session(ExperimentConfig initial, int basePort,
+    private static void session(ExperimentConfig initial, Function<ExperimentConfig, ExperimentRunner> runners,
             java.util.concurrent.CompletableFuture<Void> done) {
         TileSource tiles = TileSource.fromEnvironment();
         Optional<ExperimentConfig> chosen = configure(null, initial, tiles);
@@ -78,8 +92,8 @@ public final class ArduSimGui {
             done.complete(null);
             return;
         }
-        ExperimentWindow w = new ExperimentWindow(chosen.get(), tiles, basePort,
-                again -> SwingUtilities.invokeLater(() -> session(again, basePort, done)), () -> done.complete(null));
+        ExperimentWindow w = new ExperimentWindow(chosen.get(), tiles, runners.apply(chosen.get()),
+                again -> SwingUtilities.invokeLater(() -> session(again, runners, done)), () -> done.complete(null));
         w.start();
     }
 

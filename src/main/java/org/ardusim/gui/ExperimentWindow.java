@@ -100,17 +100,26 @@ public final class ExperimentWindow {
     /**
      * Builds the window (not shown, nothing started: call {@link #start()}). Event thread.
      *
-     * @param basePort        TCP port of vehicle 0 (0 = ephemeral ports, tests)
+     * @param basePort        TCP port of vehicle 0, pinned (0 = ephemeral ports, tests)
      * @param onNewExperiment called with this configuration after the window closed by New experiment…
      * @param onClosed        called once the window closed and every thread of the run stopped (not on
      *                        New experiment…)
      */
     public ExperimentWindow(ExperimentConfig config, TileSource tiles, int basePort,
             Consumer<ExperimentConfig> onNewExperiment, Runnable onClosed) {
+        this(config, tiles, new ExperimentRunner(config).basePort(basePort), onNewExperiment, onClosed);
+    }
+
+    /**
+     * As above, running {@code runner} (made for {@code config}, not started; the window makes it wait for its
+     * Setup and Start buttons).
+     */
+    public ExperimentWindow(ExperimentConfig config, TileSource tiles, ExperimentRunner runner,
+            Consumer<ExperimentConfig> onNewExperiment, Runnable onClosed) {
         this.config = Objects.requireNonNull(config, "config");
         this.onNewExperiment = Objects.requireNonNull(onNewExperiment, "onNewExperiment");
         this.onClosed = Objects.requireNonNull(onClosed, "onClosed");
-        this.runner = new ExperimentRunner(config).basePort(basePort).waitForCommands();
+        this.runner = Objects.requireNonNull(runner, "runner").waitForCommands();
         this.protocolHasSetup = hasSetup(config.protocol().name());
         this.window = new MapWindow(config, tiles);
         window.setName("experiment");

@@ -106,6 +106,47 @@ class RunCommandTest {
     }
 
     @Test
+    @Timeout(120)
+    void aBusyBlockMovesTheRunToTheNextFreeBlockAndSaysSoInOneLine() throws Exception {
+        try (HeldPort held = HeldPort.withFreeBlocksAfter(3)) {
+            int p = held.port();
+            Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--speedup", "10",
+                    "--set", "uavs.basePort=" + p, "--output", dir.toString());
+            assertThat(o.code()).as(o.err()).isZero();
+            List<String> notices = o.err().lines().filter(l -> l.contains(" busy")).toList();
+            assertThat(notices).hasSize(1);
+            assertThat(notices.get(0)).as("the next block of one vehicle, ten ports up (or further, if taken since)")
+                    .matches("port " + p + " busy: vehicle on \\d+");
+            int moved = Integer.parseInt(notices.get(0).replaceAll(".* on ", ""));
+            assertThat(moved).isGreaterThan(p);
+            assertThat((moved - p) % 10).isZero();
+            Path folder = Path.of(o.out().trim());
+            assertThat(Files.readString(folder.resolve("run.log"))).contains(notices.get(0));
+            assertThat(Files.readString(folder.resolve("summary.json"))).contains("\"COMPLETED\"");
+            noStackTrace(o);
+        }
+    }
+
+    @Test
+    @Timeout(60)
+    void aPinnedBasePortThatIsBusyFailsInOneLineSayingItIsPinned() throws Exception {
+        try (HeldPort held = HeldPort.withFreeBlocksAfter(1)) {
+            Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--base-port",
+                    String.valueOf(held.port()), "--output", dir.toString());
+            assertThat(o.code()).isEqualTo(RunCommand.EXIT_FAILED);
+            assertThat(o.err().lines().filter(l -> l.startsWith("ardusim run: "))).hasSize(1);
+            assertThat(o.lastErrLine()).isEqualTo("ardusim run: cannot start the vehicles: cannot listen on 127.0.0.1:"
+                    + held.port() + ": port in use (the base port is pinned: choose a free one, or leave --base-port "
+                    + "out so that the run takes the next free block)");
+            assertThat(o.err()).doesNotContain(" busy: vehicle");
+            noStackTrace(o);
+        }
+        try (var files = Files.list(dir)) {
+            assertThat(files).as("nothing started, no results folder").isEmpty();
+        }
+    }
+
+    @Test
     void missingSitlBinaryIsOneLineSayingWhereToGetIt() {
         Outcome o = run("run", "--backend", "sitl", "--sitl", dir.resolve("arducopter").toString(), "--missions",
                 "missions/single-square.waypoints", "--output", dir.toString());

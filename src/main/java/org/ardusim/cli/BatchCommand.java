@@ -13,6 +13,10 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import org.ardusim.experiment.ExperimentException;
+import org.ardusim.experiment.ExperimentListener;
+import org.ardusim.experiment.ExperimentProgress;
+import org.ardusim.experiment.ExperimentState;
+import org.ardusim.experiment.ReadinessProgress;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.Sweep;
@@ -70,15 +74,45 @@ final class BatchCommand implements Callable<Integer> {
         });
         List<String> rows = new ArrayList<>();
         rows.add(header(sweep));
-        boolean anyFailed = false;
+        ConsoleLine console = new ConsoleLine(err, ConsoleLine.terminal());
+        int total = sweep.runs().size();
+        int done = 0;
+        int failed = 0;
+        double doneS = 0;
         try {
             for (Sweep.Run run : sweep.runs()) {
                 if (interrupted.get()) {
                     break;
                 }
-                err.printf(Locale.ROOT, "run %d/%d %s repetition %d%n", run.index() + 1, sweep.runs().size(),
-                        run.values(), run.repetition());
+                long startNanos = System.nanoTime();
+                int doneBefore = done;
+                int failedBefore = failed;
+                double doneSBefore = doneS;
+                java.util.function.Supplier<BatchProgress> now = () -> BatchProgress.of(doneBefore, total, true,
+                        failedBefore, doneSBefore, (System.nanoTime() - startNanos) / 1e9);
+                console.keep(now.get().line() + ": " + describe(run));
                 ExperimentRunner runner = new ExperimentRunner(run.config()).portRule(flags.portRule());
+                runner.machine().addListener(new ExperimentListener() {
+                    @Override
+                    public void notice(String line) {
+                        console.keep("  " + line);
+                    }
+
+                    @Override
+                    public void stateChanged(ExperimentState from, ExperimentState to) {
+                        console.update(now.get().line());
+                    }
+
+                    @Override
+                    public void readiness(ReadinessProgress p) {
+                        console.update(now.get().line());
+                    }
+
+                    @Override
+                    public void progress(ExperimentProgress p) {
+                        console.update(now.get().line());
+                    }
+                });
                 current.set(runner);
                 if (interrupted.get()) {
                     runner.stop("interrupted by a signal (Ctrl-C)");
@@ -93,11 +127,16 @@ final class BatchCommand implements Callable<Integer> {
                     r = new RunResult(Outcome.FAILED, "internal error: " + Main.oneLine(e),
                             java.util.Optional.empty(), java.util.Optional.empty());
                 }
-                err.println("  " + r.outcome() + " — " + r.reason());
-                anyFailed |= !r.outcome().ranToItsEnd() && r.outcome() != Outcome.INTERRUPTED;
+                console.keep("  " + r.outcome() + " — " + r.reason());
+                done++;
+                doneS += (System.nanoTime() - startNanos) / 1e9;
+                if (!r.outcome().ranToItsEnd() && r.outcome() != Outcome.INTERRUPTED) {
+                    failed++;
+                }
                 rows.add(row(sweep, run, r));
                 writeIndex(outDir, rows);
             }
+            console.keep(BatchProgress.of(done, total, false, failed, doneS, 0).line());
             System.out.println(outDir.resolve(INDEX).toAbsolutePath());
             System.out.flush();
         } catch (IOException e) {
@@ -109,7 +148,15 @@ final class BatchCommand implements Callable<Integer> {
         if (interrupted.get()) {
             return RunCommand.EXIT_INTERRUPTED;
         }
-        return anyFailed ? 1 : 0;
+        return failed > 0 ? 1 : 0;
+    }
+
+    /** What a run varies: {@code radio.model=FIXED_RANGE, uavs.count=4, repetition 1}. */
+    static String describe(Sweep.Run run) {
+        List<String> parts = new ArrayList<>();
+        run.values().forEach((k, v) -> parts.add(k + "=" + v));
+        parts.add("repetition " + run.repetition());
+        return String.join(", ", parts);
     }
 
     private static String header(Sweep sweep) {

@@ -4,12 +4,7 @@ import java.io.PrintStream;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.ardusim.experiment.ExperimentChecks;
-import org.ardusim.experiment.ExperimentListener;
-import org.ardusim.experiment.ExperimentProgress;
 import org.ardusim.experiment.ExperimentRunner;
-import org.ardusim.experiment.ExperimentState;
-import org.ardusim.experiment.ReadinessProgress;
-import org.ardusim.experiment.collision.CollisionEvent;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ExperimentConfig;
 import picocli.CommandLine;
@@ -64,7 +59,7 @@ final class RunCommand implements Callable<Integer> {
             return Main.EXIT_USAGE;
         }
         ExperimentRunner runner = new ExperimentRunner(config).portRule(flags.experiment.portRule());
-        StatusLine status = new StatusLine(err, System.console() != null, statusEveryS);
+        StatusLine status = new StatusLine(err, ConsoleLine.terminal(), statusEveryS);
         runner.machine().addListener(status);
         CtrlC ctrlC = CtrlC.onSignal("run", () -> runner.stop("interrupted by a signal (Ctrl-C)"));
         try {
@@ -80,81 +75,4 @@ final class RunCommand implements Callable<Integer> {
         return message == null ? "" : message.strip().replaceAll("([:;.])\\s*\\R\\s*", "$1 ")
                 .replaceAll("\\s*\\R\\s*", "; ");
     }
-
-    /** The one-line status: redrawn with \r on a terminal, else a line every few seconds and at each state. */
-    static final class StatusLine implements ExperimentListener {
-        private final PrintStream out;
-        private final boolean tty;
-        private final long everyNanos;
-        private long lastPrint;
-        private long collisions;
-        private int width;
-
-        StatusLine(PrintStream out, boolean tty, double everyS) {
-            this.out = out;
-            this.tty = tty;
-            this.everyNanos = everyS <= 0 ? Long.MAX_VALUE : (long) (everyS * 1e9);
-        }
-
-        @Override
-        public synchronized void stateChanged(ExperimentState from, ExperimentState to) {
-            if (to == ExperimentState.TEST_IN_PROGRESS || to == ExperimentState.SHUTTING_DOWN) {
-                show(to.name(), true);
-            } else {
-                show(to.name(), !tty);
-            }
-        }
-
-        @Override
-        public synchronized void notice(String line) {
-            show(line, true);
-        }
-
-        @Override
-        public synchronized void collision(CollisionEvent event) {
-            collisions++;
-            show("COLLISION " + event.describe(), true);
-        }
-
-        @Override
-        public synchronized void readiness(ReadinessProgress p) {
-            long now = System.nanoTime();
-            boolean done = p.ready() == p.total();
-            if (tty) {
-                show(p.statusLine(), done);
-            } else if (done || lastPrint == 0 || now - lastPrint >= everyNanos) {
-                show(p.statusLine(), true);
-            }
-        }
-
-        @Override
-        public synchronized void progress(ExperimentProgress p) {
-            long now = System.nanoTime();
-            if (tty) {
-                show(p.statusLine(), false);
-            } else if (lastPrint == 0 || now - lastPrint >= everyNanos) {
-                show(p.statusLine(), true);
-            }
-        }
-
-        private void show(String line, boolean keep) {
-            if (tty) {
-                String pad = line.length() < width ? " ".repeat(width - line.length()) : "";
-                out.print("\r" + line + pad + (keep ? "\n" : ""));
-                width = keep ? 0 : line.length();
-            } else if (keep) {
-                out.println(line);
-                lastPrint = System.nanoTime();
-            }
-            out.flush();
-        }
-
-        synchronized void end() {
-            if (tty && width > 0) {
-                out.println();
-                width = 0;
-            }
-        }
-    }
-
 }

@@ -39,6 +39,9 @@ import org.ardusim.link.TcpClientLink;
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mission.Mission;
 import org.ardusim.mission.MissionFiles;
+import org.ardusim.mission.MissionItem;
+import org.ardusim.mission.MissionPlanner;
+import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.MissionFormatException;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.MapDrawing;
@@ -736,7 +739,8 @@ public final class ExperimentRunner {
                     protocol.start(c);
                 }
                 String[] why = new String[1];
-                outcome = supervise(protocol, s, clock, testStart, recorder, collisions, why);
+                outcome = supervise(protocol, s, clock, testStart, testStartWall, missionProgress(plan), recorder,
+                        collisions, why);
                 reason = why[0];
                 if (outcome.ranToItsEnd()) {
                     machine.moveTo(ExperimentState.TEST_FINISHED);
@@ -810,9 +814,66 @@ public final class ExperimentRunner {
         return true;
     }
 
+    /**
+     * The waypoints and time left of the missions, when the protocol flies the planned missions (the items as
+     * {@link MissionPlanner} gives them to the vehicles); else null.
+     */
+    private MissionProgress missionProgress(Plan plan) {
+        if (!plan.protocol().needsMissions() || plan.missions().isEmpty()) {
+            return null;
+        }
+        var options = config.missionOptions();
+        List<List<MissionItem>> items = new ArrayList<>();
+        try {
+            for (Mission m : plan.missions()) {
+                items.add(MissionPlanner.vehicleItems(m, options));
+            }
+        } catch (IllegalArgumentException e) {
+            return null;   // a mission the protocol will refuse: no estimate
+        }
+        double speedMps = options.speedMps().isPresent() && options.speedMps().getAsDouble() > 0
+                ? options.speedMps().getAsDouble() : config.uavs().flightSpeedMps();
+        return new MissionProgress(items, speedMps, config.missions().rtlAltitudeM());
+    }
+
+    /**
+     * The progress of the test at {@code t} simulated seconds: waypoints and the estimated wall time left (the
+     * missions' or the time limit's, the sooner; at the clock's measured rate since {@code testStartWall}).
+     */
+    private ExperimentProgress progress(List<Telemetry> snapshot, double t, long testStartWall,
+            MissionProgress missions, long collisions) {
+        int flying = 0;
+        for (Telemetry tm : snapshot) {
+            if (tm.flying()) {
+                flying++;
+            }
+        }
+        double leftS = Double.NaN;
+        if (missions != null) {
+            for (Telemetry tm : snapshot) {
+                missions.observe(tm.uavId(), tm.lastReachedWaypoint(), tm.missionComplete());
+            }
+            leftS = 0;
+            for (Telemetry tm : snapshot) {
+                boolean known = tm.hasPosition() && Double.isFinite(tm.latitudeDeg()) && Double.isFinite(tm.altitudeRelM());
+                leftS = Math.max(leftS, missions.secondsLeft(tm.uavId(), known ? new GeoPoint(tm.latitudeDeg(),
+                        tm.longitudeDeg(), tm.altitudeRelM()) : null, tm.currentWaypoint(), tm.flying()));
+            }
+        }
+        double limitS = config.simulation().timeLimitS();
+        if (limitS > 0) {
+            leftS = Double.isNaN(leftS) ? limitS - t : Math.min(leftS, limitS - t);
+        }
+        double wallS = (System.nanoTime() - testStartWall) / 1e9;
+        double rate = t >= 2 && wallS > 0 ? t / wallS : config.simulation().speedup();
+        return new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, t, flying, snapshot.size(), collisions,
+                missions == null ? 0 : missions.reached(), missions == null ? 0 : missions.total(),
+                Math.max(0, leftS) / rate);
+    }
+
     /** The supervisor loop: samples, collisions, progress, end condition. Returns the outcome, why in why[0]. */
-    private Outcome supervise(Protocol protocol, Started s, PacedClock clock, long testStart, PathRecorder recorder,
-            List<CollisionEvent> collisions, String[] why) {
+    private Outcome supervise(Protocol protocol, Started s, PacedClock clock, long testStart, long testStartWall,
+            MissionProgress missions, PathRecorder recorder, List<CollisionEvent> collisions, String[] why) {
         var collision = config.collision();
         CollisionDetector detector = new CollisionDetector(collision.distanceM(), collision.altitudeDifferenceM(),
                 collision.oncePerContact());
@@ -852,14 +913,7 @@ public final class ExperimentRunner {
             }
             if (t >= nextProgressS) {
                 nextProgressS += 1;
-                int flying = 0;
-                for (Telemetry tm : snapshot) {
-                    if (tm.flying()) {
-                        flying++;
-                    }
-                }
-                machine.progress(new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, t, flying, count,
-                        collisions.size()));
+                machine.progress(progress(snapshot, t, testStartWall, missions, collisions.size()));
             }
             noteSitlExits(s);
             if (!protocol.isFinished() && everyoneElseGrounded(s, snapshot, t, groundedSince)) {

@@ -426,8 +426,16 @@ public final class ExperimentWindow {
             }
         }
         if (progress != null) {
-            b.append(String.format(Locale.ROOT, "   ·   t = %.0f s   ·   flying %d/%d   ·   collisions %d",
-                    progress.elapsedS(), progress.uavsFlying(), progress.uavCount(), progress.collisions()));
+            b.append(String.format(Locale.ROOT, "   ·   t = %.0f s   ·   flying %d/%d", progress.elapsedS(),
+                    progress.uavsFlying(), progress.uavCount()));
+            if (progress.waypointsTotal() > 0) {
+                b.append(String.format(Locale.ROOT, "   ·   waypoints %d/%d", progress.waypointsReached(),
+                        progress.waypointsTotal()));
+            }
+            b.append("   ·   collisions ").append(progress.collisions());
+            if (Double.isFinite(progress.etaS()) && state == ExperimentState.TEST_IN_PROGRESS) {
+                b.append("   ·   eta ").append(ExperimentProgress.duration(progress.etaS()));
+            }
         }
         if (state == ExperimentState.READY_FOR_TEST && !startAsked) {
             b.append("   ·   press Start to begin the test");

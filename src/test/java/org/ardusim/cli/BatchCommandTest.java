@@ -45,6 +45,15 @@ class BatchCommandTest {
         ByteArrayOutputStream err = new ByteArrayOutputStream();
         int code = run(err, "batch", batch.toString(), "--output", out.toString(), "--base-port", "0");
         assertThat(code).as(err.toString(StandardCharsets.UTF_8)).isZero();
+        List<String> lines = err.toString(StandardCharsets.UTF_8).lines().toList();
+        assertThat(lines).as("no terminal: plain lines, no carriage return").noneMatch(l -> l.contains("\r"));
+        assertThat(lines.get(0)).isEqualTo("run 1/8 · 1 running · 0 failed: radio.model=UNRESTRICTED, "
+                + "collision.distanceM=5, repetition 0");
+        assertThat(lines).filteredOn(l -> l.startsWith("run 2/8")).singleElement().asString()
+                .matches("run 2/8 · 1 running · 0 failed · eta \\d+ s: radio.model=UNRESTRICTED, collision.distanceM=5, "
+                        + "repetition 1");
+        assertThat(lines).filteredOn(l -> l.startsWith("  ")).hasSize(8).allMatch(l -> l.startsWith("  TIME_LIMIT"));
+        assertThat(lines.get(lines.size() - 1)).isEqualTo("run 8/8 · 0 running · 0 failed");
         List<Path> folders;
         try (var files = Files.list(out)) {
             folders = files.filter(Files::isDirectory).toList();

@@ -10,6 +10,8 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.ardusim.experiment.ExperimentProgress;
+import org.ardusim.experiment.ExperimentState;
 import org.ardusim.experiment.ReadinessProgress;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -162,7 +164,7 @@ class RunCommandTest {
     void theStatusLineShowsTheWaitForReadinessOnOneUpdatingLine() {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream ps = new PrintStream(bytes, true, StandardCharsets.UTF_8);
-        RunCommand.StatusLine tty = new RunCommand.StatusLine(ps, true, 5);
+        StatusLine tty = new StatusLine(ps, true, 5);
         tty.readiness(new ReadinessProgress(3, 10, 12.2, List.of("UAV 4: GPS fix 1")));
         tty.readiness(new ReadinessProgress(7, 10, 31.4, List.of()));
         tty.readiness(new ReadinessProgress(10, 10, 33, List.of()));
@@ -173,16 +175,52 @@ class RunCommandTest {
     }
 
     @Test
+    void onATerminalTheTestsProgressIsOneLineRedrawnInPlaceAndCollisionsAndNoticesStay() {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        StatusLine tty = new StatusLine(new PrintStream(bytes, true, StandardCharsets.UTF_8), true, 5);
+        tty.stateChanged(ExperimentState.STARTING_UAVS, ExperimentState.UAVS_CONFIGURED);
+        tty.notice("port 5760 busy: vehicles on 5780, 5790");
+        tty.progress(new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, 12, 2, 2, 0, 1, 8, 95));
+        tty.progress(new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, 9.6, 1, 2, 0, 0, 8, 9));
+        tty.stateChanged(ExperimentState.TEST_IN_PROGRESS, ExperimentState.TEST_FINISHED);
+        tty.end();
+        String last = "TEST_IN_PROGRESS  t=10 s  flying 1/2  waypoints 0/8  collisions 0  eta 9 s";
+        assertThat(bytes.toString(StandardCharsets.UTF_8)).isEqualTo("\rUAVS_CONFIGURED"
+                + "\rport 5760 busy: vehicles on 5780, 5790\n"
+                + "\rTEST_IN_PROGRESS  t=12 s  flying 2/2  waypoints 1/8  collisions 0  eta 1 min 35 s"
+                + "\r" + last + " ".repeat(7)
+                + "\r" + last + "\n"   // the last figures stay when the test ends
+                + "\rTEST_FINISHED\n");
+    }
+
+    @Test
+    void withoutATerminalTheProgressIsAPlainLineEverySoOftenAndNoCarriageReturn() {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        StatusLine plain = new StatusLine(new PrintStream(bytes, true, StandardCharsets.UTF_8), false, 3600);
+        plain.stateChanged(ExperimentState.READY_FOR_TEST, ExperimentState.TEST_IN_PROGRESS);
+        plain.progress(new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, 1, 1, 1, 0, 0, 4, 30));
+        plain.progress(new ExperimentProgress(ExperimentState.TEST_IN_PROGRESS, 2, 1, 1, 0, 0, 4, 29));
+        plain.end();
+        assertThat(bytes.toString(StandardCharsets.UTF_8)).isEqualTo("TEST_IN_PROGRESS\n"
+                + "TEST_IN_PROGRESS  t=1 s  flying 1/1  waypoints 0/4  collisions 0  eta 30 s\n");
+    }
+
+    @Test
     @Timeout(120)
     void aGoodRunExitsZeroAndPrintsItsResultsFolder() throws Exception {
         Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--speedup", "10", "--base-port",
-                "0", "--output", dir.toString(), "--seed", "7");
+                "0", "--output", dir.toString(), "--seed", "7", "--status-every", "0.5");
         assertThat(o.code()).as(o.err()).isZero();
         Path folder = Path.of(o.out().trim());
         assertThat(folder.getParent()).isEqualTo(dir.toAbsolutePath());
         assertThat(folder.resolve("summary.json")).exists();
         assertThat(Files.readString(folder.resolve("config.json"))).contains("\"seed\": 7");
         assertThat(o.err()).contains("TEST_IN_PROGRESS").contains("COMPLETED");
+        List<String> progress = o.err().lines().filter(l -> l.startsWith("TEST_IN_PROGRESS  t=")).toList();
+        assertThat(progress).as("plain progress lines every half second of wall time").isNotEmpty()
+                .allMatch(l -> l.matches("TEST_IN_PROGRESS  t=\\d+ s  flying [01]/1  waypoints [0-4]/4  collisions 0"
+                        + "  eta (\\d+ s|\\d+ min \\d\\d s)"), "state, time, flying, waypoints of 4, collisions, eta");
+        assertThat(o.err()).doesNotContain("\r");
         noStackTrace(o);
     }
 }

@@ -33,10 +33,12 @@ final class ExperimentFlags {
             description = "Mission file, or folder of .waypoints (one per UAV, name order) or KML (missions.path).")
     String missions;
 
-    @Option(names = "--output", paramLabel = "DIR", description = "Folder the results folder goes into (output.folder).")
+    @Option(names = "--output", paramLabel = "DIR",
+            description = "Folder the results folder goes into (output.folder).")
     String output;
 
-    @Option(names = "--speedup", paramLabel = "K", description = "Simulated seconds per wall second (simulation.speedup).")
+    @Option(names = "--speedup", paramLabel = "K",
+            description = "Simulated seconds per wall second (simulation.speedup).")
     String speedup;
 
     @Option(names = "--seed", paramLabel = "S", description = "Root random seed (simulation.seed).")

@@ -11,9 +11,9 @@ import org.ardusim.experiment.collision.CollisionEvent;
  * {@code run}'s status on standard error. On a terminal ({@link ConsoleLine#terminal()}) one line redrawn in
  * place: the wait for the UAVs to be ready to arm, then the test's {@link ExperimentProgress#statusLine()} (state,
  * simulated time, UAVs flying, waypoints reached of total, collisions, estimated time left); the start of the
- * test, collisions, notices (ports moved), the test's last progress line and the end stay printed. Elsewhere (a pipe, a file, CI) plain lines:
- * every state change, every notice and collision, and a progress line every {@code everyS} wall seconds (0:
- * none).
+ * test, collisions, notices (ports moved), the test's last progress line and the end stay printed. Elsewhere (a
+ * pipe, a file, CI) plain lines: every state change, every notice and collision, and a progress line every
+ * {@code everyS} wall seconds (0: none).
  */
 final class StatusLine implements ExperimentListener {
     private final ConsoleLine console;

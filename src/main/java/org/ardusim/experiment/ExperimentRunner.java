@@ -855,7 +855,8 @@ public final class ExperimentRunner {
             }
             leftS = 0;
             for (Telemetry tm : snapshot) {
-                boolean known = tm.hasPosition() && Double.isFinite(tm.latitudeDeg()) && Double.isFinite(tm.altitudeRelM());
+                boolean known = tm.hasPosition() && Double.isFinite(tm.latitudeDeg())
+                        && Double.isFinite(tm.altitudeRelM());
                 leftS = Math.max(leftS, missions.secondsLeft(tm.uavId(), known ? new GeoPoint(tm.latitudeDeg(),
                         tm.longitudeDeg(), tm.altitudeRelM()) : null, tm.currentWaypoint(), tm.flying()));
             }

@@ -20,7 +20,8 @@ class BatchProgressTest {
         assertThat(p.line()).isEqualTo("run 17/64 · 1 running · 2 failed · eta 48 min");
         assertThat(BatchProgress.of(16, 64, true, 2, 960, 75).etaS()).as("a run longer than the mean: 0 left for it")
                 .isEqualTo(47 * 60.0);
-        assertThat(BatchProgress.of(1, 8, true, 0, 8, 3).line()).isEqualTo("run 2/8 · 1 running · 0 failed · eta 53 s");
+        assertThat(BatchProgress.of(1, 8, true, 0, 8, 3).line())
+                .isEqualTo("run 2/8 · 1 running · 0 failed · eta 53 s");
     }
 
     @Test

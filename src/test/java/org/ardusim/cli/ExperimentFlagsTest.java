@@ -2,9 +2,6 @@ package org.ardusim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -30,23 +27,6 @@ import picocli.CommandLine.Model.OptionSpec;
 class ExperimentFlagsTest {
     @TempDir
     Path dir;
-
-    private record Outcome(int code, String err) {
-    }
-
-    private static synchronized Outcome run(String... args) {
-        PrintStream oldOut = System.out;
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        try {
-            System.setOut(new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8));
-            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-            return new Outcome(Main.execute(args), err.toString(StandardCharsets.UTF_8));
-        } finally {
-            System.setOut(oldOut);
-            System.setErr(oldErr);
-        }
-    }
 
     private static Set<String> optionNames(CommandSpec spec) {
         Set<String> names = new TreeSet<>();
@@ -122,7 +102,7 @@ class ExperimentFlagsTest {
                 List.of("--set", "noequals"), "--set needs KEY=VALUE, got 'noequals'");
         for (var c : cases.entrySet()) {
             String[] args = java.util.stream.Stream.concat(first.stream(), c.getKey().stream()).toArray(String[]::new);
-            Outcome o = run(args);
+            Captured o = Captured.run(args);
             assertThat(o.code()).as("%s", List.of(args)).isEqualTo(Main.EXIT_USAGE);
             assertThat(o.err().lines()).as("%s", List.of(args)).hasSize(1);
             assertThat(o.err()).as("%s", List.of(args)).startsWith("ardusim " + role + ": ").contains(c.getValue())
@@ -132,11 +112,11 @@ class ExperimentFlagsTest {
 
     @Test
     void theGuiRefusesAMissingConfigurationFileOrMissionFolderBeforeAnyWindow() {
-        Outcome noFile = run("gui", "--config", dir.resolve("none.json").toString());
+        Captured noFile = Captured.run("gui", "--config", dir.resolve("none.json").toString());
         assertThat(noFile.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(noFile.err().lines()).containsExactly("ardusim gui: " + dir.resolve("none.json")
                 + ": no such configuration file");
-        Outcome noMissions = run("gui", "--missions", dir.resolve("nowhere").toString());
+        Captured noMissions = Captured.run("gui", "--missions", dir.resolve("nowhere").toString());
         assertThat(noMissions.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(noMissions.err().lines()).containsExactly("ardusim gui: missions.path: no such file or folder: "
                 + dir.resolve("nowhere"));
@@ -145,7 +125,7 @@ class ExperimentFlagsTest {
     @Test
     void aBatchFlagOnAKeyTheSweepVariesIsRefusedInOneLine() throws Exception {
         Path batch = Files.writeString(dir.resolve("sweep.json"), "{\"vary\": {\"uavs.count\": [1, 2]}}");
-        Outcome o = run("batch", batch.toString(), "--uavs", "3");
+        Captured o = Captured.run("batch", batch.toString(), "--uavs", "3");
         assertThat(o.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(o.err().lines()).containsExactly("ardusim batch: " + batch
                 + ": uavs.count is varied by the batch file and set on the command line: keep one of them");

@@ -2,9 +2,6 @@ package org.ardusim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -31,27 +28,15 @@ class SitlPortsTest {
         BackendRuns on = BackendRuns.on(Backend.SITL);
         try (HeldPort held = HeldPort.udp(15, 4)) {   // instance 1's RC input of the block at B
             int b = held.port();
-            PrintStream oldOut = System.out;
-            PrintStream oldErr = System.err;
-            ByteArrayOutputStream out = new ByteArrayOutputStream();
-            ByteArrayOutputStream err = new ByteArrayOutputStream();
-            int code;
-            try {
-                System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
-                System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-                code = Main.execute("run", "--backend", "sitl", "--sitl", Sitl.path(), "--missions", "missions/ten",
-                        "--uavs", "2", "--speedup", "4", "--time-limit", "10", "--set", "uavs.basePort=" + b,
-                        "--output", dir.toString());
-            } finally {
-                System.setOut(oldOut);
-                System.setErr(oldErr);
-            }
-            String errText = err.toString(StandardCharsets.UTF_8);
-            assertThat(code).as(errText).isZero();
+            Captured o = Captured.run("run", "--backend", "sitl", "--sitl", Sitl.path(), "--missions",
+                    "missions/ten", "--uavs", "2", "--speedup", "4", "--time-limit", "10", "--set",
+                    "uavs.basePort=" + b, "--output", dir.toString());
+            String errText = o.err();
+            assertThat(o.code()).as(errText).isZero();
             List<String> notices = errText.lines().filter(l -> l.contains(" busy")).toList();
             assertThat(notices).containsExactly("port " + (b + 15) + " busy: vehicles on " + (b + 20) + ", "
                     + (b + 30));
-            Path folder = Path.of(out.toString(StandardCharsets.UTF_8).trim());
+            Path folder = Path.of(o.out().trim());
             assertThat(Files.readString(folder.resolve("run.log"))).contains(notices.get(0));
             for (int i = 0; i < 2; i++) {   // SITL's own word on where it listened (AP_HAL_SITL UARTDriver)
                 assertThat(Files.readString(folder.resolve("sitl-" + i + ".log"))).as("instance " + i)

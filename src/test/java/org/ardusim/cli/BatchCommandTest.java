@@ -2,9 +2,6 @@ package org.ardusim.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -18,19 +15,6 @@ class BatchCommandTest {
     @TempDir
     Path dir;
 
-    private static synchronized int run(ByteArrayOutputStream err, String... args) {
-        PrintStream oldOut = System.out;
-        PrintStream oldErr = System.err;
-        try {
-            System.setOut(new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8));
-            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-            return Main.execute(args);
-        } finally {
-            System.setOut(oldOut);
-            System.setErr(oldErr);
-        }
-    }
-
     @Test
     @Timeout(180)
     void aTwoByTwoSweepWithTwoRepetitionsGivesEightFoldersAndAnEightRowIndex() throws Exception {
@@ -42,10 +26,9 @@ class BatchCommandTest {
                  "repetitions": 2}
                 """);
         Path out = dir.resolve("out");
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = run(err, "batch", batch.toString(), "--output", out.toString(), "--base-port", "0");
-        assertThat(code).as(err.toString(StandardCharsets.UTF_8)).isZero();
-        List<String> lines = err.toString(StandardCharsets.UTF_8).lines().toList();
+        Captured c = Captured.run("batch", batch.toString(), "--output", out.toString(), "--base-port", "0");
+        assertThat(c.code()).as(c.err()).isZero();
+        List<String> lines = c.err().lines().toList();
         assertThat(lines).as("no terminal: plain lines, no carriage return").noneMatch(l -> l.contains("\r"));
         assertThat(lines.get(0)).isEqualTo("run 1/8 · 1 running · 0 failed: radio.model=UNRESTRICTED, "
                 + "collision.distanceM=5, repetition 0");
@@ -78,9 +61,8 @@ class BatchCommandTest {
                 + " \"vary\": {\"missions.path\": [\"" + bad.toString().replace("\\", "\\\\")
                 + "\", \"missions/single-square.waypoints\"]}}");
         Path out = dir.resolve("out");
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = run(err, "batch", batch.toString(), "--output", out.toString(), "--base-port", "0");
-        assertThat(code).isEqualTo(1);
+        Captured c = Captured.run("batch", batch.toString(), "--output", out.toString(), "--base-port", "0");
+        assertThat(c.code()).isEqualTo(1);
         List<String> index = Files.readAllLines(out.resolve("index.csv"));
         assertThat(index).hasSize(3);
         assertThat(index.get(1)).contains(",FAILED,").contains("bad.waypoints:3");
@@ -91,9 +73,9 @@ class BatchCommandTest {
     void aBadBatchFileIsAUsageErrorInOneLine() throws Exception {
         Path batch = dir.resolve("sweep.json");
         Files.writeString(batch, "{\"vary\": {\"radio.modle\": [\"UNRESTRICTED\"]}}");
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        assertThat(run(err, "batch", batch.toString())).isEqualTo(Main.EXIT_USAGE);
-        assertThat(err.toString(StandardCharsets.UTF_8).lines()).hasSize(1).first().asString()
+        Captured c = Captured.run("batch", batch.toString());
+        assertThat(c.code()).isEqualTo(Main.EXIT_USAGE);
+        assertThat(c.err().lines()).hasSize(1).first().asString()
                 .contains("radio.modle").contains("radio.model");
     }
 }

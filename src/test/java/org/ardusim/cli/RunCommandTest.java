@@ -22,36 +22,22 @@ class RunCommandTest {
     @TempDir
     Path dir;
 
-    private record Outcome(int code, String out, String err) {
-        String lastErrLine() {
-            List<String> l = err.lines().toList();
-            return l.isEmpty() ? "" : l.get(l.size() - 1);
-        }
+    private static Captured run(String... args) {
+        return Captured.run(args);
     }
 
-    private static synchronized Outcome run(String... args) {
-        PrintStream oldOut = System.out;
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        try {
-            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
-            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-            int code = Main.execute(args);
-            return new Outcome(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
-        } finally {
-            System.setOut(oldOut);
-            System.setErr(oldErr);
-        }
+    private static String lastErrLine(Captured o) {
+        List<String> l = o.err().lines().toList();
+        return l.isEmpty() ? "" : l.get(l.size() - 1);
     }
 
-    private static void noStackTrace(Outcome o) {
+    private static void noStackTrace(Captured o) {
         assertThat(o.err()).doesNotContain("\tat ").doesNotContain("Exception");
     }
 
     @Test
     void badConfigValueIsAUsageErrorInOneLine() {
-        Outcome o = run("run", "--uavs", "0", "--output", dir.toString());
+        Captured o = run("run", "--uavs", "0", "--output", dir.toString());
         assertThat(o.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(o.err().lines()).containsExactly("ardusim run: uavs.count must be 1..1000, got 0");
         noStackTrace(o);
@@ -59,14 +45,14 @@ class RunCommandTest {
 
     @Test
     void missingMissionsAndUnknownKeysAreNamed() {
-        Outcome o = run("run", "--missions", dir.resolve("nowhere").toString(), "--set", "radio.rnageM=3");
+        Captured o = run("run", "--missions", dir.resolve("nowhere").toString(), "--set", "radio.rnageM=3");
         assertThat(o.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(o.err().lines()).hasSize(1);
         assertThat(o.err()).contains("radio.rnageM").contains("radio.rangeM");
-        Outcome missing = run("run", "--missions", dir.resolve("nowhere").toString());
+        Captured missing = run("run", "--missions", dir.resolve("nowhere").toString());
         assertThat(missing.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(missing.err()).contains("missions.path: no such file or folder");
-        Outcome noConfig = run("run", "--config", dir.resolve("none.json").toString());
+        Captured noConfig = run("run", "--config", dir.resolve("none.json").toString());
         assertThat(noConfig.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(noConfig.err()).contains("none.json: no such configuration file");
     }
@@ -75,9 +61,9 @@ class RunCommandTest {
     void malformedMissionIsRefusedWithItsLineNumber() throws Exception {
         Path bad = dir.resolve("bad.waypoints");
         Files.writeString(bad, "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t39.482\t-0.346\t0\t1\n1\t0\t3\t22\t0\t0\n");
-        Outcome o = run("run", "--missions", bad.toString(), "--output", dir.resolve("out").toString());
+        Captured o = run("run", "--missions", bad.toString(), "--output", dir.resolve("out").toString());
         assertThat(o.code()).isEqualTo(RunCommand.EXIT_FAILED);
-        assertThat(o.lastErrLine()).startsWith("ardusim run: ").contains("bad.waypoints:3");
+        assertThat(lastErrLine(o)).startsWith("ardusim run: ").contains("bad.waypoints:3");
         assertThat(o.err().lines()).hasSize(1);
         assertThat(dir.resolve("out")).doesNotExist();
         noStackTrace(o);
@@ -85,9 +71,9 @@ class RunCommandTest {
 
     @Test
     void unknownProtocolIsNamedWithTheKnownOnes() {
-        Outcome o = run("run", "--protocol", "warp", "--output", dir.toString());
+        Captured o = run("run", "--protocol", "warp", "--output", dir.toString());
         assertThat(o.code()).isEqualTo(RunCommand.EXIT_FAILED);
-        assertThat(o.lastErrLine()).contains("unknown protocol 'warp'").contains("mission");
+        assertThat(lastErrLine(o)).contains("unknown protocol 'warp'").contains("mission");
         noStackTrace(o);
     }
 
@@ -96,10 +82,10 @@ class RunCommandTest {
     void portInUseIsOneLineNamingThePort() throws Exception {
         try (ServerSocket taken = new ServerSocket(0, 1, InetAddress.getByName("127.0.0.1"))) {
             int port = taken.getLocalPort();
-            Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--base-port",
+            Captured o = run("run", "--missions", "missions/single-square.waypoints", "--base-port",
                     String.valueOf(port), "--output", dir.toString());
             assertThat(o.code()).isEqualTo(RunCommand.EXIT_FAILED);
-            assertThat(o.lastErrLine()).startsWith("ardusim run: ").contains(String.valueOf(port));
+            assertThat(lastErrLine(o)).startsWith("ardusim run: ").contains(String.valueOf(port));
             noStackTrace(o);
         }
         try (var files = Files.list(dir)) {
@@ -112,7 +98,7 @@ class RunCommandTest {
     void aBusyBlockMovesTheRunToTheNextFreeBlockAndSaysSoInOneLine() throws Exception {
         try (HeldPort held = HeldPort.withFreeBlocksAfter(3)) {
             int p = held.port();
-            Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--speedup", "10",
+            Captured o = run("run", "--missions", "missions/single-square.waypoints", "--speedup", "10",
                     "--set", "uavs.basePort=" + p, "--output", dir.toString());
             assertThat(o.code()).as(o.err()).isZero();
             List<String> notices = o.err().lines().filter(l -> l.contains(" busy")).toList();
@@ -133,11 +119,11 @@ class RunCommandTest {
     @Timeout(60)
     void aPinnedBasePortThatIsBusyFailsInOneLineSayingItIsPinned() throws Exception {
         try (HeldPort held = HeldPort.withFreeBlocksAfter(1)) {
-            Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--base-port",
+            Captured o = run("run", "--missions", "missions/single-square.waypoints", "--base-port",
                     String.valueOf(held.port()), "--output", dir.toString());
             assertThat(o.code()).isEqualTo(RunCommand.EXIT_FAILED);
             assertThat(o.err().lines().filter(l -> l.startsWith("ardusim run: "))).hasSize(1);
-            assertThat(o.lastErrLine()).isEqualTo("ardusim run: cannot start the vehicles: cannot listen on 127.0.0.1:"
+            assertThat(lastErrLine(o)).isEqualTo("ardusim run: cannot start the vehicles: cannot listen on 127.0.0.1:"
                     + held.port() + ": port in use (the base port is pinned: choose a free one, or leave --base-port "
                     + "out so that the run takes the next free block)");
             assertThat(o.err()).doesNotContain(" busy: vehicle");
@@ -150,11 +136,11 @@ class RunCommandTest {
 
     @Test
     void missingSitlBinaryIsOneLineSayingWhereToGetIt() {
-        Outcome o = run("run", "--backend", "sitl", "--sitl", dir.resolve("arducopter").toString(), "--missions",
+        Captured o = run("run", "--backend", "sitl", "--sitl", dir.resolve("arducopter").toString(), "--missions",
                 "missions/single-square.waypoints", "--output", dir.toString());
         assertThat(o.code()).as("bad input, found before anything starts").isEqualTo(Main.EXIT_USAGE);
         assertThat(o.err().lines()).hasSize(1);
-        assertThat(o.lastErrLine()).startsWith("ardusim run: uavs.sitlBinary: ArduCopter SITL binary not found")
+        assertThat(lastErrLine(o)).startsWith("ardusim run: uavs.sitlBinary: ArduCopter SITL binary not found")
                 .contains(dir.resolve("arducopter") + " (does not exist)").contains("--sitl PATH")
                 .contains("ARDUSIM_SITL").contains("firmware.ardupilot.org");
         noStackTrace(o);
@@ -208,7 +194,7 @@ class RunCommandTest {
     @Test
     @Timeout(120)
     void aGoodRunExitsZeroAndPrintsItsResultsFolder() throws Exception {
-        Outcome o = run("run", "--missions", "missions/single-square.waypoints", "--speedup", "10", "--base-port",
+        Captured o = run("run", "--missions", "missions/single-square.waypoints", "--speedup", "10", "--base-port",
                 "0", "--output", dir.toString(), "--seed", "7", "--status-every", "0.5");
         assertThat(o.code()).as(o.err()).isZero();
         Path folder = Path.of(o.out().trim());

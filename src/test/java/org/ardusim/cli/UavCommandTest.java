@@ -5,7 +5,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
-import org.ardusim.cli.UavCliSupport.Outcome;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -16,7 +15,7 @@ class UavCommandTest {
     @TempDir
     Path dir;
 
-    private static void assertOneLine(Outcome o) {
+    private static void assertOneLine(Captured o) {
         assertThat(o.code()).isNotZero();
         assertThat(o.err().strip()).doesNotContain("\n").doesNotContain("Exception").startsWith("ardusim uav: ");
         assertThat(o.out()).isEmpty();
@@ -24,7 +23,7 @@ class UavCommandTest {
 
     @Test
     void aMissingBroadcastAddressIsOneLineSayingWhatToSet() {
-        Outcome o = UavCliSupport.run("uav", "--uav-id", "1", "--start-now");
+        Captured o = Captured.run("uav", "--uav-id", "1", "--start-now");
         assertOneLine(o);
         assertThat(o.code()).isEqualTo(Main.EXIT_USAGE);
         assertThat(o.err()).contains("radio broadcast address missing: set --broadcast to your WiFi subnet's "
@@ -33,7 +32,7 @@ class UavCommandTest {
 
     @Test
     void aBroadcastAddressThatIsNotAnIpIsRefusedWithoutALookup() {
-        Outcome o = UavCliSupport.run("uav", "--uav-id", "1", "--broadcast", "wifi.example", "--start-now");
+        Captured o = Captured.run("uav", "--uav-id", "1", "--broadcast", "wifi.example", "--start-now");
         assertOneLine(o);
         assertThat(o.err()).contains("'wifi.example' is not an IPv4 address");
     }
@@ -41,7 +40,7 @@ class UavCommandTest {
     @Test
     void aBadUavIdIsOneLine() {
         for (String bad : new String[] {"-1", "x7", "70000"}) {
-            Outcome o = UavCliSupport.run("uav", "--uav-id", bad, "--broadcast", "127.0.0.1", "--start-now");
+            Captured o = Captured.run("uav", "--uav-id", bad, "--broadcast", "127.0.0.1", "--start-now");
             assertOneLine(o);
             assertThat(o.code()).as(bad).isEqualTo(Main.EXIT_USAGE);
             assertThat(o.err()).as(bad).contains("UAV id must be");
@@ -51,7 +50,7 @@ class UavCommandTest {
     @Test
     void aMissingSerialPortIsOneLineListingThePortsThatExist() throws Exception {
         Path mission = Files.copy(Path.of("missions/single-square.waypoints"), dir.resolve("m.waypoints"));
-        Outcome o = UavCliSupport.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1", "--radio-port", "14651",
+        Captured o = Captured.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1", "--radio-port", "14651",
                 "--serial", dir.resolve("ttyMISSING").toString(), "--missions", mission.toString(),
                 "--output", dir.resolve("out").toString(), "--start-now");
         assertOneLine(o);
@@ -62,7 +61,7 @@ class UavCommandTest {
 
     @Test
     void aMissingMissionIsOneLine() {
-        Outcome o = UavCliSupport.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1",
+        Captured o = Captured.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1",
                 "--missions", dir.resolve("nope.waypoints").toString(), "--start-now");
         assertOneLine(o);
         assertThat(o.err()).contains("no such file or folder");
@@ -74,7 +73,7 @@ class UavCommandTest {
         try (java.net.DatagramSocket probe = new java.net.DatagramSocket(0, java.net.InetAddress.getLoopbackAddress())) {
             port = probe.getLocalPort();
         }
-        Outcome o = UavCliSupport.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1", "--control-port",
+        Captured o = Captured.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1", "--control-port",
                 String.valueOf(port), "--serial", dir.resolve("ttyNone").toString(), "--protocol", "followme");
         assertThat(o.code()).isEqualTo(1);
         assertThat(o.err()).contains("built-in key").contains("--control-key");
@@ -84,7 +83,7 @@ class UavCommandTest {
     @Test
     void aConfigFileWithAnUnknownUavKeyIsRefused() throws Exception {
         Path cfg = Files.writeString(dir.resolve("uav.json"), "{\"uav\": {\"id\": 3, \"colour\": \"red\"}}");
-        Outcome o = UavCliSupport.run("uav", "--config", cfg.toString());
+        Captured o = Captured.run("uav", "--config", cfg.toString());
         assertOneLine(o);
         assertThat(o.err()).contains("unknown key uav.colour");
     }

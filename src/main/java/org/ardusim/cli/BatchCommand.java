@@ -13,6 +13,10 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import org.ardusim.experiment.ExperimentException;
+import org.ardusim.experiment.ExperimentListener;
+import org.ardusim.experiment.ExperimentProgress;
+import org.ardusim.experiment.ExperimentState;
+import org.ardusim.experiment.ReadinessProgress;
 import org.ardusim.experiment.ExperimentRunner;
 import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.Sweep;
@@ -44,13 +48,8 @@ final class BatchCommand implements Callable<Integer> {
     @Parameters(paramLabel = "FILE", description = "The batch file.")
     Path file;
 
-    @Option(names = "--output", paramLabel = "DIR",
-            description = "Folder for every run's results folder and index.csv (output.folder of each run).")
-    String output;
-
-    @Option(names = "--base-port", paramLabel = "PORT", defaultValue = "5760",
-            description = "TCP port of vehicle 0; 0 = any free ports (default ${DEFAULT-VALUE}).")
-    int basePort;
+    @CommandLine.Mixin
+    ExperimentFlags flags;
 
     @Override
     public Integer call() {
@@ -58,20 +57,12 @@ final class BatchCommand implements Callable<Integer> {
         ConsoleLog.warningsOnly();
         Sweep sweep;
         try {
-            sweep = Sweep.load(file);
-            if (output != null) {
-                List<Sweep.Run> runs = new ArrayList<>();
-                for (Sweep.Run r : sweep.runs()) {
-                    runs.add(new Sweep.Run(r.index(), r.values(), r.repetition(),
-                            r.config().with("output.folder", output)));
-                }
-                sweep = new Sweep(runs, sweep.parameters());
-            }
+            sweep = Sweep.load(file, flags.overrides());
         } catch (ConfigException e) {
             err.println("ardusim batch: " + RunCommand.singleLine(String.join("; ", e.problems())));
             return Main.EXIT_USAGE;
         }
-        Path outDir = Path.of(output != null ? output : sweep.runs().get(0).config().output().folder());
+        Path outDir = Path.of(sweep.runs().get(0).config().output().folder());
         AtomicBoolean interrupted = new AtomicBoolean();
         AtomicReference<ExperimentRunner> current = new AtomicReference<>();
         CtrlC ctrlC = CtrlC.onSignal("batch", () -> {
@@ -83,15 +74,45 @@ final class BatchCommand implements Callable<Integer> {
         });
         List<String> rows = new ArrayList<>();
         rows.add(header(sweep));
-        boolean anyFailed = false;
+        ConsoleLine console = new ConsoleLine(err, ConsoleLine.terminal());
+        int total = sweep.runs().size();
+        int done = 0;
+        int failed = 0;
+        double doneS = 0;
         try {
             for (Sweep.Run run : sweep.runs()) {
                 if (interrupted.get()) {
                     break;
                 }
-                err.printf(Locale.ROOT, "run %d/%d %s repetition %d%n", run.index() + 1, sweep.runs().size(),
-                        run.values(), run.repetition());
-                ExperimentRunner runner = new ExperimentRunner(run.config()).basePort(basePort);
+                long startNanos = System.nanoTime();
+                int doneBefore = done;
+                int failedBefore = failed;
+                double doneSBefore = doneS;
+                java.util.function.Supplier<BatchProgress> now = () -> BatchProgress.of(doneBefore, total, true,
+                        failedBefore, doneSBefore, (System.nanoTime() - startNanos) / 1e9);
+                console.keep(now.get().line() + ": " + describe(run));
+                ExperimentRunner runner = new ExperimentRunner(run.config()).portRule(flags.portRule());
+                runner.machine().addListener(new ExperimentListener() {
+                    @Override
+                    public void notice(String line) {
+                        console.keep("  " + line);
+                    }
+
+                    @Override
+                    public void stateChanged(ExperimentState from, ExperimentState to) {
+                        console.update(now.get().line());
+                    }
+
+                    @Override
+                    public void readiness(ReadinessProgress p) {
+                        console.update(now.get().line());
+                    }
+
+                    @Override
+                    public void progress(ExperimentProgress p) {
+                        console.update(now.get().line());
+                    }
+                });
                 current.set(runner);
                 if (interrupted.get()) {
                     runner.stop("interrupted by a signal (Ctrl-C)");
@@ -106,11 +127,16 @@ final class BatchCommand implements Callable<Integer> {
                     r = new RunResult(Outcome.FAILED, "internal error: " + Main.oneLine(e),
                             java.util.Optional.empty(), java.util.Optional.empty());
                 }
-                err.println("  " + r.outcome() + " — " + r.reason());
-                anyFailed |= !r.outcome().ranToItsEnd() && r.outcome() != Outcome.INTERRUPTED;
+                console.keep("  " + r.outcome() + " — " + r.reason());
+                done++;
+                doneS += (System.nanoTime() - startNanos) / 1e9;
+                if (!r.outcome().ranToItsEnd() && r.outcome() != Outcome.INTERRUPTED) {
+                    failed++;
+                }
                 rows.add(row(sweep, run, r));
                 writeIndex(outDir, rows);
             }
+            console.keep(BatchProgress.of(done, total, false, failed, doneS, 0).line());
             System.out.println(outDir.resolve(INDEX).toAbsolutePath());
             System.out.flush();
         } catch (IOException e) {
@@ -122,7 +148,15 @@ final class BatchCommand implements Callable<Integer> {
         if (interrupted.get()) {
             return RunCommand.EXIT_INTERRUPTED;
         }
-        return anyFailed ? 1 : 0;
+        return failed > 0 ? 1 : 0;
+    }
+
+    /** What a run varies: {@code radio.model=FIXED_RANGE, uavs.count=4, repetition 1}. */
+    static String describe(Sweep.Run run) {
+        List<String> parts = new ArrayList<>();
+        run.values().forEach((k, v) -> parts.add(k + "=" + v));
+        parts.add("repetition " + run.repetition());
+        return String.join(", ", parts);
     }
 
     private static String header(Sweep sweep) {

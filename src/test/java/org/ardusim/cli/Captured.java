@@ -4,15 +4,13 @@ import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 
-/** Runs {@link Main#execute} capturing standard output and error (tests of the uav role). */
-final class UavCliSupport {
-    record Outcome(int code, String out, String err) {
-    }
+/**
+ * One command line run in this JVM ({@link Main#execute}) with standard output and error captured: its exit code
+ * and what it printed. One at a time (the streams are the JVM's).
+ */
+record Captured(int code, String out, String err) {
 
-    private UavCliSupport() {
-    }
-
-    static synchronized Outcome run(String... args) {
+    static synchronized Captured run(String... args) {
         PrintStream oldOut = System.out;
         PrintStream oldErr = System.err;
         ByteArrayOutputStream out = new ByteArrayOutputStream();
@@ -21,7 +19,7 @@ final class UavCliSupport {
             System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
             System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
             int code = Main.execute(args);
-            return new Outcome(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+            return new Captured(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
         } finally {
             System.setOut(oldOut);
             System.setErr(oldErr);

@@ -34,7 +34,7 @@ import org.ardusim.experiment.output.PathSample;
 import org.ardusim.experiment.output.ReportText;
 import org.ardusim.experiment.output.RunSummary;
 import org.ardusim.experiment.output.UavResult;
-import org.ardusim.gui.map.UavPalette;
+import org.ardusim.plot.UavPalette;
 import org.jfree.chart.ChartFactory;
 import org.jfree.chart.ChartPanel;
 import org.jfree.chart.JFreeChart;

@@ -17,7 +17,7 @@ import javax.swing.table.DefaultTableCellRenderer;
 import javax.swing.table.TableRowSorter;
 import org.ardusim.gui.map.MapSnapshot;
 import org.ardusim.gui.map.MapSource;
-import org.ardusim.gui.map.UavPalette;
+import org.ardusim.plot.UavPalette;
 
 /**
  * The UAV status table (id, position, altitude, speed, heading, mode, battery, protocol state), sortable by any

@@ -71,6 +71,14 @@ class LayeringTest {
     }
 
     @Test
+    void picturesAreHeadlessAndNeutral() {
+        forbid("org.ardusim.plot", "javax.swing..", "org.ardusim.gui..", "org.ardusim.cli..",
+                "org.ardusim.experiment..", "org.ardusim.protocol..", "org.ardusim.vehicle..", "org.ardusim.sitl..",
+                "org.ardusim.copter..", "org.ardusim.link..", "org.ardusim.radio..", "org.ardusim.mavlink..",
+                "java.net..");
+    }
+
+    @Test
     void nothingImportsTheGui() {
         noClasses().that().resideOutsideOfPackages("org.ardusim.gui..", "org.ardusim.cli..")
                 .should().dependOnClassesThat().resideInAPackage("org.ardusim.gui..")

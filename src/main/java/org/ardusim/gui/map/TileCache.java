@@ -21,6 +21,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import javax.imageio.ImageIO;
+import org.ardusim.plot.TileKey;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -146,8 +147,7 @@ public final class TileCache implements AutoCloseable {
     }
 
     Path file(TileKey k) {
-        return source.serverCacheDir().resolve(Integer.toString(k.z())).resolve(Integer.toString(k.x()))
-                .resolve(k.y() + ".png");
+        return source.folder().file(k);
     }
 
     private void load(TileKey key) {
@@ -183,20 +183,11 @@ public final class TileCache implements AutoCloseable {
     }
 
     private BufferedImage readDisk(TileKey key) {
-        Path f = file(key);
-        if (!Files.isRegularFile(f)) {
-            return null;
+        BufferedImage img = source.folder().read(key);
+        if (img != null) {
+            diskHits.incrementAndGet();
         }
-        try {
-            BufferedImage img = ImageIO.read(f.toFile());
-            if (img != null) {
-                diskHits.incrementAndGet();
-            }
-            return img;
-        } catch (IOException e) {
-            LOG.debug("unreadable cached tile {}: {}", f, e.toString());
-            return null;
-        }
+        return img;
     }
 
     private BufferedImage fetch(TileKey key) {

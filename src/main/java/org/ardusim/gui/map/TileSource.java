@@ -1,9 +1,9 @@
 package org.ardusim.gui.map;
 
 import java.nio.file.Path;
-import java.util.Locale;
 import java.util.Objects;
 import java.util.Optional;
+import org.ardusim.plot.TileFolder;
 
 /**
  * Where map tiles come from: a URL template with {@code {z}}, {@code {x}} and {@code {y}} (the slippy-map
@@ -16,9 +16,9 @@ import java.util.Optional;
  */
 public record TileSource(Optional<String> urlTemplate, String attribution, String userAgent, Path cacheDir) {
     /** The standard OpenStreetMap tile server. */
-    public static final String OSM_TEMPLATE = "https://tile.openstreetmap.org/{z}/{x}/{y}.png";
+    public static final String OSM_TEMPLATE = TileFolder.OSM_TEMPLATE;
     /** Required by the OpenStreetMap tile usage policy wherever its tiles are shown. */
-    public static final String OSM_ATTRIBUTION = "© OpenStreetMap contributors";
+    public static final String OSM_ATTRIBUTION = TileFolder.OSM_ATTRIBUTION;
     private static final String USER_AGENT = "ArduSim/0.1 (multi-UAV simulator)";
 
     public TileSource {
@@ -50,16 +50,8 @@ public record TileSource(Optional<String> urlTemplate, String attribution, Strin
 
     /** As configured by {@code -Dardusim.tiles=off|URL-template} or {@code ARDUSIM_TILES}; OSM by default. */
     public static TileSource fromEnvironment() {
-        String v = System.getProperty("ardusim.tiles", System.getenv("ARDUSIM_TILES"));
-        if (v == null || v.isBlank()) {
-            return openStreetMap();
-        }
-        if (v.trim().equalsIgnoreCase("off") || v.trim().equalsIgnoreCase("none")) {
-            return disabled();
-        }
-        String t = v.trim();
-        return new TileSource(Optional.of(t), t.contains("openstreetmap.org") ? OSM_ATTRIBUTION : "", USER_AGENT,
-                defaultCacheDir());
+        return TileFolder.configuredTemplate().map(t -> new TileSource(Optional.of(t), TileFolder.attributionOf(t),
+                USER_AGENT, defaultCacheDir())).orElseGet(TileSource::disabled);
     }
 
     public boolean enabled() {
@@ -73,29 +65,18 @@ public record TileSource(Optional<String> urlTemplate, String attribution, Strin
                 .replace("{y}", Integer.toString(y));
     }
 
-    /**
-     * The cache folder of this template: tiles of different servers never mix.
-     */
+    /** The cache folder of this template: tiles of different servers never mix. */
     public Path serverCacheDir() {
-        String key = urlTemplate.map(t -> Integer.toHexString(t.hashCode())).orElse("none");
-        String host = urlTemplate.map(t -> t.replaceFirst("^[a-zA-Z]+://", "").replaceFirst("[/:].*$", ""))
-                .orElse("none").replaceAll("[^A-Za-z0-9.-]", "_");
-        return cacheDir.resolve(host + "-" + key);
+        return folder().dir();
     }
 
-    /** {@code $XDG_CACHE_HOME/ardusim/tiles}, {@code ~/Library/Caches/ArduSim/tiles}, {@code %LOCALAPPDATA%\ArduSim\tiles} or {@code ~/.cache/ardusim/tiles}. */
+    /** The disk cache of this template's tiles (the headless results pictures read it too). */
+    public TileFolder folder() {
+        return new TileFolder(TileFolder.of(urlTemplate.orElse("none"), cacheDir).dir(), attribution);
+    }
+
+    /** The cache folder shared by every tile server (see {@link TileFolder#defaultCacheDir()}). */
     public static Path defaultCacheDir() {
-        String os = System.getProperty("os.name", "").toLowerCase(Locale.ROOT);
-        String home = System.getProperty("user.home", ".");
-        if (os.contains("win")) {
-            String local = System.getenv("LOCALAPPDATA");
-            return Path.of(local != null ? local : home, "ArduSim", "tiles");
-        }
-        if (os.contains("mac")) {
-            return Path.of(home, "Library", "Caches", "ArduSim", "tiles");
-        }
-        String xdg = System.getenv("XDG_CACHE_HOME");
-        return (xdg != null && !xdg.isBlank() ? Path.of(xdg) : Path.of(home, ".cache")).resolve("ardusim")
-                .resolve("tiles");
+        return TileFolder.defaultCacheDir();
     }
 }

@@ -1,5 +1,7 @@
 package org.ardusim.gui.map;
 
+import org.ardusim.plot.Viewport;
+
 import static org.assertj.core.api.Assertions.assertThat;
 
 import com.sun.net.httpserver.HttpServer;

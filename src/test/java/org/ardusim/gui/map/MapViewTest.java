@@ -1,5 +1,7 @@
 package org.ardusim.gui.map;
 
+import org.ardusim.plot.Viewport;
+
 import org.ardusim.protocol.MapDrawing;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;

@@ -1,5 +1,8 @@
 package org.ardusim.gui.map;
 
+import org.ardusim.plot.UavPalette;
+import org.ardusim.plot.Viewport;
+
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.image.BufferedImage;

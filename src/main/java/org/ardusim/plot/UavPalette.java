@@ -1,4 +1,4 @@
-package org.ardusim.gui.map;
+package org.ardusim.plot;
 
 import java.awt.Color;
 

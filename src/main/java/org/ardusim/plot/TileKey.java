@@ -1,4 +1,4 @@
-package org.ardusim.gui.map;
+package org.ardusim.plot;
 
 /** One slippy-map tile: zoom level and column/row (x east, y south, from the north-west corner). */
 public record TileKey(int z, int x, int y) {

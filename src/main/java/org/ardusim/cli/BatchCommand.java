@@ -18,6 +18,7 @@ import org.ardusim.experiment.RunResult;
 import org.ardusim.experiment.Sweep;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.output.BatchIndexHtml;
 import org.ardusim.experiment.output.Outcome;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -167,5 +168,6 @@ final class BatchCommand implements Callable<Integer> {
         Path tmp = outDir.resolve(INDEX + ".tmp");
         Files.write(tmp, rows, StandardCharsets.UTF_8);
         Files.move(tmp, outDir.resolve(INDEX), StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        BatchIndexHtml.write(outDir.resolve(INDEX));
     }
 }

@@ -25,11 +25,13 @@ import org.ardusim.experiment.config.Backend;
 import org.ardusim.experiment.config.ConfigException;
 import org.ardusim.experiment.config.ConfigKeys;
 import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.experiment.output.DrawnPlot;
 import org.ardusim.experiment.output.Outcome;
 import org.ardusim.experiment.output.PathSample;
 import org.ardusim.experiment.output.RadioStatistics;
 import org.ardusim.experiment.output.ResultsFolder;
 import org.ardusim.experiment.output.ResultsWriter;
+import org.ardusim.experiment.output.RunPlots;
 import org.ardusim.experiment.output.RunSummary;
 import org.ardusim.experiment.output.UavLoss;
 import org.ardusim.experiment.output.UavResult;
@@ -39,6 +41,7 @@ import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mission.Mission;
 import org.ardusim.mission.MissionFiles;
 import org.ardusim.mission.MissionFormatException;
+import org.ardusim.plot.TileFolder;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.MapDrawing;
 import org.ardusim.protocol.Protocol;
@@ -916,8 +919,11 @@ public final class ExperimentRunner {
                 log.accept("the protocol's own result files failed: " + oneLine(e));
             }
             writer.writeSummary(summary);
+            List<DrawnPlot> plots = writer.writePlots(RunPlots.Inputs.of(summary, effective, missions, paths,
+                    writer.dir(), TileFolder.fromEnvironment()), log);
             log.accept("results written: " + writer.folder().name());
             writer.appendLog(runLog.lines());
+            writer.writeReportHtml(summary, plots);
             Path folder = writer.finish();
             return new RunResult(summary.outcome(), summary.outcomeReason(), Optional.of(folder),
                     Optional.of(summary));

@@ -1,11 +1,13 @@
 package org.ardusim.gui;
 
-import java.awt.BasicStroke;
 import java.awt.BorderLayout;
-import java.awt.Color;
 import java.awt.FlowLayout;
 import java.awt.Font;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
 import java.awt.Window;
+import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
@@ -13,11 +15,12 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
-import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.ExecutionException;
 import java.util.stream.Stream;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
+import javax.swing.JComponent;
 import javax.swing.JDialog;
 import javax.swing.JFileChooser;
 import javax.swing.JLabel;
@@ -27,40 +30,30 @@ import javax.swing.JScrollPane;
 import javax.swing.JTabbedPane;
 import javax.swing.JTextArea;
 import javax.swing.SwingWorker;
+import javax.swing.Timer;
 import javax.swing.WindowConstants;
 import org.ardusim.experiment.RunResult;
-import org.ardusim.experiment.output.PathCsv;
-import org.ardusim.experiment.output.PathSample;
 import org.ardusim.experiment.output.ReportText;
+import org.ardusim.experiment.output.RunPlots;
 import org.ardusim.experiment.output.RunSummary;
-import org.ardusim.experiment.output.UavResult;
-import org.ardusim.plot.UavPalette;
-import org.jfree.chart.ChartFactory;
+import org.ardusim.plot.ChartPicture;
+import org.ardusim.plot.Picture;
+import org.ardusim.plot.TileFolder;
 import org.jfree.chart.ChartPanel;
-import org.jfree.chart.JFreeChart;
-import org.jfree.chart.plot.CategoryPlot;
-import org.jfree.chart.plot.PlotOrientation;
-import org.jfree.chart.plot.XYPlot;
-import org.jfree.chart.renderer.category.BarRenderer;
-import org.jfree.chart.renderer.category.StandardBarPainter;
-import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
-import org.jfree.data.category.DefaultCategoryDataset;
-import org.jfree.data.xy.XYSeries;
-import org.jfree.data.xy.XYSeriesCollection;
 
 /**
- * What a run produced, at its end: the outcome, the report (as {@code report.txt} says it), plots (altitude over time per
- * UAV from the path samples, the radio's counters) and two choices for the results folder the runner has
- * already written under {@code output.folder}: <b>Save…</b> copies it into a folder you choose, <b>Discard</b>
- * deletes it. Files are read, copied and deleted off the event thread.
+ * What a run produced, at its end: the outcome, the report (as {@code report.txt} says it), the pictures of the
+ * results folder — the same {@link RunPlots} the runner wrote into {@code plots/}: the map, altitude and speed over
+ * time, the radio per UAV and the protocol's own plots; charts here are live JFreeChart panels (zoom with the
+ * wheel) — and two choices for the results folder the runner has already written under {@code output.folder}:
+ * <b>Save…</b> copies it into a folder you choose, <b>Discard</b> deletes it. Files are read, pictures built,
+ * copied and deleted off the event thread.
  */
 public final class ResultsDialog extends JDialog {
-    private static final Color PLOT_BACKGROUND = new Color(0xFAFBFC);
-    private static final Color GRID = new Color(0xDDE1E6);
     private final Path folder;
     private final JTextArea report = new JTextArea();
-    private final JPanel altitude = new JPanel(new BorderLayout());
-    private final JPanel radio = new JPanel(new BorderLayout());
+    private final JTabbedPane tabs = new JTabbedPane();
+    private final JLabel loading = new JLabel("Reading the results…", JLabel.CENTER);
     private final JButton save = new JButton("Save…");
     private final JButton discard = new JButton("Discard");
     private final JButton close = new JButton("Close");
@@ -72,7 +65,7 @@ public final class ResultsDialog extends JDialog {
         super(owner, "Results — " + result.outcome(), ModalityType.MODELESS);
         this.folder = result.folder().orElseThrow(() -> new IllegalArgumentException("no results folder"));
         setName("results");
-        RunSummary summary = result.summary().orElse(null);
+        Optional<RunSummary> summary = result.summary();
 
         JLabel head = new JLabel("<html><b>" + result.outcome() + "</b> — " + escape(result.reason())
                 + "<br><span style='color:#6a737d'>Written to " + escape(folder.toAbsolutePath().toString())
@@ -83,31 +76,13 @@ public final class ResultsDialog extends JDialog {
         report.setName("results.report");
         report.setEditable(false);
         report.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 12));
-        report.setText(summary == null ? "" : ReportText.format(summary));
+        report.setText(summary.map(ReportText::format).orElse(""));
         report.setCaretPosition(0);
 
-        altitude.setName("results.altitude");
-        altitude.add(new JLabel("Reading the flown paths…", JLabel.CENTER));
-        radio.setName("results.radio");
-        if (summary != null) {
-            radio.add(radioChart(summary.radio().total()));
-        }
-
-        JTabbedPane tabs = new JTabbedPane();
         tabs.setName("results.tabs");
         tabs.addTab("Report", new JScrollPane(report));
-        tabs.addTab("Altitude", altitude);
-        tabs.addTab("Radio", radio);
-        for (ProtocolPlot spec : PROTOCOL_PLOTS) {
-            Path csv = folder.resolve(spec.file());
-            if (Files.isRegularFile(csv)) {
-                JPanel panel = new JPanel(new BorderLayout());
-                panel.setName("results.plot." + spec.file());
-                panel.add(new JLabel("Reading " + spec.file() + "…", JLabel.CENTER));
-                tabs.addTab(spec.tab(), panel);
-                loadProtocolPlot(spec, csv, panel);
-            }
-        }
+        loading.setName("results.loading");
+        tabs.addTab("Plots", loading);
 
         save.setName("results.save");
         discard.setName("results.discard");
@@ -128,7 +103,7 @@ public final class ResultsDialog extends JDialog {
         setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
         setSize(900, 640);
         setLocationRelativeTo(owner);
-        loadAltitudes(summary == null ? List.of() : summary.uavs());
+        loadPlots(summary);
     }
 
     /** The results folder this dialog is about. */
@@ -136,7 +111,7 @@ public final class ResultsDialog extends JDialog {
         return folder;
     }
 
-    /** Whether both plots are built. Any thread. */
+    /** Whether the plots are built (their tabs added). Any thread. */
     public boolean plotsReady() {
         return plotsReady;
     }
@@ -158,175 +133,121 @@ public final class ResultsDialog extends JDialog {
 
     // ---- plots -----------------------------------------------------------------------------------------------
 
-    private void loadAltitudes(List<UavResult> uavs) {
-        new SwingWorker<XYSeriesCollection, Void>() {
+    /** A plot built off the event thread: a chart, or a picture (the map) and its image at its results-folder size. */
+    private record Built(RunPlots.Plot plot, Picture picture, BufferedImage image) {
+    }
+
+    private void loadPlots(Optional<RunSummary> summary) {
+        new SwingWorker<List<Built>, Void>() {
             @Override
-            protected XYSeriesCollection doInBackground() throws IOException {
-                XYSeriesCollection data = new XYSeriesCollection();
-                for (UavResult u : uavs) {
-                    Path csv = folder.resolve(PathCsv.fileName(u.uav()));
-                    if (!Files.isRegularFile(csv)) {
-                        continue;
-                    }
-                    XYSeries s = new XYSeries("UAV " + u.uav(), false, true);
-                    List<PathSample> path = PathCsv.read(csv);
-                    int step = Math.max(1, path.size() / 2000);   // enough points for a plot a screen wide
-                    for (int i = 0; i < path.size(); i += step) {
-                        s.add(path.get(i).timeS(), path.get(i).zM(), false);
-                    }
-                    data.addSeries(s);
+            protected List<Built> doInBackground() throws IOException {
+                RunPlots.Inputs in = RunPlots.Inputs.read(folder, summary, TileFolder.fromEnvironment());
+                List<Built> out = new ArrayList<>();
+                for (RunPlots.Plot p : RunPlots.of(in)) {
+                    Picture pic = p.draw().get();
+                    out.add(new Built(p, pic, pic instanceof ChartPicture ? null : pic.render(p.widthPx(),
+                            p.heightPx())));
                 }
-                return data;
+                return out;
             }
 
             @Override
             protected void done() {
-                altitude.removeAll();
+                int at = tabs.indexOfComponent(loading);
                 try {
-                    altitude.add(altitudeChart(get(), uavs));
+                    tabs.removeTabAt(at);
+                    for (Built b : get()) {
+                        JPanel panel = new JPanel(new BorderLayout());
+                        panel.setName("results.plot." + b.plot().name());
+                        if (b.picture() instanceof ChartPicture c) {
+                            ChartPanel cp = new ChartPanel(c.chart(), false);
+                            cp.setMouseWheelEnabled(true);
+                            panel.add(cp);
+                        } else {
+                            panel.add(new PictureView(b.picture(), b.image()));
+                        }
+                        tabs.insertTab(b.plot().title(), null, panel, b.plot().description(), at++);
+                    }
                 } catch (ExecutionException e) {
-                    altitude.add(new JLabel("Cannot read the paths: " + e.getCause().getMessage(), JLabel.CENTER));
+                    tabs.insertTab("Plots", null, new JLabel("Cannot draw the plots: " + oneLine(e.getCause()),
+                            JLabel.CENTER), null, at);
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }
-                altitude.revalidate();
-                altitude.repaint();
                 plotsReady = true;
             }
         }.execute();
     }
 
     /**
-     * A protocol result file plotted per UAV: {@code x} and {@code y} name columns of a CSV with a {@code uav}
-     * column (the built-in protocols' files; docs/gui.md lists them).
+     * A picture drawn at the component's size: until the drawing at a new size is ready (off the event thread,
+     * 200 ms after the last resize), the last image is shown scaled.
      */
-    record ProtocolPlot(String file, String tab, String title, String x, String xLabel, String y, String yLabel) {
-    }
+    private static final class PictureView extends JComponent {
+        private final Picture picture;
+        private final Timer resized;
+        private BufferedImage image;
+        private SwingWorker<BufferedImage, Void> rendering;
 
-    static final List<ProtocolPlot> PROTOCOL_PLOTS = List.of(
-            new ProtocolPlot("lag.csv", "Lag", "Time lag against the reference flight (loadtest)", "mark_m",
-                    "distance along the path (m)", "lag_s", "lag (s)"),
-            new ProtocolPlot("formation.csv", "Formation error", "Distance to the formation slot (followme)",
-                    "time_s", "time (s)", "error_m", "error (m)"));
-
-    /** At most this many UAVs get a line of their own in a protocol plot (a legend of 1000 helps nobody). */
-    private static final int MAX_PLOT_SERIES = 40;
-
-    private void loadProtocolPlot(ProtocolPlot spec, Path csv, JPanel panel) {
-        new SwingWorker<XYSeriesCollection, Void>() {
-            @Override
-            protected XYSeriesCollection doInBackground() throws IOException {
-                List<String> lines = Files.readAllLines(csv);
-                if (lines.isEmpty()) {
-                    return new XYSeriesCollection();
+        PictureView(Picture picture, BufferedImage first) {
+            this.picture = picture;
+            this.image = first;
+            setName("results.picture");
+            resized = new Timer(200, e -> render());
+            resized.setRepeats(false);
+            addComponentListener(new java.awt.event.ComponentAdapter() {
+                @Override
+                public void componentResized(java.awt.event.ComponentEvent e) {
+                    resized.restart();
                 }
-                List<String> header = List.of(lines.get(0).split(","));
-                int ui = header.indexOf("uav");
-                int xi = header.indexOf(spec.x());
-                int yi = header.indexOf(spec.y());
-                if (ui < 0 || xi < 0 || yi < 0) {
-                    throw new IOException(spec.file() + " lacks the columns uav, " + spec.x() + ", " + spec.y());
+            });
+        }
+
+        private void render() {
+            int w = getWidth();
+            int h = getHeight();
+            if (w < 50 || h < 50 || (image.getWidth() == w && image.getHeight() == h)) {
+                return;
+            }
+            if (rendering != null) {
+                rendering.cancel(false);
+            }
+            rendering = new SwingWorker<>() {
+                @Override
+                protected BufferedImage doInBackground() {
+                    return picture.render(w, h);
                 }
-                Map<Integer, XYSeries> byUav = new java.util.TreeMap<>();
-                for (String line : lines.subList(1, lines.size())) {
-                    String[] f = line.split(",");
-                    if (f.length <= Math.max(ui, Math.max(xi, yi))) {
-                        continue;
-                    }
-                    int uav = Integer.parseInt(f[ui].trim());
-                    XYSeries series = byUav.get(uav);
-                    if (series == null) {
-                        if (byUav.size() >= MAX_PLOT_SERIES) {
-                            continue;
+
+                @Override
+                protected void done() {
+                    if (!isCancelled()) {
+                        try {
+                            image = get();
+                            repaint();
+                        } catch (ExecutionException e) {
+                            // keep the image there is
+                        } catch (InterruptedException e) {
+                            Thread.currentThread().interrupt();
                         }
-                        series = new XYSeries("UAV " + uav, false, true);
-                        byUav.put(uav, series);
                     }
-                    series.add(Double.parseDouble(f[xi]), Double.parseDouble(f[yi]), false);
                 }
-                XYSeriesCollection data = new XYSeriesCollection();
-                byUav.values().forEach(data::addSeries);
-                return data;
-            }
-
-            @Override
-            protected void done() {
-                panel.removeAll();
-                try {
-                    XYSeriesCollection data = get();
-                    JFreeChart chart = ChartFactory.createXYLineChart(spec.title(), spec.xLabel(), spec.yLabel(),
-                            data, PlotOrientation.VERTICAL, data.getSeriesCount() <= 20, true, false);
-                    style(chart);
-                    XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, false);
-                    for (int i = 0; i < data.getSeriesCount(); i++) {
-                        String key = String.valueOf(data.getSeriesKey(i));
-                        r.setSeriesPaint(i, UavPalette.color(Integer.parseInt(key.substring(4))));
-                        r.setSeriesStroke(i, new BasicStroke(1.5f));
-                    }
-                    chart.getXYPlot().setRenderer(r);
-                    panel.add(panel(chart));
-                } catch (ExecutionException e) {
-                    panel.add(new JLabel("Cannot read " + spec.file() + ": " + e.getCause().getMessage(),
-                            JLabel.CENTER));
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-                panel.revalidate();
-                panel.repaint();
-            }
-        }.execute();
-    }
-
-    private static ChartPanel altitudeChart(XYSeriesCollection data, List<UavResult> uavs) {
-        JFreeChart chart = ChartFactory.createXYLineChart("Altitude over time", "time (s)",
-                "altitude above home (m)", data, PlotOrientation.VERTICAL, true, true, false);
-        style(chart);
-        XYPlot plot = chart.getXYPlot();
-        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, false);
-        for (int i = 0; i < data.getSeriesCount(); i++) {
-            int id = i < uavs.size() ? uavs.get(i).uav() : i;
-            r.setSeriesPaint(i, UavPalette.color(id));
-            r.setSeriesStroke(i, new BasicStroke(2f));
+            };
+            rendering.execute();
         }
-        plot.setRenderer(r);
-        plot.setBackgroundPaint(PLOT_BACKGROUND);
-        plot.setDomainGridlinePaint(GRID);
-        plot.setRangeGridlinePaint(GRID);
-        plot.setOutlineVisible(false);
-        return panel(chart);
-    }
 
-    private static ChartPanel radioChart(Map<String, Long> total) {
-        DefaultCategoryDataset data = new DefaultCategoryDataset();
-        for (var e : total.entrySet()) {
-            data.addValue(e.getValue(), "all UAVs", e.getKey());
+        @Override
+        protected void paintComponent(Graphics g) {
+            double k = Math.min(getWidth() / (double) image.getWidth(), getHeight() / (double) image.getHeight());
+            int w = (int) Math.round(image.getWidth() * k);
+            int h = (int) Math.round(image.getHeight() * k);
+            Graphics2D g2 = (Graphics2D) g.create();
+            try {
+                g2.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+                g2.drawImage(image, (getWidth() - w) / 2, (getHeight() - h) / 2, w, h, null);
+            } finally {
+                g2.dispose();
+            }
         }
-        JFreeChart chart = ChartFactory.createBarChart("Radio statistics (all UAVs)", null, "messages", data,
-                PlotOrientation.HORIZONTAL, false, true, false);
-        style(chart);
-        CategoryPlot plot = chart.getCategoryPlot();
-        BarRenderer r = (BarRenderer) plot.getRenderer();
-        r.setBarPainter(new StandardBarPainter());
-        r.setShadowVisible(false);
-        r.setSeriesPaint(0, new Color(0x3574F0));
-        r.setMaximumBarWidth(0.08);
-        plot.setBackgroundPaint(PLOT_BACKGROUND);
-        plot.setRangeGridlinePaint(GRID);
-        plot.setOutlineVisible(false);
-        return panel(chart);
-    }
-
-    private static void style(JFreeChart chart) {
-        chart.setBackgroundPaint(Color.WHITE);
-        chart.getTitle().setFont(new Font(Font.SANS_SERIF, Font.BOLD, 14));
-        chart.setAntiAlias(true);
-        chart.setTextAntiAlias(true);
-    }
-
-    private static ChartPanel panel(JFreeChart chart) {
-        ChartPanel p = new ChartPanel(chart, false);
-        p.setMouseWheelEnabled(true);
-        return p;
     }
 
     // ---- save and discard ------------------------------------------------------------------------------------

@@ -46,6 +46,7 @@ public final class Charts {
     private static final Color PLOT_BACKGROUND = new Color(0xFAFBFC);
     private static final Color GRID = new Color(0xDDE1E6);
     private static final Color BAND = new Color(0x3574F0);
+    private static final Color LABEL_BACKGROUND = new Color(255, 255, 255, 200);
 
     private Charts() {
     }
@@ -54,33 +55,44 @@ public final class Charts {
      * A line chart of a value per UAV: a line each in the UAV's map colour, or, beyond {@value #MAX_LINES} UAVs,
      * their aggregate (see the class comment).
      */
-    public static JFreeChart perUav(String title, String xLabel, String yLabel, SortedMap<Integer, Points> byUav) {
+    public static ChartPicture perUav(String title, String xLabel, String yLabel, SortedMap<Integer, Points> byUav) {
         if (byUav.size() > MAX_LINES) {
             return aggregate(title, xLabel, yLabel, byUav);
         }
+        List<Line> lines = new java.util.ArrayList<>(byUav.size());
+        byUav.forEach((uav, p) -> lines.add(new Line("UAV " + uav, UavPalette.color(uav), p)));
+        return lines(title, xLabel, yLabel, lines);
+    }
+
+    /** One named line of a chart, in a colour. */
+    public record Line(String name, Color colour, Points points) {
+    }
+
+    /** A line chart of the given lines (a legend up to {@value #MAX_LEGEND} of them). */
+    public static ChartPicture lines(String title, String xLabel, String yLabel, List<Line> lines) {
         XYSeriesCollection data = new XYSeriesCollection();
         XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, false);
         r.setDrawSeriesLineAsPath(true);
         int i = 0;
-        for (var e : byUav.entrySet()) {
-            XYSeries s = new XYSeries("UAV " + e.getKey(), false, true);
-            Points p = e.getValue();
+        for (Line line : lines) {
+            XYSeries s = new XYSeries(line.name(), false, true);
+            Points p = line.points();
             for (int k = 0; k < p.size(); k++) {
                 s.add(p.x(k), p.y(k), false);
             }
             data.addSeries(s);
-            r.setSeriesPaint(i, UavPalette.color(e.getKey()));
-            r.setSeriesStroke(i, new BasicStroke(byUav.size() > 10 ? 1.2f : 2f));
+            r.setSeriesPaint(i, line.colour());
+            r.setSeriesStroke(i, new BasicStroke(lines.size() > 10 ? 1.2f : 2f));
             i++;
         }
         JFreeChart chart = ChartFactory.createXYLineChart(title, xLabel, yLabel, data, PlotOrientation.VERTICAL,
-                byUav.size() <= MAX_LEGEND, true, false);
+                lines.size() <= MAX_LEGEND, true, false);
         chart.getXYPlot().setRenderer(r);
         style(chart);
-        return chart;
+        return new ChartPicture(chart);
     }
 
-    private static JFreeChart aggregate(String title, String xLabel, String yLabel,
+    private static ChartPicture aggregate(String title, String xLabel, String yLabel,
             SortedMap<Integer, Points> byUav) {
         double lo = Double.POSITIVE_INFINITY;
         double hi = Double.NEGATIVE_INFINITY;
@@ -125,7 +137,7 @@ public final class Charts {
         r.setAlpha(0.25f);
         chart.getXYPlot().setRenderer(r);
         style(chart);
-        return chart;
+        return new ChartPicture(chart);
     }
 
     /**
@@ -135,7 +147,7 @@ public final class Charts {
      * @param counters which counters, in this order (their labels in the legend)
      * @param labels   the legend label of each counter (same order)
      */
-    public static JFreeChart countersPerUav(String title, String yLabel, List<String> counters, List<String> labels,
+    public static ChartPicture countersPerUav(String title, String yLabel, List<String> counters, List<String> labels,
             SortedMap<Integer, Map<String, Long>> perUav) {
         if (perUav.size() > MAX_BAR_UAVS) {
             XYSeriesCollection data = new XYSeriesCollection();
@@ -155,7 +167,7 @@ public final class Charts {
                     true, true, false);
             chart.getXYPlot().setRenderer(r);
             style(chart);
-            return chart;
+            return new ChartPicture(chart);
         }
         DefaultCategoryDataset data = new DefaultCategoryDataset();
         for (var e : perUav.entrySet()) {
@@ -171,6 +183,7 @@ public final class Charts {
         r.setBarPainter(new StandardBarPainter());
         r.setShadowVisible(false);
         r.setItemMargin(0.02);
+        r.setMaximumBarWidth(0.06);
         for (int c = 0; c < counters.size(); c++) {
             r.setSeriesPaint(c, UavPalette.color(c));
         }
@@ -178,11 +191,11 @@ public final class Charts {
             plot.getDomainAxis().setCategoryLabelPositions(CategoryLabelPositions.UP_90);
         }
         style(chart);
-        return chart;
+        return new ChartPicture(chart);
     }
 
     /** A vertical line across an XY chart at {@code x}, labelled at its top (events such as state changes). */
-    public static void markX(JFreeChart chart, double x, String label, Color colour) {
+    public static void markX(ChartPicture chart, double x, String label, Color colour) {
         ValueMarker m = new ValueMarker(x, colour, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER,
                 10f, new float[] {4f, 3f}, 0f));
         if (label != null) {
@@ -191,19 +204,21 @@ public final class Charts {
             m.setLabelPaint(colour.darker());
             m.setLabelAnchor(RectangleAnchor.TOP_LEFT);
             m.setLabelTextAnchor(TextAnchor.TOP_RIGHT);
+            m.setLabelBackgroundColor(LABEL_BACKGROUND);
         }
-        chart.getXYPlot().addDomainMarker(m);
+        chart.chart().getXYPlot().addDomainMarker(m);
     }
 
     /** A horizontal line across an XY chart at {@code y}, labelled (a threshold such as the collision distance). */
-    public static void markY(JFreeChart chart, double y, String label, Color colour) {
+    public static void markY(ChartPicture chart, double y, String label, Color colour) {
         ValueMarker m = new ValueMarker(y, colour, new BasicStroke(1.5f));
         m.setLabel(label);
         m.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
         m.setLabelPaint(colour.darker());
         m.setLabelAnchor(RectangleAnchor.TOP_RIGHT);
         m.setLabelTextAnchor(TextAnchor.BOTTOM_RIGHT);
-        chart.getXYPlot().addRangeMarker(m);
+        m.setLabelBackgroundColor(LABEL_BACKGROUND);
+        chart.chart().getXYPlot().addRangeMarker(m);
     }
 
     /** The look of every chart: white, a bold title, antialiased, a light plot area with light grid lines. */

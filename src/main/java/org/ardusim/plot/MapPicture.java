@@ -120,7 +120,7 @@ public record MapPicture(GeoPoint origin, List<Track> planned, List<Track> flown
             boolean labels = uavs.size() <= MAX_LABELS;
             for (Uav u : uavs) {
                 p.uav(g, u.eastM(), u.northM(), u.headingDeg(), UavPalette.color(u.id()),
-                        labels ? u.id() + "  " + Math.round(u.heightM()) + " m" : null);
+                        labels ? u.id() + " · " + Math.round(u.heightM()) + " m" : null);
             }
             g.setFont(base);
             p.northArrow(g, base);

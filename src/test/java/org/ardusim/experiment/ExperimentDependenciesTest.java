@@ -35,11 +35,11 @@ class ExperimentDependenciesTest {
     }
 
     @Test
-    void theResultsWritersUseOnlyTheirNeighboursMissionsGsonAndTheJdk() {
+    void theResultsWritersUseOnlyTheirNeighboursMissionsPicturesGsonAndTheJdk() {
         classes().that().resideInAPackage("org.ardusim.experiment.output..")
                 .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.experiment.output..",
                         "org.ardusim.experiment.config..", "org.ardusim.experiment.collision..",
-                        "org.ardusim.mission..", "com.google.gson..", "java..")
+                        "org.ardusim.mission..", "org.ardusim.plot..", "com.google.gson..", "java..")
                 .check(EXPERIMENT);
     }
 

@@ -55,11 +55,13 @@ class ResultsDialogTest {
             x.setVisible(true);
             return x;
         });
+        Edt.await("the plots", WAIT, d::plotsReady);
         JTabbedPane tabs = Edt.call(() -> (JTabbedPane) ConfigDialogTest.find(d, "results.tabs"));
         assertThat(Edt.call(() -> tabs.indexOfTab("Lag"))).isPositive();
         assertThat(Edt.call(() -> tabs.indexOfTab("Formation error"))).as("no formation.csv, no tab").isNegative();
-        Container lag = Edt.call(() -> (Container) ConfigDialogTest.find(d, "results.plot.lag.csv"));
-        Edt.await("the lag plot", WAIT, () -> chartIn(lag) != null);
+        assertThat(Edt.call(() -> tabs.indexOfTab("Map"))).as("no paths, no map").isNegative();
+        Container lag = Edt.call(() -> (Container) ConfigDialogTest.find(d, "results.plot.lag"));
+        assertThat(Edt.call(() -> chartIn(lag))).isNotNull();
         XYPlot plot = Edt.call(() -> chartIn(lag).getChart().getXYPlot());
         assertThat(plot.getDataset().getSeriesCount()).isEqualTo(2);
         assertThat(plot.getDataset().getItemCount(1)).isEqualTo(3);

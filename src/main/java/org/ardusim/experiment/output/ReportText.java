@@ -19,12 +19,7 @@ public final class ReportText {
 
     public static String format(RunSummary s) {
         StringBuilder r = new StringBuilder();
-        r.append("Outcome: ").append(s.outcome()).append(" — ").append(s.outcomeReason());
-        if (!s.outcome().ranToItsEnd()) {
-            r.append(" — PARTIAL RESULTS, up to the ")
-                    .append(s.outcome() == Outcome.FAILED ? "failure" : "interruption");
-        }
-        r.append('\n');
+        r.append(outcomeLine(s)).append('\n');
         r.append("ArduSim experiment report\n\n");
         r.append(String.format(Locale.ROOT, "Protocol:       %s%n", s.protocol()));
         r.append(String.format(Locale.ROOT, "Started:        %s%n", s.startedAt()));
@@ -80,6 +75,13 @@ public final class ReportText {
         r.append("\nProtocol result\n");
         r.append(s.protocolResult().isBlank() ? "  (none)\n" : indent(s.protocolResult()));
         return r.toString();
+    }
+
+    /** {@code Outcome: COMPLETED — protocol finished}, with {@code — PARTIAL RESULTS, ...} when it did not end. */
+    public static String outcomeLine(RunSummary s) {
+        String line = "Outcome: " + s.outcome() + " — " + s.outcomeReason();
+        return s.outcome().ranToItsEnd() ? line : line + " — PARTIAL RESULTS, up to the "
+                + (s.outcome() == Outcome.FAILED ? "failure" : "interruption");
     }
 
     private static String row(String label, Map<String, Long> counters, List<String> columns, List<Integer> widths) {

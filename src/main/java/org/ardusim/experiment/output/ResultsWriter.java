@@ -7,10 +7,15 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
+import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.SortedMap;
 import java.util.TreeMap;
+import java.util.function.Consumer;
+import java.util.stream.Stream;
 import org.ardusim.experiment.config.ExperimentConfig;
 import org.ardusim.mission.KmlFile;
 import org.ardusim.mission.Mission;
@@ -19,8 +24,10 @@ import org.ardusim.mission.Mission;
  * Writes a run's files into its {@link ResultsFolder} (every file and column in docs/results.md), then
  * {@link #finish()}es it. The runner calls, in any order: {@link #writeConfig}, {@link #writeMissions},
  * {@link #writePaths} (or streams with {@link #pathWriter(int)} and calls {@link #writeMobility}), the protocol's
- * own files in {@link #dir()}, {@link #appendLog}, {@link #writeSummary} — and last {@link #finish()}. If it
- * never gets to {@code finish()}, the folder keeps its {@code .incomplete} name.
+ * own files in {@link #dir()}, {@link #appendLog}, {@link #writeSummary}, then the pictures ({@link #writePlots},
+ * after the protocol's files, which some pictures read) and {@link #writeReportHtml} (after every other file, which
+ * it links) — and last {@link #finish()}. If it never gets to {@code finish()}, the folder keeps its
+ * {@code .incomplete} name.
  */
 public final class ResultsWriter {
     public static final String CONFIG = "config.json";
@@ -32,6 +39,7 @@ public final class ResultsWriter {
     public static final String BONNMOTION = "mobility.bonnmotion";
     public static final String BONNMOTION_PARAMS = "mobility.params";
     public static final String LOG = "run.log";
+    public static final String REPORT_HTML = "report.html";
 
     private final ResultsFolder folder;
 
@@ -88,6 +96,46 @@ public final class ResultsWriter {
     public void writeSummary(RunSummary summary) throws IOException {
         Files.writeString(folder.file(SUMMARY), SummaryJson.format(summary), StandardCharsets.UTF_8);
         Files.writeString(folder.file(REPORT), ReportText.format(summary), StandardCharsets.UTF_8);
+    }
+
+    /**
+     * Draws every picture of {@link RunPlots#of} into {@code plots/} as PNG. A picture that cannot be drawn (no
+     * fonts in a stripped-down JVM, out of memory) is logged and reported, not fatal: the other files still count.
+     */
+    public List<DrawnPlot> writePlots(RunPlots.Inputs in, Consumer<String> log) throws IOException {
+        long t0 = System.nanoTime();
+        Path dir = Files.createDirectories(folder.dir().resolve(RunPlots.FOLDER));
+        List<DrawnPlot> out = new ArrayList<>();
+        for (RunPlots.Plot p : RunPlots.of(in)) {
+            Optional<String> failure;
+            try {
+                p.draw().get().writePng(dir.resolve(p.fileName()), p.widthPx(), p.heightPx());
+                failure = Optional.empty();
+            } catch (IOException | RuntimeException | LinkageError | java.awt.AWTError | OutOfMemoryError e) {
+                String m = e.getMessage();
+                failure = Optional.of(e.getClass().getSimpleName()
+                        + (m == null || m.isBlank() ? "" : ": " + m.lines().findFirst().orElse(m)));
+                log.accept("plot " + p.fileName() + " not drawn: " + failure.get());
+            }
+            out.add(new DrawnPlot(p, failure));
+        }
+        long drawn = out.stream().filter(DrawnPlot::written).count();
+        log.accept(String.format(Locale.ROOT, "plots: %d of %d pictures in %s/ (%.1f s)", drawn, out.size(),
+                RunPlots.FOLDER, (System.nanoTime() - t0) / 1e9));
+        return out;
+    }
+
+    /** report.html, linking the pictures and every file now in the folder; call it after every other file. */
+    public Path writeReportHtml(RunSummary summary, List<DrawnPlot> plots) throws IOException {
+        List<String> files;
+        try (Stream<Path> s = Files.list(folder.dir())) {
+            files = s.filter(Files::isRegularFile).map(p -> p.getFileName().toString())
+                    .filter(n -> !n.equals(REPORT_HTML) && !n.endsWith(".tmp") && !n.matches("path_\\d+\\.csv"))
+                    .sorted().toList();
+        }
+        Path f = folder.file(REPORT_HTML);
+        ReportHtml.write(f, folder.name(), summary, plots, files);
+        return f;
     }
 
     /** Appends a log file's content to run.log (created if missing); may be called more than once. */

@@ -97,6 +97,11 @@ public final class MbcapProtocol implements Protocol {
     private volatile double minBeaconSeparationM = Double.POSITIVE_INFINITY;
     private double[] delayS = new double[0];
     private final List<String> transitions = new CopyOnWriteArrayList<>();
+    /** The monitor's samples, "time_s,separation_m,uav_a,uav_b" (only its thread adds; read after it stopped). */
+    private final List<String> separations = java.util.Collections.synchronizedList(new java.util.ArrayList<>());
+    /** The experiment clock at the start of the test (the first {@link #start}): the zero of the files' times. */
+    private final java.util.concurrent.atomic.AtomicLong testStartNanos =
+            new java.util.concurrent.atomic.AtomicLong(Long.MIN_VALUE);
     private final java.util.concurrent.atomic.AtomicBoolean monitoring = new java.util.concurrent.atomic.AtomicBoolean();
 
     @Override
@@ -165,6 +170,7 @@ public final class MbcapProtocol implements Protocol {
 
     @Override
     public void start(UavContext uav) {
+        testStartNanos.compareAndSet(Long.MIN_VALUE, uav.clock().nanoTime());
         started.incrementAndGet();
         copters.set(uav.uavId(), uav.copter());
         Map<Integer, Heard> heard = new ConcurrentHashMap<>();
@@ -207,10 +213,16 @@ public final class MbcapProtocol implements Protocol {
         }
     }
 
-    /** The smallest horizontal distance between two flying UAVs within the altitude difference, 10 Hz. */
+    /**
+     * The smallest horizontal distance between two flying UAVs within the altitude difference, 10 Hz; each sample's
+     * closest pair is kept for {@code separation.csv}.
+     */
     private void monitorSeparation(Clock clock) {
         try {
             while (!Thread.currentThread().isInterrupted()) {
+                double closest = Double.POSITIVE_INFINITY;
+                int closestA = -1;
+                int closestB = -1;
                 for (int i = 0; i < uavCount; i++) {
                     Copter a = copters.get(i);
                     if (a == null || !a.telemetry().flying()) {
@@ -230,14 +242,29 @@ public final class MbcapProtocol implements Protocol {
                             if (d < minSeparationM) {
                                 minSeparationM = d;
                             }
+                            if (d < closest) {
+                                closest = d;
+                                closestA = i;
+                                closestB = j;
+                            }
                         }
                     }
+                }
+                if (closestA >= 0) {
+                    separations.add(String.format(Locale.ROOT, "%.2f,%.2f,%d,%d", sinceTestS(clock.nanoTime()),
+                            closest, closestA, closestB));
                 }
                 clock.sleep(Duration.ofMillis(100));
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
+    }
+
+    /** Seconds from the start of the test (the time of the results' paths) to the clock time {@code nanos}. */
+    private double sinceTestS(long nanos) {
+        long t0 = testStartNanos.get();
+        return t0 == Long.MIN_VALUE ? nanos / 1e9 : (nanos - t0) / 1e9;
     }
 
     /** One UAV's flight and state machine, on its own thread. */
@@ -400,7 +427,8 @@ public final class MbcapProtocol implements Protocol {
                 }
             }
             stateSince = now;
-            transitions.add(String.format(Locale.ROOT, "%.2f,%d,%s,%s,%d", now / 1e9, id, prev, next, avoiding));
+            transitions.add(String.format(Locale.ROOT, "%.2f,%d,%s,%s,%d", sinceTestS(now), id, prev, next,
+                    avoiding));
             uav.log().info("UAV {}: {} → {} (UAV {}): {}", id, prev, next, avoiding, why);
         }
 
@@ -639,5 +667,14 @@ public final class MbcapProtocol implements Protocol {
             b.append(s).append('\n');
         }
         Files.writeString(folder.resolve("mbcap.csv"), b);
+        try (var w = Files.newBufferedWriter(folder.resolve("separation.csv"))) {
+            w.write("time_s,separation_m,uav_a,uav_b\n");
+            synchronized (separations) {
+                for (String s : separations) {
+                    w.write(s);
+                    w.write('\n');
+                }
+            }
+        }
     }
 }

@@ -1,6 +1,7 @@
 package org.ardusim.protocol.mbcap;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -88,6 +89,15 @@ class MbcapRunTest {
         List<String> states = Files.readAllLines(r.folder().orElseThrow().resolve("mbcap.csv"));
         assertThat(String.join("\n", states)).contains("NORMAL,STAND_STILL").contains("STAND_STILL,GO_ON_PLEASE")
                 .contains("STAND_STILL,OVERTAKING").contains("OVERTAKING,NORMAL");
+        double testS = r.summary().orElseThrow().testDurationS();
+        assertThat(states.subList(1, states.size())).as("state changes timed from the start of the test")
+                .allSatisfy(l -> assertThat(Double.parseDouble(l.split(",")[0])).isBetween(0.0, testS + 1));
+        List<String> separation = Files.readAllLines(r.folder().orElseThrow().resolve("separation.csv"));
+        assertThat(separation.get(0)).isEqualTo("time_s,separation_m,uav_a,uav_b");
+        double closest = separation.subList(1, separation.size()).stream()
+                .mapToDouble(l -> Double.parseDouble(l.split(",")[1])).min().orElseThrow();
+        assertThat(closest).as("the report's minimum is the file's").isCloseTo(sep, within(0.06));
+        assertThat(r.folder().orElseThrow().resolve("plots/mbcap_separation.png")).isNotEmptyFile();
         on.assertNothingLeft();
     }
 }

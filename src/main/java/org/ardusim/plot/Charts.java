@@ -196,29 +196,29 @@ public final class Charts {
 
     /** A vertical line across an XY chart at {@code x}, labelled at its top (events such as state changes). */
     public static void markX(ChartPicture chart, double x, String label, Color colour) {
-        ValueMarker m = new ValueMarker(x, colour, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER,
-                10f, new float[] {4f, 3f}, 0f));
-        if (label != null) {
-            m.setLabel(label);
-            m.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 9));
-            m.setLabelPaint(colour.darker());
-            m.setLabelAnchor(RectangleAnchor.TOP_LEFT);
-            m.setLabelTextAnchor(TextAnchor.TOP_RIGHT);
-            m.setLabelBackgroundColor(LABEL_BACKGROUND);
-        }
-        chart.chart().getXYPlot().addDomainMarker(m);
+        chart.chart().getXYPlot().addDomainMarker(marker(x, colour, new BasicStroke(1f, BasicStroke.CAP_BUTT,
+                BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), label, 9, RectangleAnchor.TOP_LEFT,
+                TextAnchor.TOP_RIGHT));
     }
 
     /** A horizontal line across an XY chart at {@code y}, labelled (a threshold such as the collision distance). */
     public static void markY(ChartPicture chart, double y, String label, Color colour) {
-        ValueMarker m = new ValueMarker(y, colour, new BasicStroke(1.5f));
-        m.setLabel(label);
-        m.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
-        m.setLabelPaint(colour.darker());
-        m.setLabelAnchor(RectangleAnchor.TOP_RIGHT);
-        m.setLabelTextAnchor(TextAnchor.BOTTOM_RIGHT);
-        m.setLabelBackgroundColor(LABEL_BACKGROUND);
-        chart.chart().getXYPlot().addRangeMarker(m);
+        chart.chart().getXYPlot().addRangeMarker(marker(y, colour, new BasicStroke(1.5f), label, 10,
+                RectangleAnchor.TOP_RIGHT, TextAnchor.BOTTOM_RIGHT));
+    }
+
+    private static ValueMarker marker(double value, Color colour, BasicStroke stroke, String label, int fontSize,
+            RectangleAnchor anchor, TextAnchor textAnchor) {
+        ValueMarker m = new ValueMarker(value, colour, stroke);
+        if (label != null) {
+            m.setLabel(label);
+            m.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, fontSize));
+            m.setLabelPaint(colour.darker());
+            m.setLabelAnchor(anchor);
+            m.setLabelTextAnchor(textAnchor);
+            m.setLabelBackgroundColor(LABEL_BACKGROUND);
+        }
+        return m;
     }
 
     /** The look of every chart: white, a bold title, antialiased, a light plot area with light grid lines. */

@@ -1,6 +1,10 @@
 package org.ardusim.plot;
 
+import java.util.List;
 import java.util.Objects;
+import org.ardusim.mission.geo.EnuPoint;
+import org.ardusim.mission.geo.GeoPoint;
+import org.ardusim.mission.geo.LocalFrame;
 
 /**
  * One UAV's path in the local plane for the map picture: metres east and north of the experiment origin.
@@ -16,6 +20,18 @@ public record Track(int uavId, double[] eastM, double[] northM) {
         if (eastM.length != northM.length) {
             throw new IllegalArgumentException("east and north differ in length");
         }
+    }
+
+    /** The track through geographic points, in the local frame {@code frame}. */
+    public static Track of(int uavId, List<GeoPoint> points, LocalFrame frame) {
+        double[] e = new double[points.size()];
+        double[] n = new double[points.size()];
+        for (int i = 0; i < points.size(); i++) {
+            EnuPoint p = frame.toEnu(points.get(i));
+            e[i] = p.eastM();
+            n[i] = p.northM();
+        }
+        return new Track(uavId, e, n);
     }
 
     public int size() {

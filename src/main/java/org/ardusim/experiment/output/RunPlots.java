@@ -24,7 +24,6 @@ import org.ardusim.experiment.config.ExperimentConfig;
 import org.ardusim.mission.Mission;
 import org.ardusim.mission.MissionFiles;
 import org.ardusim.mission.MissionFormatException;
-import org.ardusim.mission.geo.EnuPoint;
 import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.geo.LocalFrame;
 import org.ardusim.plot.ChartPicture;
@@ -197,15 +196,7 @@ public final class RunPlots {
         LocalFrame frame = new LocalFrame(origin);
         List<Track> planned = new ArrayList<>();
         for (int i = 0; i < in.missions().size(); i++) {
-            List<GeoPoint> points = in.missions().get(i).path();
-            double[] e = new double[points.size()];
-            double[] n = new double[points.size()];
-            for (int k = 0; k < points.size(); k++) {
-                EnuPoint p = frame.toEnu(points.get(k));
-                e[k] = p.eastM();
-                n[k] = p.northM();
-            }
-            planned.add(new Track(i, e, n));
+            planned.add(Track.of(i, in.missions().get(i).path(), frame));
         }
         List<Track> flown = new ArrayList<>();
         List<MapPicture.Uav> uavs = new ArrayList<>();

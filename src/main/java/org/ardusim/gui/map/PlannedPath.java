@@ -3,8 +3,8 @@ package org.ardusim.gui.map;
 import java.util.List;
 import java.util.Objects;
 import org.ardusim.mission.Mission;
-import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.geo.LocalFrame;
+import org.ardusim.plot.Track;
 
 /**
  * A planned mission as the map draws it (a dashed line in its UAV's colour): local metres of the waypoints.
@@ -22,15 +22,8 @@ public record PlannedPath(int uavId, String name, PathTrack path) {
 
     /** The planned path of a mission (home, take-off point, waypoints) in the local frame. */
     public static PlannedPath of(int uavId, Mission mission, LocalFrame frame) {
-        List<GeoPoint> points = mission.path();
-        double[] e = new double[points.size()];
-        double[] n = new double[points.size()];
-        for (int i = 0; i < points.size(); i++) {
-            var p = frame.toEnu(points.get(i));
-            e[i] = p.eastM();
-            n[i] = p.northM();
-        }
-        return new PlannedPath(uavId, mission.name(), PathTrack.of(e, n));
+        Track t = Track.of(uavId, mission.path(), frame);
+        return new PlannedPath(uavId, mission.name(), PathTrack.of(t.eastM(), t.northM()));
     }
 
     /** The planned paths of missions, UAV i flying mission i. */

@@ -79,6 +79,7 @@ class FollowMeRunTest {
         double settled = leg.stream().filter(x -> x[0] > t0 + 12 && x[0] < t0 + 26).mapToDouble(x -> x[1]).max()
                 .orElseThrow();
         assertThat(settled).as("largest error on the straight leg after settling").isLessThan(3);
+        assertThat(folder.resolve("plots/formation_error.png")).as("the formation error's picture").isNotEmptyFile();
         on.assertNothingLeft();
     }
 

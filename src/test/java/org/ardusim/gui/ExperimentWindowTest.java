@@ -104,7 +104,7 @@ class ExperimentWindowTest {
         assertThat(Edt.call(r::reportText)).contains("10 of 10 UAVs completed");
         assertThat(Edt.call(() -> w.button("new").isEnabled())).isTrue();
         assertThat(Edt.call(() -> w.button("stop").isEnabled())).isFalse();
-        Edt.run(() -> selectTab(r, 1));
+        Edt.run(() -> selectTab(r, "Altitude"));
         write(capture(Edt.call(r::getRootPane)), "results-dialog.png");
 
         Path copies = Files.createDirectories(dir.resolve("kept"));
@@ -178,8 +178,10 @@ class ExperimentWindowTest {
         return null;
     }
 
-    private static void selectTab(ResultsDialog r, int index) {
-        ((javax.swing.JTabbedPane) ConfigDialogTest.find(r, "results.tabs")).setSelectedIndex(index);
+    private static void selectTab(ResultsDialog r, String title) {
+        javax.swing.JTabbedPane tabs = (javax.swing.JTabbedPane) ConfigDialogTest.find(r, "results.tabs");
+        assertThat(tabs.indexOfTab(title)).as("the results dialog's tab " + title).isPositive();
+        tabs.setSelectedIndex(tabs.indexOfTab(title));
     }
 
     private static BufferedImage capture(JRootPane c) {

@@ -26,7 +26,13 @@ public final class Main implements java.util.concurrent.Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
+    /** Roles without a window: their JVM is headless, so results pictures draw even with a dead DISPLAY. */
+    private static final java.util.Set<String> WINDOWLESS = java.util.Set.of("run", "batch", "vehicles", "uav");
+
     public static void main(String[] args) {
+        if (args.length > 0 && WINDOWLESS.contains(args[0])) {
+            System.setProperty("java.awt.headless", "true");
+        }
         System.exit(execute(args));
     }
 

@@ -73,13 +73,23 @@ class Link:
         self.m.WIRE_PROTOCOL_VERSION = "2.0"
         self.m.mav.srcSystem = 255
         self.ts, self.tc = 1, 1
+        self.throttle = None   # RC_CHANNELS_OVERRIDE channel 3 (PWM) kept alive by pump(), None for none
+        self.throttle_sent_v = -1e9
 
     def vnow(self):
         """Vehicle time now: the latest stamp, or wall time x speed-up before any stamped message."""
         return self.vt if self.vt > 0 else (time.time() - self.wall0) * self.speedup
 
+    def set_throttle(self, pwm):
+        """Overrides the throttle channel (pwm), or releases it (None), as a pilot holding the stick."""
+        self.throttle = pwm
+        self.m.mav.rc_channels_override_send(self.ts, self.tc, 65535, 65535, pwm or 0, *([65535] * 5))
+        self.throttle_sent_v = self.vnow()
+
     def pump(self, wall_s=0.05):
         end = time.time() + wall_s
+        if self.throttle is not None and self.vnow() - self.throttle_sent_v > 0.5:
+            self.set_throttle(self.throttle)  # RC_OVERRIDE_TIME is 3 s on both
         while True:
             msg = self.m.recv_match(blocking=True, timeout=max(0.0, end - time.time()))
             if msg is None:
@@ -260,7 +270,9 @@ def upload(link, items, legacy=False):
                 else:
                     link.m.mav.mission_item_int_send(link.ts, link.tc, seq, frame, cmd, 0, 1, p1, p2, p3, p4, x, y,
                                                      z, 0)
-            elif t == "MISSION_ACK":
+            elif t == "MISSION_ACK" and msg.type != M.MAV_MISSION_INVALID_SEQUENCE:
+                # INVALID_SEQUENCE answers an item sent twice (a request repeated while the answer was on its way):
+                # ArduPilot goes on with the upload, and so does the harness
                 ack = msg.type
         pos = len(link.log)
         if ack is not None:
@@ -356,6 +368,85 @@ def hb_key(m):
     return f"mode {m.custom_mode} base 0x{m.base_mode:02x} status {m.system_status}"
 
 
+def after_ack(link, since, cmd, typ, pred=None, timeout_v=2.0):
+    """The first message of a type after the COMMAND_ACK of cmd (from log index since), or None."""
+    a = link.find(since, "COMMAND_ACK", lambda m: m.command == cmd)
+    if a is None:
+        return None
+    r = link.expect(a[0] + 1, typ, pred, timeout_v)
+    return r[2] if r else None
+
+
+def prearm_texts(link, since, wait_v=2.0):
+    """The PreArm texts from log index since, after waiting wait_v vehicle seconds; and whether they all follow
+    the COMMAND_ACK of RUN_PREARM_CHECKS."""
+    link.wait_v(wait_v)
+    ack = link.find(since, "COMMAND_ACK", lambda m: m.command == RUN_PREARM_CHECKS)
+    texts = [(i, m.text) for i, (_, m) in enumerate(link.log[since:], since)
+             if m.get_type() == "STATUSTEXT" and m.text.startswith("PreArm")]
+    after = None if not texts or ack is None else all(i > ack[0] for i, _ in texts)
+    return sorted({norm_text(t) for _, t in texts}), after
+
+
+def set_current(link, seq, reset=0):
+    """MAV_CMD_DO_SET_MISSION_CURRENT: 'result R' and the MISSION_CURRENT that follows the ACK."""
+    r, _, i = link.command(DO_SET_MISSION_CURRENT, seq, reset)
+    mc = after_ack(link, i, DO_SET_MISSION_CURRENT, "MISSION_CURRENT") if r == 0 else None
+    return f"result {r}" + ("" if mc is None else f" seq {mc.seq} state {mc.mission_state}")
+
+
+def heading(link):
+    g = link.latest("GLOBAL_POSITION_INT")
+    return None if g is None or g.hdg == 65535 else g.hdg / 100.0
+
+
+def heading_near(link, deg, tol=2.0):
+    h = heading(link)
+    return h is not None and abs((h - deg + 540) % 360 - 180) <= tol
+
+
+def turn_time(link, cmd_args, target_deg, timeout_v=20):
+    """CONDITION_YAW with cmd_args; (result, vehicle seconds until the heading is within 2 deg of target_deg)."""
+    t0 = link.vnow()
+    r, _, _ = link.command(M.MAV_CMD_CONDITION_YAW, *cmd_args)
+    ok = wait_until(link, lambda: heading_near(link, target_deg), timeout_v)
+    return r, round(link.vnow() - t0, 1) if ok else None
+
+
+def user_takeoff(o, link, mode, name, must_navigate_first):
+    """ArduCopter's user take-off (mode.cpp do_user_takeoff) in a pilot mode, with the throttle stick at mid."""
+    link.set_mode(mode)
+    link.set_throttle(None)
+    r, _, _ = link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)
+    o[f"takeoff.{name}.arm_result"] = r
+    link.set_throttle(1500)
+    link.wait_v(1)
+    if must_navigate_first:
+        r, _, _ = link.command(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 5)
+        o[f"takeoff.{name}.must_navigate.result"] = r
+    i = link.mark()
+    r, _, _ = link.command(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 1, 0, 0, 0, 5)
+    o[f"takeoff.{name}.result"] = r
+    climbed = wait_until(link, lambda: (rel_alt(link) or 0) > 4.7, 20)
+    link.wait_v(4)
+    o[f"takeoff.{name}.climbed"] = climbed
+    o[f"ext_sys_state.takeoff_{name}_sequence"] = [v for _, v in transitions(
+        link, i, "EXTENDED_SYS_STATE", lambda m: m.landed_state)]
+    if climbed:
+        alts = [(t, m.relative_alt / 1000.0) for t, m in link.all(i, "GLOBAL_POSITION_INT")]
+        t2 = next((t for t, a in alts if a > 2), None)
+        t4 = next((t for t, a in alts if a > 4), None)
+        o[f"takeoff.{name}.climb_mps"] = round(2 / (t4 - t2), 1) if t2 and t4 and t4 > t2 else None
+        o[f"takeoff.{name}.held_alt_m"] = round(rel_alt(link), 1)
+    link.set_mode(9)
+    wait_until(link, lambda: not armed(link), 60)
+    link.set_throttle(None)
+    link.wait_v(1)
+
+
+DO_SET_MISSION_CURRENT = 224
+RUN_PREARM_CHECKS = 401
+
 #: the texts of a mode change (not the pre-arm reports that may come at the same time)
 MODE_TEXT = re.compile(r"^Mode change|^No such mode|Missing Takeoff")
 
@@ -399,6 +490,11 @@ def dialogue(link, log):
     r, texts, _ = link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)
     o["arm.before_ready.result"] = r
     o["arm.before_ready.text"] = sorted({norm_text(t) for t in texts if re.match(r"(Pre)?Arm", t)})
+    r, _, i = link.command(RUN_PREARM_CHECKS)
+    o["cmd.run_prearm_checks.before_ready.result"] = r
+    texts, after = prearm_texts(link, i)
+    o["cmd.run_prearm_checks.before_ready.text"] = texts
+    o["cmd.run_prearm_checks.text_after_ack"] = after
     r, texts, _ = link.set_mode(4)
     o["mode.guided_before_ready.result"] = r
     o["mode.guided_before_ready.text"] = sorted({norm_text(t) for t in texts if MODE_TEXT.search(t)})
@@ -437,6 +533,9 @@ def dialogue(link, log):
     o["origin.unrequested"] = orig is not None
     hb = link.latest("HEARTBEAT")
     o["heartbeat.ready_disarmed"] = hb_key(hb)
+    r, _, i = link.command(RUN_PREARM_CHECKS)
+    o["cmd.run_prearm_checks.ready.result"] = r
+    o["cmd.run_prearm_checks.ready.text"] = prearm_texts(link, i)[0]
 
     # --- AUTOPILOT_VERSION, GPS_GLOBAL_ORIGIN and HOME_POSITION on request
     r, _, i = link.command(M.MAV_CMD_REQUEST_MESSAGE, M.MAVLINK_MSG_ID_AUTOPILOT_VERSION)
@@ -551,6 +650,11 @@ def dialogue(link, log):
     r, texts, _ = link.command(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 10)
     o["takeoff.disarmed.result"] = r
     o["takeoff.disarmed.text"] = sorted({norm_text(t) for t in texts})
+    link.set_mode(0)
+    o["cmd.condition_yaw.stabilize_disarmed.result"] = link.command(M.MAV_CMD_CONDITION_YAW, 90, 0, 1, 0)[0]
+    o["cmd.condition_yaw.angle_400.result"] = link.command(M.MAV_CMD_CONDITION_YAW, 400, 0, 1, 0)[0]
+    o["cmd.condition_yaw.relative_2.result"] = link.command(M.MAV_CMD_CONDITION_YAW, 90, 0, 1, 2)[0]
+    link.set_mode(4)
 
     # --- mission upload and read-back of every item type
     link.pump(0.5)
@@ -579,6 +683,13 @@ def dialogue(link, log):
     link.wait_v(1.5)
     mc = link.latest("MISSION_CURRENT")
     o["mission_current.before_start"] = None if mc is None else f"seq {mc.seq} total {mc.total} state {mc.mission_state} mode {mc.mission_mode}"
+    # the flight mission: 0 home, 1 take-off, 2 waypoint, 3 DO_CHANGE_SPEED, 4 waypoint
+    for seq in (2, 3, 9, 0, 1):
+        o[f"cmd.set_mission_current.{seq}"] = set_current(link, seq)
+    r, _, _ = link.command(M.MAV_CMD_MISSION_START, 2, 0)
+    o["cmd.mission_start_first_item.result"] = r
+    link.wait_v(1)
+    o["cmd.mission_start_first_item.mode"] = link.latest("HEARTBEAT").custom_mode
 
     # heartbeats at 10 Hz through the flights, so that short states (armed on the ground) are seen on both
     r, _, _ = link.command(M.MAV_CMD_SET_MESSAGE_INTERVAL, M.MAVLINK_MSG_ID_HEARTBEAT, 100000)
@@ -590,6 +701,7 @@ def dialogue(link, log):
     r, texts, _ = link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)
     o["arm.guided.result"] = r
     o["arm.guided.text"] = sorted({norm_text(t) for t in texts})
+    o["cmd.run_prearm_checks.armed.result"] = link.command(RUN_PREARM_CHECKS)[0]
     arm_t = link.vnow()
     link.wait_v(1)
     o["heartbeat.armed_on_ground"] = hb_key(link.latest("HEARTBEAT"))
@@ -651,6 +763,11 @@ def dialogue(link, log):
     # the take-off is over once EXTENDED_SYS_STATE says IN_AIR
     wait_until(link, lambda: link.latest("EXTENDED_SYS_STATE") is not None
                and link.latest("EXTENDED_SYS_STATE").landed_state == M.MAV_LANDED_STATE_IN_AIR, 20)
+    o["condition_yaw.guided_abs_90"] = turn_time(link, (90, 0, 1, 0), 90)
+    o["condition_yaw.guided_rel_ccw_90_at_30"] = turn_time(link, (90, 30, -1, 1), 0)
+    o["condition_yaw.guided_rel_cw_360"] = turn_time(link, (360, 0, 1, 1), 180)[0]
+    wait_until(link, lambda: heading_near(link, 0), 20)
+    o["condition_yaw.guided_after_360"] = None if heading(link) is None else round(heading(link) / 5) * 5 % 360
     r, _, _ = link.set_mode(6)
     i_rtl = link.mark()
     o["mode.rtl.result"] = r
@@ -661,6 +778,31 @@ def dialogue(link, log):
     o["text.rtl"] = sorted({norm_text(t) for t in link.texts(i_rtl)})
     mc = link.latest("MISSION_CURRENT")
     o["mission_current.after_rtl"] = None if mc is None else f"seq {mc.seq} state {mc.mission_state} mode {mc.mission_mode}"
+
+    # --- user take-offs in the pilot modes (throttle stick at mid), each followed by LAND to disarm
+    user_takeoff(o, link, 2, "alt_hold", True)
+    user_takeoff(o, link, 5, "loiter", False)
+    # with the stick low (SITL's RC): ArduCopter keeps the motors at ground idle, the land detector lets go and
+    # takes the vehicle back without a climb
+    link.set_mode(5)
+    link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)
+    i = link.mark()
+    r, _, _ = link.command(M.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 5)
+    o["takeoff.loiter_stick_low.result"] = r
+    link.wait_v(8)
+    o["takeoff.loiter_stick_low.max_alt_m"] = round(max([m.relative_alt / 1000.0 for _, m in link.all(
+        i, "GLOBAL_POSITION_INT")] or [0]), 0)
+    o["ext_sys_state.takeoff_loiter_stick_low_sequence"] = [v for _, v in transitions(
+        link, i, "EXTENDED_SYS_STATE", lambda m: m.landed_state)]
+    link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 0, 21196)
+
+    # --- DO_SET_MISSION_CURRENT once the mission is complete, then with the reset flag (resumes outside AUTO)
+    link.set_mode(0)
+    o["cmd.set_mission_current.2_after_complete"] = set_current(link, 2)
+    i = link.mark()
+    o["cmd.set_mission_current.1_reset"] = set_current(link, 1, 1)
+    link.wait_v(1)
+    o["cmd.set_mission_current.1_reset.text"] = [norm_text(t) for t in link.texts(i) if t.startswith("Mission")]
     return o
 
 
@@ -779,6 +921,14 @@ COMPARATORS = {
     "land.disarm_after_touchdown_s": tol(1.5),
     "rtl.on_ground_after_touchdown_s": tol(1.0),
     "rtl.disarm_after_touchdown_s": tol(1.5),
+    "condition_yaw.guided_abs_90": lambda a, b: a is not None and b is not None and a[0] == b[0]
+        and a[1] is not None and b[1] is not None and abs(a[1] - b[1]) <= 0.8,
+    "condition_yaw.guided_rel_ccw_90_at_30": lambda a, b: a is not None and b is not None and a[0] == b[0]
+        and a[1] is not None and b[1] is not None and abs(a[1] - b[1]) <= 0.8,
+    "takeoff.alt_hold.climb_mps": tol(0.4),
+    "takeoff.alt_hold.held_alt_m": tol(0.5),
+    "takeoff.loiter.climb_mps": tol(0.4),
+    "takeoff.loiter.held_alt_m": tol(0.5),
 }
 #: checks that are only recorded (informative), never a difference
 RECORD_ONLY = {"ready.time_s", "boot.timeline", "ekf.flags_at_connect", "gps.fix_at_connect"}

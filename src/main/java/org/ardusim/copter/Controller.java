@@ -56,8 +56,8 @@ import org.slf4j.LoggerFactory;
  */
 public final class Controller implements Copter, AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
-    /** MAV_CMD_RUN_PREARM_CHECKS (not in MavCmd yet): ArduPilot runs its checks and reports each failure. */
-    static final int RUN_PREARM_CHECKS = 401;
+    /** MAV_CMD_RUN_PREARM_CHECKS: ArduPilot runs its checks and reports each failure. */
+    static final int RUN_PREARM_CHECKS = MavCmd.RUN_PREARM_CHECKS;
     private static final int AUTOPILOT_COMPONENT = 1;
     private static final int TYPE_MASK_POSITION_ONLY = 0x0DF8;
     private static final int TYPE_MASK_VELOCITY_ONLY = 0x0DC7;

@@ -42,8 +42,8 @@ import org.ardusim.mission.MissionItem;
 final class MissionTransfer extends Transfer {
     /** MAV_MISSION_TYPE_MISSION. */
     static final int MISSION = 0;
-    /** MAV_CMD_DO_SET_MISSION_CURRENT (not in MavCmd yet). */
-    static final int DO_SET_MISSION_CURRENT = 224;
+    /** MAV_CMD_DO_SET_MISSION_CURRENT. */
+    static final int DO_SET_MISSION_CURRENT = org.ardusim.mavlink.MavCmd.DO_SET_MISSION_CURRENT;
 
     private final int gcsSysId;
     private final long stepNanos;

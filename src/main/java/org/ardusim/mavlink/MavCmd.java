@@ -20,9 +20,11 @@ public final class MavCmd {
     public static final int DO_SET_HOME = 179;
     public static final int DO_REPOSITION = 192;
     public static final int DO_PAUSE_CONTINUE = 193;
+    public static final int DO_SET_MISSION_CURRENT = 224;
     public static final int PREFLIGHT_REBOOT_SHUTDOWN = 246;
     public static final int MISSION_START = 300;
     public static final int COMPONENT_ARM_DISARM = 400;
+    public static final int RUN_PREARM_CHECKS = 401;
     public static final int GET_HOME_POSITION = 410;
     public static final int SET_MESSAGE_INTERVAL = 511;
     public static final int GET_MESSAGE_INTERVAL = 510;

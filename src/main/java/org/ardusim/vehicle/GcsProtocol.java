@@ -58,6 +58,7 @@ import org.ardusim.mavlink.messages.VfrHud;
 import org.ardusim.vehicle.dynamics.Multicopter;
 import org.ardusim.vehicle.mission.MissionConversion;
 import org.ardusim.vehicle.mission.MissionItem;
+import org.ardusim.vehicle.mission.MissionRunner;
 import org.ardusim.vehicle.mode.Mode;
 import org.ardusim.vehicle.net.Connection;
 import org.ardusim.vehicle.param.ParamDef;
@@ -125,6 +126,8 @@ final class GcsProtocol {
     private final int[] voltagesExt = new int[4];
     private boolean streamsDirty = true;
     private int pendingReached = -1;
+    /** What a command sends after its COMMAND_ACK (ArduPilot queues these replies behind the ACK), or null. */
+    private Runnable afterAck;
 
     // mission upload state (one transfer at a time, bound to the link that started it)
     private Connection upLink;
@@ -244,6 +247,11 @@ final class GcsProtocol {
         if (result >= 0) {
             c.send(new CommandAck(command, result, 0, 0, c.peerSys(), c.peerComp()));
         }
+        Runnable then = afterAck;
+        afterAck = null;
+        if (then != null) {
+            then.run();
+        }
     }
 
     // ---------------------------------------------------------------- commands
@@ -289,12 +297,16 @@ final class GcsProtocol {
                 return setMode(CopterMode.LAND, CopterMode.LAND.number());
             case MavCmd.NAV_RETURN_TO_LAUNCH:
                 return setMode(CopterMode.RTL, CopterMode.RTL.number());
-            case MavCmd.MISSION_START: {
-                if (v.missionRunner().hasNavItems() && p1 > 0) {
-                    v.missionRunner().setCurrent((int) p1);
+            case MavCmd.MISSION_START:
+                // as ArduCopter: a first or last item is not supported (DENIED); AUTO resumes or starts the mission
+                if (p1 != 0 || p2 != 0) {
+                    return MavResult.DENIED;
                 }
                 return setMode(CopterMode.AUTO, CopterMode.AUTO.number());
-            }
+            case MavCmd.DO_SET_MISSION_CURRENT:
+                return setMissionCurrent(c, p1, p2 == 1);
+            case MavCmd.RUN_PREARM_CHECKS:
+                return runPreArmChecks();
             case MavCmd.DO_REPOSITION: {
                 // as ArduCopter: outside a guided-type mode only with the change-mode flag, then GUIDED first
                 if (!v.modes().current().inGuidedMode()) {
@@ -319,10 +331,11 @@ final class GcsProtocol {
             case MavCmd.DO_CHANGE_SPEED:
                 return changeSpeed(p1, p2);
             case MavCmd.CONDITION_YAW:
-                if (!v.modes().current().isAutopilot()) {
-                    return MavResult.DENIED;
+                // as ArduCopter: any mode takes it (only the modes with automatic yaw turn); FAILED for bad angles
+                if (!(p1 >= 0 && p1 <= 360) || (p4 != 0 && p4 != 1)) {
+                    return MavResult.FAILED;
                 }
-                v.conditionYaw(p1, p4 != 0, p3);
+                v.conditionYaw(p1, p2, (int) p3, p4 == 1);
                 return MavResult.ACCEPTED;
             case MavCmd.DO_SET_HOME: {
                 int lat = isInt ? xE7 : Math.round(p5 * 1e7f);
@@ -397,6 +410,63 @@ final class GcsProtocol {
         return v.setMode(mode) == null ? MavResult.ACCEPTED : MavResult.FAILED;
     }
 
+    /**
+     * MAV_CMD_DO_SET_MISSION_CURRENT as GCS_Common's handler: DENIED for an item that does not exist, FAILED with no
+     * mission; else the item becomes current (0 restarts at 1; a mission that is not running stops there, so AUTO
+     * resumes at it; in AUTO the vehicle flies to it at once) and MISSION_CURRENT follows the ACK with the current
+     * navigation item. With {@code reset} (param2 = 1) the mission is reset (jump counters) and resumed: it runs from
+     * that item (mission_state ACTIVE) even outside AUTO, as AP_Mission's resume does.
+     */
+    private int setMissionCurrent(Connection c, float seqF, boolean reset) {
+        MissionRunner r = v.missionRunner();
+        int seq = (int) seqF;
+        if (!(seqF >= 0) || seq >= v.mission().size()) {
+            return MavResult.DENIED;
+        }
+        if (reset) {
+            r.reset();
+        }
+        if (!r.setCurrent(seq)) {
+            return MavResult.FAILED;
+        }
+        Mode m = v.modes().current();
+        if (reset && (m.id() != CopterMode.AUTO || !v.armed())) {
+            r.startFrom(r.resumeFrom(), announcer); // AP_Mission's resume outside a running AUTO: started, not flown
+        } else {
+            m.missionCurrentChanged(Math.max(1, seq));
+        }
+        afterAck = () -> c.send(missionCurrent(r.reported()));
+        return MavResult.ACCEPTED;
+    }
+
+    /** Starts mission items without flying them: only AP_Mission's "Mission: N Type" texts. */
+    private final MissionRunner.Executor announcer = new MissionRunner.Executor() {
+        @Override
+        public void startNav(MissionItem item) {
+            v.missionCurrentChanged(item.seq());
+        }
+
+        @Override
+        public void runDo(MissionItem item) {
+            missionCommandStarted(item);
+        }
+    };
+
+    /**
+     * MAV_CMD_RUN_PREARM_CHECKS as GCS_Common's handler: TEMPORARILY_REJECTED while armed; else ACCEPTED, and then
+     * (after the ACK, as ArduPilot's queued texts) a "PreArm: ..." STATUSTEXT for the failing check, none when they pass.
+     */
+    private int runPreArmChecks() {
+        if (v.armed()) {
+            return MavResult.TEMPORARILY_REJECTED;
+        }
+        String failure = v.param(Vehicle.P_ARMING_CHECK) != 0 ? v.preArmFailure() : null;
+        if (failure != null) {
+            afterAck = () -> v.statustext(MavSeverity.CRITICAL, "PreArm: " + failure);
+        }
+        return MavResult.ACCEPTED;
+    }
+
     /** MAV_CMD_DO_CHANGE_SPEED as ArduCopter: a speed above 0, type 0/1 horizontal, 2 climb, 3 descent. */
     private int changeSpeed(float type, float speedMps) {
         if (!(speedMps > 0) || type < 0 || type > 3) {
@@ -426,7 +496,7 @@ final class GcsProtocol {
             g.setVelocity(p.vx(), p.vy(), -p.vz());
         }
         if ((mask & YAW_IGNORE) == 0) {
-            v.conditionYaw(Math.toDegrees(p.yaw()), false, 0);
+            v.conditionYaw(Math.toDegrees(p.yaw()), 0, 0, false); // an absolute heading, the shorter way
         }
     }
 
@@ -454,7 +524,7 @@ final class GcsProtocol {
             g.setVelocity(vx, vy, -p.vz());
         }
         if ((mask & YAW_IGNORE) == 0) {
-            v.conditionYaw(Math.toDegrees(p.yaw()), false, 0);
+            v.conditionYaw(Math.toDegrees(p.yaw()), 0, 0, false); // an absolute heading, the shorter way
         }
     }
 

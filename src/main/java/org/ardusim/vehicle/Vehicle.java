@@ -147,7 +147,11 @@ public final class Vehicle implements LinkListener {
     private boolean rtlSpeed;
     private boolean missionSpeed;
     private double yawWantDeg = Double.NaN;
-    private double yawFixedDeg = Double.NaN;
+    /** ArduCopter's fixed auto-yaw (CONDITION_YAW, yaw targets): the heading target, the turn left, its rate. */
+    private boolean yawFixed;
+    private double yawFixedDeg;
+    private double yawFixedLeftDeg;
+    private double yawFixedRateDegS;
     private final int[] rcOverride = new int[8];
     private double rcOverrideAgeS = Double.MAX_VALUE;
     private boolean rcFailsafe;
@@ -191,8 +195,13 @@ public final class Vehicle implements LinkListener {
         yawWantDeg = Double.NaN;
         Mode m = modes.current();
         m.run(dt);
-        // yaw: a CONDITION_YAW target wins over the mode's automatic yaw
-        double want = !Double.isNaN(yawFixedDeg) ? yawFixedDeg : yawWantDeg;
+        // yaw: a CONDITION_YAW target wins over the mode's automatic yaw; it turns at its rate until the turn is done
+        if (yawFixed && armed && !landed) {
+            double turn = Math.max(-yawFixedRateDegS * dt, Math.min(yawFixedRateDegS * dt, yawFixedLeftDeg));
+            yawFixedLeftDeg -= turn;
+            yawFixedDeg = ((yawFixedDeg + turn) % 360 + 360) % 360;
+        }
+        double want = yawFixed ? yawFixedDeg : yawWantDeg;
         if (armed && !landed) {
             if (m.usesPilotThrottle()) {
                 body.yawToward(body.yawDeg + yawStick() * param(P_PILOT_Y_RATE) * dt * 1.0001, param(P_PILOT_Y_RATE), dt);
@@ -814,7 +823,7 @@ public final class Vehicle implements LinkListener {
                 setHome(it.param1() == 1, it.latE7(), it.lonE7(), zOf(it.frame(), it.altM()));
                 break;
             case MavCmd.CONDITION_YAW:
-                conditionYaw(it.param1(), it.param4() != 0, it.param3());
+                conditionYaw(it.param1(), it.param2(), (int) it.param3(), it.param4() != 0);
                 break;
             default:
                 break;
@@ -851,17 +860,34 @@ public final class Vehicle implements LinkListener {
         descentOverrideMps = Math.max(0.1, Math.min(speedMps, 5));
     }
 
-    void conditionYaw(double angleDeg, boolean relative, double dir) {
+    /**
+     * ArduCopter's {@code set_fixed_yaw}: turn to {@code angleDeg} (absolute, the shorter way unless {@code direction}
+     * is -1 ccw or 1 cw) or by it (relative: clockwise unless {@code direction} is -1), at {@code rateDegS} (at most
+     * ATC_SLEW_YAW; 0 for ATC_SLEW_YAW). The turn starts from the current fixed heading, else from the vehicle's.
+     */
+    void conditionYaw(double angleDeg, double rateDegS, int direction, boolean relative) {
+        double from = yawFixed ? yawFixedDeg : body.yawDeg;
+        double turn;
         if (relative) {
-            double d = dir < 0 ? -Math.abs(angleDeg) : Math.abs(angleDeg);
-            yawFixedDeg = ((body.yawDeg + d) % 360 + 360) % 360;
+            turn = direction >= 0 ? angleDeg : -angleDeg; // from the heading the target has reached (the rest is dropped)
         } else {
-            yawFixedDeg = ((angleDeg % 360) + 360) % 360;
+            turn = ((angleDeg - from) % 360 + 540) % 360 - 180;
+            if (direction < 0 && turn > 0) {
+                turn -= 360;
+            } else if (direction > 0 && turn < 0) {
+                turn += 360;
+            }
         }
+        double slew = param(P_ATC_SLEW_YAW) / 100.0;
+        yawFixed = true;
+        yawFixedDeg = from;
+        yawFixedLeftDeg = turn;
+        yawFixedRateDegS = rateDegS > 0 ? Math.min(slew, rateDegS) : slew;
     }
 
-    void clearYawOverride() {
-        yawFixedDeg = Double.NaN;
+    /** Back to the mode's own yaw (ArduCopter's {@code auto_yaw.set_mode_to_default}): new GUIDED targets, modes. */
+    public void clearYawOverride() {
+        yawFixed = false;
     }
 
     boolean setHome(boolean current, int latE7, int lonE7, double z) {

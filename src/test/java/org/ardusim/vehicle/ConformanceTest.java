@@ -36,8 +36,7 @@ class ConformanceTest {
 
     @Test
     void everyDifferenceFromArduCopterIsExplained() throws Exception {
-        String py = PymavlinkInteropTest.python();
-        PymavlinkInteropTest.requirePymavlink(py);
+        String py = PythonClients.requireModule("pymavlink", "pymavlink");
         int port;
         try (ServerSocket s = new ServerSocket(0)) {
             port = s.getLocalPort();

@@ -5,22 +5,19 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.Paths;
 import java.util.concurrent.TimeUnit;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 
 /**
- * MAVProxy, non-interactive, against one vehicle: it must see the mode and download every parameter. Skipped, saying
- * so, when mavproxy.py is not installed beside the interpreter of {@link PymavlinkInteropTest#python()}.
+ * MAVProxy, non-interactive, against one vehicle: it must see the mode and download every parameter. MAVProxy is the
+ * mavproxy.py beside the interpreter of {@link PythonClients}; when it cannot run the test is skipped, saying so,
+ * except on CI (CI=true), where it fails ({@code .ci/run} installs MAVProxy).
  */
 class MavproxySmokeTest {
     @Test
     void mavproxyReadsTheModeAndTheParameters() throws Exception {
-        String py = PymavlinkInteropTest.python();
-        Path mavproxy = py == null ? null : Paths.get(py).resolveSibling("mavproxy.py");
-        Assumptions.assumeTrue(mavproxy != null && Files.isExecutable(mavproxy),
-                "MAVProxy not installed (pip install MAVProxy into the venv of ARDUSIM_PYTHON to run this test)");
+        Path mavproxy = PythonClients.requireMavproxy();
+        String py = PythonClients.python();
         try (FleetHarness h = new FleetHarness()) {
             Fleet f = h.start(1, 1);
             Path dir = Files.createTempDirectory("mavproxy");

@@ -173,6 +173,17 @@ final class TestGcs implements AutoCloseable {
         return r;
     }
 
+    /** Every message received so far, in order of arrival (to check what came before what). */
+    List<MavlinkMessage> received() {
+        List<MavlinkMessage> r = new ArrayList<>();
+        synchronized (log) {
+            for (In m : log) {
+                r.add(m.msg());
+            }
+        }
+        return r;
+    }
+
     private String tail() {
         StringBuilder b = new StringBuilder();
         for (int i = Math.max(0, log.size() - 6); i < log.size(); i++) {

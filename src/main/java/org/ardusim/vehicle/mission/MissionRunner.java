@@ -29,6 +29,8 @@ public final class MissionRunner {
     private State state = State.STOPPED;
     private int[] jumpCounts = new int[0];
     private int current = 1;
+    /** Where a stopped mission resumes when that is not {@link #current}: a DO command chosen by setCurrent, or -1. */
+    private int resumeAt = -1;
     private boolean touched;
 
     /**
@@ -42,6 +44,9 @@ public final class MissionRunner {
             current = 1;
             touched = false;
         }
+        if (resumeAt >= items.size()) {
+            resumeAt = -1;
+        }
     }
 
     /** MISSION_CLEAR_ALL: no items but home, stopped, no current item. */
@@ -49,6 +54,7 @@ public final class MissionRunner {
         items = List.copyOf(homeOnly);
         jumpCounts = new int[items.size()];
         current = 1;
+        resumeAt = -1;
         touched = false;
         state = State.STOPPED;
     }
@@ -60,6 +66,7 @@ public final class MissionRunner {
     /** Disarmed: ArduCopter resets the mission (no current item, jump counters cleared; the state is kept). */
     public void reset() {
         current = 1;
+        resumeAt = -1;
         touched = false;
         jumpCounts = new int[items.size()];
     }
@@ -77,7 +84,7 @@ public final class MissionRunner {
             jumpCounts = new int[items.size()];
             return 1;
         }
-        return current;
+        return resumeAt > 0 ? resumeAt : current;
     }
 
     /**
@@ -99,7 +106,9 @@ public final class MissionRunner {
 
     /**
      * MISSION_SET_CURRENT: false when out of range or there is no mission. 0 restarts at 1 (ArduPilot: "completely
-     * restart"); a mission that is not running becomes stopped there, so that AUTO resumes at that item.
+     * restart"); a mission that is not running becomes stopped there, so that AUTO resumes at that item — as
+     * AP_Mission, the current item is then the navigation item at or after it (false when there is none), and a DO
+     * command chosen runs first on resuming.
      */
     public boolean setCurrent(int seq) {
         if (seq < 0 || seq >= items.size() || items.size() <= 1) {
@@ -108,11 +117,19 @@ public final class MissionRunner {
         if (seq == 0 || state == State.COMPLETE) {
             jumpCounts = new int[items.size()];
         }
-        current = Math.max(1, seq);
-        touched = true;
+        int at = Math.max(1, seq);
         if (state != State.RUNNING) {
+            int nav = resolve(at, false);
+            if (nav < 0) {
+                return false;
+            }
+            current = nav;
+            resumeAt = nav == at ? -1 : at;
             state = State.STOPPED;
+        } else {
+            current = at;
         }
+        touched = true;
         return true;
     }
 
@@ -140,6 +157,7 @@ public final class MissionRunner {
      * on the leg from N to N+1.
      */
     public boolean startFrom(int from, Executor ex) {
+        resumeAt = -1;
         List<MissionItem> dos = new ArrayList<>();
         int seq = resolve(from, true, dos, ex);
         for (MissionItem d : dos) {

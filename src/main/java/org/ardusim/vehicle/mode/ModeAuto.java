@@ -171,7 +171,11 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
                 }
                 break;
             case RTL:
-                rtl.run(dt);
+                if (rtl.state() == RtlNav.State.LAND && v.landed() && v.spooledDownAfterLanding()) {
+                    reached(); // ArduCopter's verify_RTL: landed at ground idle; the mission then ends and disarms
+                } else {
+                    rtl.run(dt);
+                }
                 break;
             case LAND_APPROACH:
                 v.flyTarget();

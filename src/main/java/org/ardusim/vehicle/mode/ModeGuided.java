@@ -149,6 +149,7 @@ public final class ModeGuided extends Mode {
      */
     @Override
     public boolean setDestination(double x, double y, double z) {
+        v.clearYawOverride(); // as set_destination without a yaw: the automatic yaw again (a given yaw follows)
         if (sub == SubMode.VELOCITY) {
             v.target().ax = v.target().ay = 0;
         }
@@ -182,6 +183,7 @@ public final class ModeGuided extends Mode {
         if (!v.armed() || v.landed()) {
             return false;
         }
+        v.clearYawOverride();
         wvx = vx;
         wvy = vy;
         wvz = vz;

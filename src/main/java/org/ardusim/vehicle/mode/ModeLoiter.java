@@ -7,14 +7,17 @@ import org.ardusim.vehicle.dynamics.Target;
 /**
  * LOITER (5): holds position against the wind; roll/pitch sticks command a horizontal velocity up to LOIT_SPEED
  * (accelerating at LOIT_ACC_MAX), centred sticks brake at LOIT_BRK_ACCEL and hold where it stopped. The throttle
- * stick sets the climb rate as in ALT_HOLD (low stick descends, mid holds).
+ * stick sets the climb rate as in ALT_HOLD (low stick descends, mid holds). MAV_CMD_NAV_TAKEOFF takes off whatever
+ * its param3 (ArduCopter's LOITER always has a user take-off), see {@link PilotTakeoff}.
  */
 public final class ModeLoiter extends Mode {
+    private final PilotTakeoff takeoff;
     private double hx, hy;
     private boolean holding;
 
     ModeLoiter(Vehicle v) {
         super(v);
+        takeoff = new PilotTakeoff(v);
     }
 
     @Override
@@ -26,18 +29,30 @@ public final class ModeLoiter extends Mode {
     public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
         holding = false;
+        takeoff.stop();
         return null;
+    }
+
+    @Override
+    public void exit() {
+        takeoff.stop();
     }
 
     @Override
     public void run(double dt) {
         if (!v.armed()) {
+            takeoff.stop();
             v.groundIdle();
             return;
         }
         double climb = v.pilotClimbRate();
         if (v.landed()) {
-            if (climb > 0) {
+            if (takeoff.running()) {
+                if (!takeoff.liftOff(dt)) {
+                    return;
+                }
+                holding = false;
+            } else if (climb > 0) {
                 v.setLanded(false);
                 v.target().resetTo(v.body());
                 holding = false;
@@ -67,7 +82,27 @@ public final class ModeLoiter extends Mode {
         } else {
             t.shapeXYToPosition(hx, hy, v.wpSpeed(), v.wpAccel(), v.jerkXY(), dt);
         }
-        t.shapeZToVelocity(climb, v.pilotAccelZ(), v.jerkZ(), dt);
+        if (takeoff.running()) {
+            takeoff.climb(climb, dt);
+        } else {
+            t.shapeZToVelocity(climb, v.pilotAccelZ(), v.jerkZ(), dt);
+        }
+    }
+
+    @Override
+    protected boolean hasUserTakeoff(boolean mustNavigate) {
+        return true;
+    }
+
+    @Override
+    protected boolean doUserTakeoffStart(double altM) {
+        takeoff.start(altM);
+        return true;
+    }
+
+    @Override
+    public boolean isTakingOff() {
+        return takeoff.running();
     }
 
     @Override

@@ -57,4 +57,19 @@ class MissionRunnerTest {
         assertThat(r.peekNextNav().seq()).isEqualTo(3);
         assertThat(r.setCurrent(9)).isFalse();
     }
+
+    @Test
+    void setCurrentOnADoCommandReportsTheNextNavItemAndResumesAtTheDoCommand() {
+        MissionRunner r = new MissionRunner();
+        r.load(List.of(item(0, MavCmd.NAV_WAYPOINT, 0, 0), item(1, MavCmd.NAV_TAKEOFF, 0, 0),
+                item(2, MavCmd.NAV_WAYPOINT, 0, 0), item(3, MavCmd.DO_CHANGE_SPEED, 1, 3),
+                item(4, MavCmd.NAV_WAYPOINT, 0, 0), item(5, MavCmd.DO_CHANGE_SPEED, 1, 5)));
+        assertThat(r.setCurrent(3)).isTrue();
+        assertThat(r.reported()).as("AP_Mission's current navigation item").isEqualTo(4);
+        assertThat(r.state()).isEqualTo(MissionRunner.State.STOPPED);
+        Recorder rec = new Recorder();
+        assertThat(r.startFrom(r.resumeFrom(), rec)).isTrue();
+        assertThat(rec.log).as("the DO command chosen runs on resuming").containsExactly("do3", "nav4");
+        assertThat(r.setCurrent(5)).as("no navigation item from there").isFalse();
+    }
 }

@@ -33,6 +33,12 @@ import org.slf4j.LoggerFactory;
 public final class SitlLauncher implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(SitlLauncher.class);
     private static final Duration GRACE = Duration.ofSeconds(2);
+    /**
+     * ArduSim's SITL parameters (a resource beside this class): the airframe, the calibration values SITL's
+     * pre-arm checks ask for, deterministic sensors, no RC/GCS failsafes, logging off. Written into the temp
+     * root at start and passed first in {@code --defaults}.
+     */
+    public static final String BUILT_IN_DEFAULTS = "copter.parm";
 
     private final SitlOptions options;
     private final Path root;
@@ -67,6 +73,7 @@ public final class SitlLauncher implements AutoCloseable {
         SitlLauncher l = new SitlLauncher(o, root);
         Runtime.getRuntime().addShutdownHook(l.hook);
         try {
+            writeBuiltInDefaults(root.resolve(BUILT_IN_DEFAULTS));
             l.launchAll();
             return l;
         } catch (SitlException | RuntimeException e) {
@@ -75,15 +82,77 @@ public final class SitlLauncher implements AutoCloseable {
         }
     }
 
-    private static Path workRoot(SitlOptions o) {
+    /** ArduSim's SITL parameters, as shipped in the jar. */
+    public static String builtInDefaultsText() {
+        try (var in = SitlLauncher.class.getResourceAsStream(BUILT_IN_DEFAULTS)) {
+            if (in == null) {
+                throw new IllegalStateException("resource " + BUILT_IN_DEFAULTS + " missing beside "
+                        + SitlLauncher.class.getName());
+            }
+            return new String(in.readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private static void writeBuiltInDefaults(Path file) throws SitlException {
+        try {
+            Files.writeString(file, builtInDefaultsText());
+        } catch (IOException e) {
+            throw new SitlException("cannot write SITL's parameters into " + file + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** System property naming the parent of the SITL working directories when the options give none. */
+    public static final String WORK_ROOT_PROPERTY = "ardusim.sitl.workRoot";
+
+    private static Path workRoot(SitlOptions o) throws SitlException {
         if (o.workRoot() != null) {
             return o.workRoot();
+        }
+        String property = System.getProperty(WORK_ROOT_PROPERTY);
+        if (property != null && !property.isBlank()) {
+            try {
+                return Files.createDirectories(Path.of(property));
+            } catch (IOException e) {
+                throw new SitlException(WORK_ROOT_PROPERTY + " " + property + ": " + e.getMessage(), e);
+            }
         }
         Path shm = Path.of("/dev/shm");
         if (Files.isDirectory(shm) && Files.isWritable(shm)) {
             return shm;
         }
         return Path.of(System.getProperty("java.io.tmpdir"));
+    }
+
+    /**
+     * The first base port from {@code from} upwards (in steps of 10) whose ports for {@code count} instances are
+     * all free now — for "any free ports" ({@code --base-port 0}). Another process may take them before SITL
+     * binds them; SITL then fails with "bind failed", named in the start error.
+     *
+     * @throws SitlException when no such range exists below 65535
+     */
+    public static int freeBasePort(int count, int from) throws SitlException {
+        for (int base = from; base + 10L * (count - 1) + 5 <= 65535; base += 10) {
+            if (rangeFree(base, count)) {
+                return base;
+            }
+        }
+        throw new SitlException("no free TCP port range for " + count + " SITL instances from port " + from);
+    }
+
+    private static boolean rangeFree(int base, int count) {
+        SitlOptions o = SitlOptions.of(Path.of("arducopter"), count).withBasePort(base);
+        for (int i = 0; i < count; i++) {
+            for (int p : SitlCommandLine.portsOf(o, i)) {
+                try (ServerSocket s = new ServerSocket(p, 1, InetAddress.getLoopbackAddress())) {
+                    s.getLocalPort();
+                } catch (IOException e) {
+                    return false;
+                }
+            }
+        }
+        return true;
     }
 
     private static void checkFree(int port, int uav) throws SitlException {
@@ -136,7 +205,7 @@ public final class SitlLauncher implements AutoCloseable {
         Files.writeString(overrides, SitlCommandLine.overrideFileText(options, i));
         Path logDir = options.logDir() != null ? Files.createDirectories(options.logDir()) : dir;
         Path log = logDir.resolve("sitl-" + i + ".log");
-        List<String> cmd = SitlCommandLine.command(options, i, overrides);
+        List<String> cmd = SitlCommandLine.command(options, i, root.resolve(BUILT_IN_DEFAULTS), overrides);
         ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true);
         pb.redirectInput(ProcessBuilder.Redirect.PIPE);
         LOG.debug("UAV {}: {}", i, String.join(" ", cmd));

@@ -181,8 +181,13 @@ public final class MissionRunner {
 
     /** The navigation item that {@link #advance} would start, without side effects; null at the end. */
     public MissionItem peekNextNav() {
-        int seq = resolve(current + 1, false);
-        return seq < 0 ? null : items.get(seq);
+        return peekNavAfter(current);
+    }
+
+    /** The first navigation item after {@code seq} (following jumps, without counting them); null at the end. */
+    public MissionItem peekNavAfter(int seq) {
+        int s = resolve(seq + 1, false);
+        return s < 0 ? null : items.get(s);
     }
 
     private int resolve(int from, boolean commit) {

@@ -29,8 +29,6 @@ final class CommandNames {
                 }
             }
         }
-        m.put(MissionTransfer.DO_SET_MISSION_CURRENT, "DO_SET_MISSION_CURRENT");
-        m.put(Controller.RUN_PREARM_CHECKS, "RUN_PREARM_CHECKS");
         return Map.copyOf(m);
     }
 }

@@ -56,8 +56,6 @@ import org.slf4j.LoggerFactory;
  */
 public final class Controller implements Copter, AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
-    /** MAV_CMD_RUN_PREARM_CHECKS: ArduPilot runs its checks and reports each failure. */
-    static final int RUN_PREARM_CHECKS = MavCmd.RUN_PREARM_CHECKS;
     private static final int AUTOPILOT_COMPONENT = 1;
     private static final int TYPE_MASK_POSITION_ONLY = 0x0DF8;
     private static final int TYPE_MASK_VELOCITY_ONLY = 0x0DC7;
@@ -836,7 +834,7 @@ public final class Controller implements Copter, AutoCloseable {
     @Override
     public CompletableFuture<CommandResult> runPreArmChecksAsync() {
         long[] mark = new long[2];
-        Request r = commandRequest("RUN_PREARM_CHECKS", RUN_PREARM_CHECKS);
+        Request r = commandRequest("RUN_PREARM_CHECKS", MavCmd.RUN_PREARM_CHECKS);
         r.precheck = () -> {
             mark[0] = texts.mark();
             mark[1] = preArmTexts;

@@ -3,6 +3,7 @@ package org.ardusim.copter;
 import java.util.Arrays;
 import java.util.List;
 import org.ardusim.link.EventLoop;
+import org.ardusim.mavlink.MavCmd;
 import org.ardusim.mavlink.MavFrame;
 import org.ardusim.mavlink.MavMissionResult;
 import org.ardusim.mavlink.MavResult;
@@ -42,8 +43,6 @@ import org.ardusim.mission.MissionItem;
 final class MissionTransfer extends Transfer {
     /** MAV_MISSION_TYPE_MISSION. */
     static final int MISSION = 0;
-    /** MAV_CMD_DO_SET_MISSION_CURRENT. */
-    static final int DO_SET_MISSION_CURRENT = org.ardusim.mavlink.MavCmd.DO_SET_MISSION_CURRENT;
 
     private final int gcsSysId;
     private final long stepNanos;
@@ -454,14 +453,14 @@ final class MissionTransfer extends Transfer {
             if (legacy) {
                 send(new MissionSetCurrent(host.targetSystem(), host.targetComponent(), seq));
             } else {
-                send(new CommandLong(host.targetSystem(), host.targetComponent(), DO_SET_MISSION_CURRENT,
+                send(new CommandLong(host.targetSystem(), host.targetComponent(), MavCmd.DO_SET_MISSION_CURRENT,
                         Math.min(255, attempts), seq, 0, 0, 0, 0, 0, 0));
             }
         }
 
         @Override
         boolean processCommandAck(CommandAck a) {
-            if (legacy || a.command() != DO_SET_MISSION_CURRENT) {
+            if (legacy || a.command() != MavCmd.DO_SET_MISSION_CURRENT) {
                 return false;
             }
             switch (a.result()) {

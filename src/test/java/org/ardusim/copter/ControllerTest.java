@@ -735,15 +735,15 @@ class ControllerTest {
         loop.runPending();
         assertThat(done(f).ok()).isTrue();
         assertThat(c.telemetry().readyToArm()).isTrue();
-        assertThat(v.commands(Controller.RUN_PREARM_CHECKS)).isEmpty();
+        assertThat(v.commands(MavCmd.RUN_PREARM_CHECKS)).isEmpty();
     }
 
     @Test
     void readyToArmTimesOutNamingWhyWithTheVehiclesFreshPreArmReport() {
         connect();
         v.textsAfterAck = true;
-        v.commandResults.put(Controller.RUN_PREARM_CHECKS, MavResult.ACCEPTED);
-        v.commandTexts.put(Controller.RUN_PREARM_CHECKS, "PreArm: Need Position Estimate");
+        v.commandResults.put(MavCmd.RUN_PREARM_CHECKS, MavResult.ACCEPTED);
+        v.commandTexts.put(MavCmd.RUN_PREARM_CHECKS, "PreArm: Need Position Estimate");
         v.readiness(false, EKF_CONST_POS, 3);
         CompletableFuture<CommandResult> f = c.readyToArmAsync(Duration.ofSeconds(30));
         loop.runPending();
@@ -753,7 +753,7 @@ class ControllerTest {
         assertThat(done(f).status()).isEqualTo(Status.TIMEOUT);
         assertThat(done(f).message()).isEqualTo("UAV 3 not ready to arm after 30 s: EKF not using GPS (flags 0x83), "
                 + "pre-arm checks failing: PreArm: Need Position Estimate");
-        assertThat(v.commands(Controller.RUN_PREARM_CHECKS)).hasSize(1);
+        assertThat(v.commands(MavCmd.RUN_PREARM_CHECKS)).hasSize(1);
     }
 
     @Test
@@ -764,7 +764,7 @@ class ControllerTest {
         loop.runPending();
         advance(5100);
         assertThat(done(f).message()).endsWith("not ready to arm after 5.0 s: GPS fix 1");
-        assertThat(v.commands(Controller.RUN_PREARM_CHECKS)).isEmpty();
+        assertThat(v.commands(MavCmd.RUN_PREARM_CHECKS)).isEmpty();
     }
 
     @Test
@@ -780,7 +780,7 @@ class ControllerTest {
     @Test
     void runPreArmChecksSaysWhenNoFailureIsReported() {
         connect();
-        v.commandResults.put(Controller.RUN_PREARM_CHECKS, MavResult.ACCEPTED);
+        v.commandResults.put(MavCmd.RUN_PREARM_CHECKS, MavResult.ACCEPTED);
         CompletableFuture<CommandResult> f = c.runPreArmChecksAsync();
         loop.runPending();
         assertThat(f).isNotDone();
@@ -791,7 +791,7 @@ class ControllerTest {
     @Test
     void runPreArmChecksOnAVehicleWithoutTheCommandIsUnsupported() {
         connect();
-        v.commandResults.put(Controller.RUN_PREARM_CHECKS, MavResult.UNSUPPORTED);
+        v.commandResults.put(MavCmd.RUN_PREARM_CHECKS, MavResult.UNSUPPORTED);
         CompletableFuture<CommandResult> f = c.runPreArmChecksAsync();
         loop.runPending();
         assertThat(done(f).status()).isEqualTo(Status.UNSUPPORTED);
@@ -800,7 +800,7 @@ class ControllerTest {
     @Test
     void setCurrentWaypointUsesTheAcknowledgedCommandWhenTheVehicleKnowsIt() {
         connect();
-        v.commandResults.put(MissionTransfer.DO_SET_MISSION_CURRENT, MavResult.ACCEPTED);
+        v.commandResults.put(MavCmd.DO_SET_MISSION_CURRENT, MavResult.ACCEPTED);
         CompletableFuture<CommandResult> f = c.setCurrentWaypointAsync(1);
         loop.runPending();
         assertThat(done(f).ok()).isTrue();

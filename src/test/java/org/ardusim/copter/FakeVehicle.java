@@ -81,7 +81,7 @@ final class FakeVehicle implements LinkHandler {
         this.link = link;
         commandResults.put(MavCmd.SET_MESSAGE_INTERVAL, MavResult.ACCEPTED);
         commandResults.put(MavCmd.REQUEST_MESSAGE, MavResult.ACCEPTED);
-        commandResults.put(MissionTransfer.DO_SET_MISSION_CURRENT, MavResult.UNSUPPORTED);
+        commandResults.put(MavCmd.DO_SET_MISSION_CURRENT, MavResult.UNSUPPORTED);
         link.open(this);
     }
 

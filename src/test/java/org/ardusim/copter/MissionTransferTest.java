@@ -1,5 +1,6 @@
 package org.ardusim.copter;
 
+import org.ardusim.mavlink.MavCmd;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
@@ -274,11 +275,11 @@ class MissionTransferTest {
     void setCurrentUsesTheAcknowledgedCommand() {
         mt.start(mt.setCurrent(1));
         CommandLong c = sent(CommandLong.class).get(0);
-        assertThat(c.command()).isEqualTo(MissionTransfer.DO_SET_MISSION_CURRENT);
+        assertThat(c.command()).isEqualTo(MavCmd.DO_SET_MISSION_CURRENT);
         assertThat(c.param1()).isEqualTo(1f);
         vehicle(new MissionCurrent(0, 3, 2, 0));
         assertThat(results).isEmpty();
-        vehicle(new CommandAck(MissionTransfer.DO_SET_MISSION_CURRENT, MavResult.ACCEPTED, 0, 0, 255, 190));
+        vehicle(new CommandAck(MavCmd.DO_SET_MISSION_CURRENT, MavResult.ACCEPTED, 0, 0, 255, 190));
         assertThat(result().ok()).isTrue();
         assertThat(sent(MissionSetCurrent.class)).isEmpty();
     }
@@ -286,7 +287,7 @@ class MissionTransferTest {
     @Test
     void setCurrentOfAMissingItemIsDenied() {
         mt.start(mt.setCurrent(9));
-        vehicle(new CommandAck(MissionTransfer.DO_SET_MISSION_CURRENT, MavResult.DENIED, 0, 0, 255, 190));
+        vehicle(new CommandAck(MavCmd.DO_SET_MISSION_CURRENT, MavResult.DENIED, 0, 0, 255, 190));
         assertThat(result().status()).isEqualTo(Status.DENIED);
         assertThat(result().message()).contains("no item 9");
     }
@@ -294,7 +295,7 @@ class MissionTransferTest {
     @Test
     void setCurrentFallsBackToTheMessageWhenTheCommandIsUnknown() {
         mt.start(mt.setCurrent(2));
-        vehicle(new CommandAck(MissionTransfer.DO_SET_MISSION_CURRENT, MavResult.UNSUPPORTED, 0, 0, 255, 190));
+        vehicle(new CommandAck(MavCmd.DO_SET_MISSION_CURRENT, MavResult.UNSUPPORTED, 0, 0, 255, 190));
         assertThat(sent(MissionSetCurrent.class)).extracting(MissionSetCurrent::seq).containsExactly(2);
         vehicle(new MissionCurrent(1, 3, 2, 0));
         assertThat(results).isEmpty();

@@ -426,17 +426,28 @@ final class GcsProtocol {
         if (reset) {
             r.reset();
         }
-        if (!r.setCurrent(seq)) {
+        boolean resumeHere = reset && (v.modes().current().id() != CopterMode.AUTO || !v.armed());
+        if (!setCurrent(seq, !resumeHere)) {
             return MavResult.FAILED;
         }
-        Mode m = v.modes().current();
-        if (reset && (m.id() != CopterMode.AUTO || !v.armed())) {
+        if (resumeHere) {
             r.startFrom(r.resumeFrom(), announcer); // AP_Mission's resume outside a running AUTO: started, not flown
-        } else {
-            m.missionCurrentChanged(Math.max(1, seq));
         }
         afterAck = () -> c.send(missionCurrent(r.reported()));
         return MavResult.ACCEPTED;
+    }
+
+    /**
+     * AP_Mission's {@code set_current_cmd} with the mode told: a running mission (AUTO) flies to the item at once, and
+     * completes when there is no navigation item from there (false then, as for an item that is not there).
+     */
+    private boolean setCurrent(int seq, boolean tellMode) {
+        boolean running = v.missionRunner().state() == MissionRunner.State.RUNNING;
+        boolean ok = v.missionRunner().setCurrent(seq);
+        if (tellMode && (ok || running)) {
+            v.modes().current().missionCurrentChanged(Math.max(1, seq));
+        }
+        return ok;
     }
 
     /** Starts mission items without flying them: only AP_Mission's "Mission: N Type" texts. */
@@ -997,8 +1008,7 @@ final class GcsProtocol {
                 return;
             }
             // as ArduPilot: answered with MISSION_CURRENT carrying the asked seq (even 0), nothing when refused
-            if (v.missionRunner().setCurrent(s.seq())) {
-                v.modes().current().missionCurrentChanged(Math.max(1, s.seq()));
+            if (setCurrent(s.seq(), true)) {
                 c.send(missionCurrent(s.seq()));
             }
         }

@@ -163,6 +163,24 @@ class ArduCopterCommandsTest {
     }
 
     @Test
+    void setMissionCurrentInAutoOnATrailingDoCommandFailsAndEndsTheMission() throws Exception {
+        h.start(1, 20);
+        TestGcs g = h.gcs(0);
+        streams(g, 10);
+        upload(g, List.of(wp(0, MavCmd.NAV_WAYPOINT, 0, 10), wp(1, MavCmd.NAV_TAKEOFF, 0, 10),
+                wp(2, MavCmd.NAV_WAYPOINT, 80, 10),
+                new MissionItemInt(1, 1, 3, MavFrame.MISSION, MavCmd.DO_CHANGE_SPEED, 0, 1, 1, 5, -1, 0, 0, 0, 0, 0)));
+        takeoff(g, 10);
+        setMode(g, CopterMode.AUTO);
+        g.awaitText("Mission: 2 WP", T);
+        assertThat(g.commandAck(MavCmd.DO_SET_MISSION_CURRENT, 3))
+                .as("AP_Mission: nothing to fly from item 3, FAILED").isEqualTo(MavResult.FAILED);
+        g.mark();
+        assertThat(g.next(MissionCurrent.class, T).missionState()).as("and the mission is COMPLETE").isEqualTo(5);
+        assertThat(g.all(MissionItemReached.class).stream().map(MissionItemReached::seq)).doesNotContain(2);
+    }
+
+    @Test
     void setMissionCurrentWithResetStartsTheMissionEvenOutsideAuto() throws Exception {
         h.start(1, 20);
         TestGcs g = h.gcs(0);

@@ -108,7 +108,8 @@ public final class MissionRunner {
      * MISSION_SET_CURRENT: false when out of range or there is no mission. 0 restarts at 1 (ArduPilot: "completely
      * restart"); a mission that is not running becomes stopped there, so that AUTO resumes at that item — as
      * AP_Mission, the current item is then the navigation item at or after it (false when there is none), and a DO
-     * command chosen runs first on resuming.
+     * command chosen runs first on resuming. A running mission with no navigation item from there is refused too; the
+     * mode told of it ends the mission, as AP_Mission's {@code complete()}.
      */
     public boolean setCurrent(int seq) {
         if (seq < 0 || seq >= items.size() || items.size() <= 1) {
@@ -127,6 +128,9 @@ public final class MissionRunner {
             resumeAt = nav == at ? -1 : at;
             state = State.STOPPED;
         } else {
+            if (resolve(at, false) < 0) {
+                return false; // AP_Mission completes a running mission that has nothing to fly from there
+            }
             current = at;
         }
         touched = true;

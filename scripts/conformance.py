@@ -485,6 +485,13 @@ def dialogue(link, log):
     o["ekf.flags_at_connect"] = f"0x{e.flags:04x}" if e else None
     o["sys_status.health_before_ready"] = f"0x{s.onboard_control_sensors_health & ~PREARM_BIT:08x}" if s else None
     o["gps.fix_at_connect"] = g.fix_type if g else None
+    # before the EKF has an origin: GLOBAL_POSITION_INT at 0, 0 (altitude 0), no LOCAL_POSITION_NED
+    gp = link.expect(0, "GLOBAL_POSITION_INT", None, 5)
+    gp = gp[2] if gp else None
+    o["position.before_origin"] = None if gp is None or link.find(0, "GPS_GLOBAL_ORIGIN") else (
+        f"lat/lon {'0' if gp.lat == 0 and gp.lon == 0 else 'set'} alt {'0' if gp.alt == 0 else 'set'}")
+    o["local_position.before_origin"] = None if link.find(0, "GPS_GLOBAL_ORIGIN") else (
+        link.find(0, "LOCAL_POSITION_NED") is not None)
 
     # --- arm before ready (STABILIZE), take-off and GUIDED before ready
     r, texts, _ = link.command(M.MAV_CMD_COMPONENT_ARM_DISARM, 1)

@@ -375,8 +375,7 @@ final class GcsProtocol {
                 if (k < 0) {
                     return MavResult.FAILED; // as ArduPilot for a message id it has no sender for
                 }
-                // as ArduPilot: accepted, but HOME_POSITION is only sent once a home exists
-                if (k != S_HOME_POSITION || v.homeSet()) {
+                if (known(k)) {
                     c.send(build(k));
                 }
                 return MavResult.ACCEPTED;
@@ -648,7 +647,7 @@ final class GcsProtocol {
                 long iv = intervalTicks[k];
                 if (iv > 0 && tick >= nextTick[k]) {
                     nextTick[k] = tick + iv;
-                    if (k == S_HOME_POSITION && !v.homeSet()) {
+                    if (!known(k)) {
                         continue;
                     }
                     MavlinkMessage m = build(k);
@@ -751,6 +750,14 @@ final class GcsProtocol {
         }
     }
 
+    /**
+     * Whether message kind {@code k} has something to say, as ArduPilot's senders: HOME_POSITION once a home exists,
+     * LOCAL_POSITION_NED once the EKF has an origin; the others always.
+     */
+    private boolean known(int k) {
+        return k == S_HOME_POSITION ? v.homeSet() : k != S_LPN || v.hasPosition();
+    }
+
     MavlinkMessage build(int k) {
         Multicopter b = v.body();
         switch (k) {
@@ -820,11 +827,15 @@ final class GcsProtocol {
                 return new Attitude(v.timeBootMs(), (float) b.rollRad(), (float) b.pitchRad(), (float) yaw, 0, 0,
                         (float) Math.toRadians(b.yawRateDegS));
             }
-            case S_GPI:
-                return new GlobalPositionInt(v.timeBootMs(), latE7(b), lonE7(b),
-                        (int) Math.round((v.originAltM() + b.z) * 1000), (int) Math.round((b.z - v.homeZ()) * 1000),
+            case S_GPI: {
+                // as ArduPilot: latitude, longitude and altitude stay 0 until the EKF has an origin
+                boolean located = v.hasPosition();
+                return new GlobalPositionInt(v.timeBootMs(), located ? latE7(b) : 0, located ? lonE7(b) : 0,
+                        located ? (int) Math.round((v.originAltM() + b.z) * 1000) : 0,
+                        (int) Math.round((b.z - v.homeZ()) * 1000),
                         (int) Math.round(b.vx * 100), (int) Math.round(b.vy * 100), (int) Math.round(-b.vz * 100),
                         (int) Math.round(b.yawDeg * 100) % 36000);
+            }
             case S_LPN:
                 return new LocalPositionNed(v.timeBootMs(), (float) b.x, (float) b.y, (float) -b.z, (float) b.vx,
                         (float) b.vy, (float) -b.vz);

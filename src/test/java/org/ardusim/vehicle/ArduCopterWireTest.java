@@ -27,6 +27,7 @@ import org.ardusim.mavlink.messages.GlobalPositionInt;
 import org.ardusim.mavlink.messages.GpsGlobalOrigin;
 import org.ardusim.mavlink.messages.GpsRawInt;
 import org.ardusim.mavlink.messages.Heartbeat;
+import org.ardusim.mavlink.messages.LocalPositionNed;
 import org.ardusim.mavlink.messages.MissionAck;
 import org.ardusim.mavlink.messages.MissionCount;
 import org.ardusim.mavlink.messages.MissionCurrent;
@@ -101,6 +102,10 @@ class ArduCopterWireTest {
         assertThat(early.onboardControlSensorsHealth() & PREARM).as("not healthy before ready").isZero();
         assertThat(g.next(EkfStatusReport.class, T).flags() & 0x10).as("no absolute position yet").isZero();
         assertThat(g.next(GpsRawInt.class, T).fixType()).isLessThan(3);
+        GlobalPositionInt unlocated = g.next(GlobalPositionInt.class, T);
+        assertThat(List.of(unlocated.lat(), unlocated.lon(), unlocated.alt())).as("no EKF origin: at 0, 0, 0")
+                .containsExactly(0, 0, 0);
+        assertThat(g.all(LocalPositionNed.class)).as("no LOCAL_POSITION_NED without an origin").isEmpty();
         g.mark();
         assertThat(g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1)).isEqualTo(MavResult.FAILED);
         assertThat(g.awaitText("Arm: ", T).text()).isEqualTo("Arm: AHRS: waiting for home");
@@ -118,6 +123,8 @@ class ArduCopterWireTest {
         g.command(MavCmd.REQUEST_MESSAGE, GpsGlobalOrigin.ID);
         GpsGlobalOrigin o = g.next(GpsGlobalOrigin.class, T);
         assertThat(o.latitude()).isEqualTo(394820000);
+        assertThat(g.next(GlobalPositionInt.class, T).lat()).as("located once the origin is set").isEqualTo(394820000);
+        g.next(LocalPositionNed.class, T);
         assertThat(g.commandAck(MavCmd.COMPONENT_ARM_DISARM, 1)).isEqualTo(MavResult.ACCEPTED);
     }
 

@@ -7,8 +7,16 @@ import org.ardusim.vehicle.dynamics.Target;
 /**
  * GUIDED (4): flies what the GCS asks: a take-off (MAV_CMD_NAV_TAKEOFF), a position (SET_POSITION_TARGET_*,
  * DO_REPOSITION, MISSION_ITEM with current = 2) reached with position-controller shaping (PSC_JERK_XY, WPNAV_ACCEL,
- * WPNAV_SPEED, WPNAV_SPEED_UP/DN), or a velocity that stops after GUID_TIMEOUT without an update. Targets sent
+ * and the controller's speed limits), or a velocity that stops after GUID_TIMEOUT without an update. Targets sent
  * while landed are ignored (as ArduCopter: a landed GUIDED vehicle needs a take-off first).
+ *
+ * <p>Speeds, as ArduCopter 4.7 with GUID_OPTIONS 0 (position targets go to its position controller, not to the
+ * waypoint navigator): the controller's limits are read from WPNAV_SPEED, WPNAV_SPEED_UP and WPNAV_SPEED_DN when the
+ * mode starts and each time the sub-mode changes to positions or velocities ({@code pva_control_start}); a
+ * DO_CHANGE_SPEED sets them ({@code set_speed_xy_cms} and its climb and descent twins) until the next such change. So
+ * a speed change made while a position target is flown applies to it and to the position targets after it, while
+ * one made before the first position target (after entering GUIDED, a take-off or a velocity target) is dropped by
+ * that target, and a WPNAV_SPEED changed in flight applies only from the next sub-mode change. Checked on SITL.
  */
 public final class ModeGuided extends Mode {
     /** Guided sub-modes, as ArduCopter's. */
@@ -20,6 +28,10 @@ public final class ModeGuided extends Mode {
     private double tx, ty, tz;
     private double wvx, wvy, wvz;
     private double velocityAgeS;
+    /** POS entered by a position target (ArduCopter's Pos sub-mode), not the hold at the stopping point. */
+    private boolean targeted;
+    /** The position controller's limits, m/s. */
+    private double speedXYMps, climbMps, descentMps;
 
     ModeGuided(Vehicle v) {
         super(v);
@@ -33,6 +45,8 @@ public final class ModeGuided extends Mode {
     @Override
     public String init(boolean ignoreChecks) {
         v.target().resetTo(v.body());
+        controllerStart();
+        targeted = false;
         if (v.landed()) {
             sub = SubMode.IDLE;
         } else {
@@ -40,6 +54,13 @@ public final class ModeGuided extends Mode {
             stoppingPoint();
         }
         return null;
+    }
+
+    /** ArduCopter's {@code pva_control_start}: the position controller's limits from the parameters. */
+    private void controllerStart() {
+        speedXYMps = v.param(Vehicle.P_WPNAV_SPEED) / 100.0;
+        climbMps = v.param(Vehicle.P_WPNAV_SPEED_UP) / 100.0;
+        descentMps = v.param(Vehicle.P_WPNAV_SPEED_DN) / 100.0;
     }
 
     private void stoppingPoint() {
@@ -66,6 +87,7 @@ public final class ModeGuided extends Mode {
                     v.groundIdle();
                 } else {
                     sub = SubMode.POS;
+                    targeted = false;
                     stoppingPoint();
                 }
                 break;
@@ -81,10 +103,11 @@ public final class ModeGuided extends Mode {
                     v.target().resetTo(v.body());
                 }
                 v.flyTarget();
-                t.shapeXYToPosition(tx, ty, v.wpSpeed(), v.wpAccel(), v.jerkXY(), dt);
-                t.shapeZToAltitude(tz, v.climbSpeed(), v.descentSpeed(), v.accelZ(), v.jerkZ(), dt);
+                t.shapeXYToPosition(tx, ty, speedXYMps, v.wpAccel(), v.jerkXY(), dt);
+                t.shapeZToAltitude(tz, climbMps, descentMps, v.accelZ(), v.jerkZ(), dt);
                 if (Math.abs(t.pz - tz) < 0.02 && Math.abs(t.vz) < 0.05) {
                     sub = SubMode.POS;
+                    targeted = false;
                 }
                 break;
             case POS:
@@ -94,8 +117,8 @@ public final class ModeGuided extends Mode {
                     break;
                 }
                 v.flyTarget();
-                t.shapeXYToPosition(tx, ty, v.wpSpeed(), v.wpAccel(), v.jerkXY(), dt);
-                t.shapeZToAltitude(tz, v.climbSpeed(), v.descentSpeed(), v.accelZ(), v.jerkZ(), dt);
+                t.shapeXYToPosition(tx, ty, speedXYMps, v.wpAccel(), v.jerkXY(), dt);
+                t.shapeZToAltitude(tz, climbMps, descentMps, v.accelZ(), v.jerkZ(), dt);
                 if (Math.hypot(tx - v.body().x, ty - v.body().y) > 2) {
                     v.autoYaw(Math.toDegrees(Math.atan2(ty - v.body().y, tx - v.body().x)));
                 }
@@ -112,7 +135,7 @@ public final class ModeGuided extends Mode {
                 }
                 v.flyTarget();
                 t.shapeXYToVelocity(wvx, wvy, v.wpAccel(), v.jerkXY(), dt);
-                t.shapeZToVelocity(Math.max(-v.descentSpeed(), Math.min(v.climbSpeed(), wvz)), v.accelZ(), v.jerkZ(), dt);
+                t.shapeZToVelocity(Math.max(-descentMps, Math.min(climbMps, wvz)), v.accelZ(), v.jerkZ(), dt);
                 if (Math.hypot(wvx, wvy) > 0.5) {
                     v.autoYaw(Math.toDegrees(Math.atan2(wvy, wvx)));
                 }
@@ -158,7 +181,7 @@ public final class ModeGuided extends Mode {
         tz = z;
         if (v.armed() && !v.landed()) {
             // a destination during take-off replaces the take-off (flown in 3-D from where the vehicle is)
-            sub = SubMode.POS;
+            enterPos();
         }
         return true;
     }
@@ -171,8 +194,8 @@ public final class ModeGuided extends Mode {
         }
         if (sub != SubMode.POS) {
             stoppingPoint();
-            sub = SubMode.POS;
         }
+        enterPos();
         tz = z;
         return true;
     }
@@ -184,6 +207,10 @@ public final class ModeGuided extends Mode {
             return false;
         }
         v.clearYawOverride();
+        if (sub != SubMode.VELOCITY) {
+            controllerStart();
+        }
+        targeted = false;
         wvx = vx;
         wvy = vy;
         wvz = vz;
@@ -192,8 +219,36 @@ public final class ModeGuided extends Mode {
         return true;
     }
 
+    /** A position target flown: the Pos sub-mode, whose start re-reads the controller's limits. */
+    private void enterPos() {
+        if (sub != SubMode.POS || !targeted) {
+            controllerStart();
+        }
+        sub = SubMode.POS;
+        targeted = true;
+    }
+
     @Override
     protected boolean hasNavigationSpeeds() {
+        return true;
+    }
+
+    /** DO_CHANGE_SPEED: the position controller's horizontal limit until the sub-mode next changes. */
+    @Override
+    public boolean setSpeedXY(double speedMps) {
+        speedXYMps = speedMps;
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedUp(double speedMps) {
+        climbMps = speedMps;
+        return true;
+    }
+
+    @Override
+    public boolean setSpeedDown(double speedMps) {
+        descentMps = speedMps;
         return true;
     }
 

@@ -144,8 +144,6 @@ public final class Vehicle implements LinkListener {
     private double speedOverrideMps = -1;
     private double climbOverrideMps = -1;
     private double descentOverrideMps = -1;
-    private boolean rtlSpeed;
-    private boolean missionSpeed;
     private double yawWantDeg = Double.NaN;
     /** ArduCopter's fixed auto-yaw (CONDITION_YAW, yaw targets): the heading target, the turn left, its rate. */
     private boolean yawFixed;
@@ -680,26 +678,14 @@ public final class Vehicle implements LinkListener {
     }
 
     public double wpSpeed() {
-        if (speedOverrideMps > 0) {
-            return speedOverrideMps;
-        }
-        if (rtlSpeed && param(P_RTL_SPEED) > 0) {
-            return param(P_RTL_SPEED) / 100.0;
-        }
-        return param(P_WPNAV_SPEED) / 100.0;
+        return speedOverrideMps > 0 ? speedOverrideMps : param(P_WPNAV_SPEED) / 100.0;
     }
 
-    public void withRtlSpeed(boolean on) {
-        rtlSpeed = on;
-    }
-
-    public void withMissionSpeed(boolean on) {
-        missionSpeed = on;
-        if (!on) {
-            speedOverrideMps = -1;
-            climbOverrideMps = -1;
-            descentOverrideMps = -1;
-        }
+    /** Back to the parameters' navigation speeds (DO_CHANGE_SPEED forgotten): a mode change, AUTO left. */
+    public void resetNavigationSpeeds() {
+        speedOverrideMps = -1;
+        climbOverrideMps = -1;
+        descentOverrideMps = -1;
     }
 
     public double wpAccel() {
@@ -817,7 +803,6 @@ public final class Vehicle implements LinkListener {
         switch (it.command()) {
             case MavCmd.DO_CHANGE_SPEED:
                 changeSpeed(it.param1(), it.param2());
-                missionSpeed = true;
                 break;
             case MavCmd.DO_SET_HOME:
                 setHome(it.param1() == 1, it.latE7(), it.lonE7(), zOf(it.frame(), it.altM()));
@@ -956,9 +941,7 @@ public final class Vehicle implements LinkListener {
     public void onModeChanged(Mode old, Mode now) {
         clearYawOverride();
         // as ArduCopter, every mode starts from the parameters' speeds (its init re-initialises the navigation)
-        speedOverrideMps = -1;
-        climbOverrideMps = -1;
-        descentOverrideMps = -1;
+        resetNavigationSpeeds();
         gcs.heartbeatNow();
     }
 

@@ -103,7 +103,7 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
     public void exit() {
         wp.stop();
         rtl.stop();
-        v.withMissionSpeed(false);
+        v.resetNavigationSpeeds();
         v.missionRunner().stop();
         started = false;
     }

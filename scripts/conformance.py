@@ -413,6 +413,39 @@ def turn_time(link, cmd_args, target_deg, timeout_v=20):
     return r, round(link.vnow() - t0, 1) if ok else None
 
 
+def guided_leg(link, lat0, lon0, north_m, alt_m):
+    """A GUIDED position target north_m north of (lat0, lon0): the peak ground speed (m/s, 0.1) until it stopped
+    there, or None when it did not arrive within 60 vehicle s."""
+    lat = lat0 + math.degrees(north_m / 6378137.0)
+    link.m.mav.set_position_target_global_int_send(0, link.ts, link.tc, M.MAV_FRAME_GLOBAL_RELATIVE_ALT_INT, 0x0DF8,
+                                                   int(round(lat * 1e7)), int(round(lon0 * 1e7)), alt_m,
+                                                   0, 0, 0, 0, 0, 0, 0, 0)
+    i = link.mark()
+
+    def there():
+        g = link.latest("GLOBAL_POSITION_INT")
+        n = math.radians(g.lat / 1e7 - lat0) * 6378137.0
+        return abs(n - north_m) < 0.5 and math.hypot(g.vx, g.vy) < 30
+    if not wait_until(link, there, 60):
+        return None
+    return round(max(math.hypot(m.vx, m.vy) / 100.0 for _, m in link.all(i, "GLOBAL_POSITION_INT")), 1)
+
+
+def guided_speeds(o, link):
+    """Which speed GUIDED position targets fly at around a DO_CHANGE_SPEED (ModeGuided::set_speed_xy_cms against
+    pva_control_start), 30 m legs with WPNAV_SPEED 10 m/s."""
+    g = link.latest("GLOBAL_POSITION_INT")
+    lat0, lon0, alt = g.lat / 1e7, g.lon / 1e7, g.relative_alt / 1000.0
+    o["guided_speed.first_target_mps"] = guided_leg(link, lat0, lon0, 30, alt)
+    o["guided_speed.change_while_flying.result"] = link.command(M.MAV_CMD_DO_CHANGE_SPEED, 1, 3, -1)[0]
+    o["guided_speed.next_target_mps"] = guided_leg(link, lat0, lon0, 0, alt)
+    o["guided_speed.target_after_that_mps"] = guided_leg(link, lat0, lon0, 30, alt)
+    link.m.mav.set_position_target_local_ned_send(0, link.ts, link.tc, M.MAV_FRAME_LOCAL_NED, 0x0DC7,
+                                                  0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0)
+    link.wait_v(1)
+    o["guided_speed.target_after_velocity_mps"] = guided_leg(link, lat0, lon0, 0, alt)
+
+
 def user_takeoff(o, link, mode, name, must_navigate_first):
     """ArduCopter's user take-off (mode.cpp do_user_takeoff) in a pilot mode, with the throttle stick at mid."""
     link.set_mode(mode)
@@ -770,11 +803,14 @@ def dialogue(link, log):
     # the take-off is over once EXTENDED_SYS_STATE says IN_AIR
     wait_until(link, lambda: link.latest("EXTENDED_SYS_STATE") is not None
                and link.latest("EXTENDED_SYS_STATE").landed_state == M.MAV_LANDED_STATE_IN_AIR, 20)
+    h = heading(link)
+    o["condition_yaw.heading_before"] = None if h is None else round(h)
     o["condition_yaw.guided_abs_90"] = turn_time(link, (90, 0, 1, 0), 90)
     o["condition_yaw.guided_rel_ccw_90_at_30"] = turn_time(link, (90, 30, -1, 1), 0)
     o["condition_yaw.guided_rel_cw_360"] = turn_time(link, (360, 0, 1, 1), 180)[0]
     wait_until(link, lambda: heading_near(link, 0), 20)
     o["condition_yaw.guided_after_360"] = None if heading(link) is None else round(heading(link) / 5) * 5 % 360
+    guided_speeds(o, link)
     r, _, _ = link.set_mode(6)
     i_rtl = link.mark()
     o["mode.rtl.result"] = r
@@ -932,13 +968,17 @@ COMPARATORS = {
         and a[1] is not None and b[1] is not None and abs(a[1] - b[1]) <= 0.8,
     "condition_yaw.guided_rel_ccw_90_at_30": lambda a, b: a is not None and b is not None and a[0] == b[0]
         and a[1] is not None and b[1] is not None and abs(a[1] - b[1]) <= 0.8,
+    "guided_speed.first_target_mps": tol(0.5),
+    "guided_speed.next_target_mps": tol(0.5),
+    "guided_speed.target_after_that_mps": tol(0.5),
+    "guided_speed.target_after_velocity_mps": tol(0.5),
     "takeoff.alt_hold.climb_mps": tol(0.4),
     "takeoff.alt_hold.held_alt_m": tol(0.5),
     "takeoff.loiter.climb_mps": tol(0.4),
     "takeoff.loiter.held_alt_m": tol(0.5),
 }
 #: checks that are only recorded (informative), never a difference
-RECORD_ONLY = {"ready.time_s", "boot.timeline", "ekf.flags_at_connect", "gps.fix_at_connect"}
+RECORD_ONLY = {"condition_yaw.heading_before", "ready.time_s", "boot.timeline", "ekf.flags_at_connect", "gps.fix_at_connect"}
 
 
 def explained_checks(doc_path):

@@ -93,13 +93,16 @@ final class GcsProtocol {
     private static final long SW_VERSION = 0x04070000L;
     private static final byte[] GIT_HASH = "90700977".getBytes(StandardCharsets.US_ASCII);
     /**
-     * SYS_STATUS sensor bits as ArduCopter SITL 4.7 reports them on the ground (scripts/conformance): present
-     * 0x5271fc2f, enabled 0x5261fc2f (the fence is present but not enabled), healthy 0x5671fc2f (ArduPilot also
-     * marks the absent proximity sensor healthy); the pre-arm bit (0x10000000) is set apart.
+     * SYS_STATUS sensor bits as ArduCopter SITL 4.7 reports them on the ground with sitl/copter.parm
+     * (scripts/conformance): present 0x5231fc2f, enabled 0x5221fc2f (the fence is present but not enabled), healthy
+     * 0x5631fc2f (ArduPilot also marks the absent proximity sensor healthy); the pre-arm bit (0x10000000) and the
+     * terrain bit (while TERRAIN_ENABLE ≠ 0) are set apart.
      */
-    private static final long SENSORS_PRESENT = 0x4271fc2fL;
-    private static final long SENSORS_ENABLED = 0x4261fc2fL;
-    private static final long SENSORS_HEALTHY = 0x4671fc2fL;
+    private static final long SENSORS_PRESENT = 0x4231fc2fL;
+    private static final long SENSORS_ENABLED = 0x4221fc2fL;
+    private static final long SENSORS_HEALTHY = 0x4631fc2fL;
+    /** MAV_SYS_STATUS_TERRAIN: GCS_Copter reports it present, enabled and healthy whenever terrain is enabled. */
+    private static final long TERRAIN = 0x400000L;
 
     private static final long AHRS = 0x200000L, XY_CONTROL = 0x4000L, Z_CONTROL = 0x2000L;
 
@@ -778,9 +781,10 @@ final class GcsProtocol {
                 return new Heartbeat(2, 3, base, m.id().number(), status, 3);
             }
             case S_SYS_STATUS: {
-                long present = SENSORS_PRESENT | PREARM_CHECK;
-                long enabled = SENSORS_ENABLED;
-                long health = SENSORS_HEALTHY;
+                long terrain = v.param(Vehicle.P_TERRAIN_ENABLE) != 0 ? TERRAIN : 0;
+                long present = SENSORS_PRESENT | PREARM_CHECK | terrain;
+                long enabled = SENSORS_ENABLED | terrain;
+                long health = SENSORS_HEALTHY | terrain;
                 if (!v.gpsLock()) {
                     health &= ~(0x20L | AHRS); // GPS and AHRS unhealthy until the EKF uses GPS, as SITL
                 }
@@ -880,8 +884,12 @@ final class GcsProtocol {
             default: {
                 // exactly ArduCopter SITL 4.7's bits (0xfbef): MISSION_FLOAT, PARAM_FLOAT, MISSION_INT, COMMAND_INT,
                 // FTP, SET_ATTITUDE_TARGET, SET_POSITION_TARGET_LOCAL_NED/GLOBAL_INT, TERRAIN, FLIGHT_TERMINATION,
-                // COMPASS_CALIBRATION, MAVLINK2, MISSION_FENCE, MISSION_RALLY (see docs/vehicle.md for what is served)
+                // COMPASS_CALIBRATION, MAVLINK2, MISSION_FENCE, MISSION_RALLY (see docs/vehicle.md for what is served);
+                // TERRAIN only while TERRAIN_ENABLE ≠ 0 (0 in sitl/copter.parm and here: 0xf9ef)
                 long caps = ARDUCOPTER_CAPABILITIES;
+                if (v.param(Vehicle.P_TERRAIN_ENABLE) == 0) {
+                    caps &= ~MavProtocolCapability.TERRAIN;
+                }
                 return new AutopilotVersion(caps, SW_VERSION, 0, 0, 0, GIT_HASH.clone(), new byte[8], new byte[8],
                         0, 0, v.sysId, new byte[18]);
             }

@@ -84,6 +84,7 @@ public final class Vehicle implements LinkListener {
     public static final int P_SIM_WIND_DIR = PARAMS.require("SIM_WIND_DIR");
     public static final int P_SIM_WIND_TURB = PARAMS.require("SIM_WIND_TURB");
     public static final int P_SIM_RC_FAIL = PARAMS.require("SIM_RC_FAIL");
+    public static final int P_TERRAIN_ENABLE = PARAMS.require("TERRAIN_ENABLE");
 
     private static final double EARTH_R = 6378137.0;
     /** The virtual receiver's channels when nothing overrides them (as SITL's simulated RC: throttle low). */

@@ -20,6 +20,7 @@ import org.ardusim.mavlink.MavCmd;
 import org.ardusim.mavlink.MavFrame;
 import org.ardusim.mavlink.MavMissionResult;
 import org.ardusim.mavlink.MavModeFlag;
+import org.ardusim.mavlink.MavParamType;
 import org.ardusim.mavlink.MavResult;
 import org.ardusim.mavlink.MavlinkEncoder;
 import org.ardusim.mavlink.messages.AutopilotVersion;
@@ -83,7 +84,13 @@ class VehicleTcpTest {
         g.mark();
         g.command(MavCmd.REQUEST_MESSAGE, AutopilotVersion.ID);
         AutopilotVersion av = g.next(AutopilotVersion.class, T);
-        assertThat(av.capabilities()).as("exactly ArduCopter SITL 4.7's capability bits").isEqualTo(0xfbefL);
+        assertThat(av.capabilities()).as("ArduCopter SITL 4.7's capability bits with TERRAIN_ENABLE 0")
+                .isEqualTo(0xf9efL);
+        g.send(new ParamSet(2, 1, "TERRAIN_ENABLE", 1, MavParamType.INT8));
+        g.next(ParamValue.class, p -> p.paramId().equals("TERRAIN_ENABLE"), T);
+        g.mark();
+        g.command(MavCmd.REQUEST_MESSAGE, AutopilotVersion.ID);
+        assertThat(g.next(AutopilotVersion.class, T).capabilities()).as("and with terrain enabled").isEqualTo(0xfbefL);
     }
 
     @Test

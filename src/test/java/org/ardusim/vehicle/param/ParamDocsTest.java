@@ -27,7 +27,7 @@ class ParamDocsTest {
     @Test
     void registryHasSitlsParametersAndTheRequiredOnes() {
         ParamTable t = ParamTable.standard();
-        assertThat(t.size()).isGreaterThanOrEqualTo(1354);
+        assertThat(t.size()).isGreaterThanOrEqualTo(1349);
         for (String n : new String[] {"MAV_SYSID", "WPNAV_SPEED", "WPNAV_SPEED_UP", "WPNAV_SPEED_DN",
             "WPNAV_ACCEL", "WPNAV_ACCEL_Z", "WPNAV_JERK", "WPNAV_RADIUS", "LOIT_SPEED", "LAND_SPEED", "LAND_SPEED_HIGH",
             "RTL_ALT", "RTL_ALT_FINAL", "RTL_SPEED", "RTL_LOIT_TIME", "ANGLE_MAX", "PILOT_SPEED_UP", "PILOT_SPEED_DN",

@@ -803,13 +803,17 @@ def dialogue(link, log):
     # the take-off is over once EXTENDED_SYS_STATE says IN_AIR
     wait_until(link, lambda: link.latest("EXTENDED_SYS_STATE") is not None
                and link.latest("EXTENDED_SYS_STATE").landed_state == M.MAV_LANDED_STATE_IN_AIR, 20)
+    # headings relative to the one after the take-off (a target within a degree of it, with a forced direction, is a
+    # full turn or none on ArduCopter, which turns from its yaw target, not from the measured heading)
     h = heading(link)
     o["condition_yaw.heading_before"] = None if h is None else round(h)
-    o["condition_yaw.guided_abs_90"] = turn_time(link, (90, 0, 1, 0), 90)
-    o["condition_yaw.guided_rel_ccw_90_at_30"] = turn_time(link, (90, 30, -1, 1), 0)
-    o["condition_yaw.guided_rel_cw_360"] = turn_time(link, (360, 0, 1, 1), 180)[0]
-    wait_until(link, lambda: heading_near(link, 0), 20)
-    o["condition_yaw.guided_after_360"] = None if heading(link) is None else round(heading(link) / 5) * 5 % 360
+    base = round(h) if h is not None else 0
+    o["condition_yaw.guided_abs_90"] = turn_time(link, ((base + 90) % 360, 0, 1, 0), (base + 90) % 360)
+    o["condition_yaw.guided_rel_ccw_90_at_30"] = turn_time(link, (90, 30, -1, 1), base)
+    o["condition_yaw.guided_rel_cw_360"] = turn_time(link, (360, 0, 1, 1), (base + 180) % 360)[0]
+    wait_until(link, lambda: heading_near(link, base), 20)
+    o["condition_yaw.guided_after_360"] = None if heading(link) is None else \
+        round(((heading(link) - base) % 360) / 5) * 5 % 360
     guided_speeds(o, link)
     r, _, _ = link.set_mode(6)
     i_rtl = link.mark()

@@ -58,6 +58,7 @@ import org.ardusim.mavlink.messages.VfrHud;
 import org.ardusim.vehicle.dynamics.Multicopter;
 import org.ardusim.vehicle.mission.MissionConversion;
 import org.ardusim.vehicle.mission.MissionItem;
+import org.ardusim.vehicle.mission.MissionRunner;
 import org.ardusim.vehicle.mode.Mode;
 import org.ardusim.vehicle.net.Connection;
 import org.ardusim.vehicle.param.ParamDef;
@@ -92,13 +93,16 @@ final class GcsProtocol {
     private static final long SW_VERSION = 0x04070000L;
     private static final byte[] GIT_HASH = "90700977".getBytes(StandardCharsets.US_ASCII);
     /**
-     * SYS_STATUS sensor bits as ArduCopter SITL 4.7 reports them on the ground (scripts/conformance): present
-     * 0x5271fc2f, enabled 0x5261fc2f (the fence is present but not enabled), healthy 0x5671fc2f (ArduPilot also
-     * marks the absent proximity sensor healthy); the pre-arm bit (0x10000000) is set apart.
+     * SYS_STATUS sensor bits as ArduCopter SITL 4.7 reports them on the ground with sitl/copter.parm
+     * (scripts/conformance): present 0x5231fc2f, enabled 0x5221fc2f (the fence is present but not enabled), healthy
+     * 0x5631fc2f (ArduPilot also marks the absent proximity sensor healthy); the pre-arm bit (0x10000000) and the
+     * terrain bit (while TERRAIN_ENABLE ≠ 0) are set apart.
      */
-    private static final long SENSORS_PRESENT = 0x4271fc2fL;
-    private static final long SENSORS_ENABLED = 0x4261fc2fL;
-    private static final long SENSORS_HEALTHY = 0x4671fc2fL;
+    private static final long SENSORS_PRESENT = 0x4231fc2fL;
+    private static final long SENSORS_ENABLED = 0x4221fc2fL;
+    private static final long SENSORS_HEALTHY = 0x4631fc2fL;
+    /** MAV_SYS_STATUS_TERRAIN: GCS_Copter reports it present, enabled and healthy whenever terrain is enabled. */
+    private static final long TERRAIN = 0x400000L;
 
     private static final long AHRS = 0x200000L, XY_CONTROL = 0x4000L, Z_CONTROL = 0x2000L;
 
@@ -125,6 +129,8 @@ final class GcsProtocol {
     private final int[] voltagesExt = new int[4];
     private boolean streamsDirty = true;
     private int pendingReached = -1;
+    /** What a command sends after its COMMAND_ACK (ArduPilot queues these replies behind the ACK), or null. */
+    private Runnable afterAck;
 
     // mission upload state (one transfer at a time, bound to the link that started it)
     private Connection upLink;
@@ -244,6 +250,11 @@ final class GcsProtocol {
         if (result >= 0) {
             c.send(new CommandAck(command, result, 0, 0, c.peerSys(), c.peerComp()));
         }
+        Runnable then = afterAck;
+        afterAck = null;
+        if (then != null) {
+            then.run();
+        }
     }
 
     // ---------------------------------------------------------------- commands
@@ -289,12 +300,16 @@ final class GcsProtocol {
                 return setMode(CopterMode.LAND, CopterMode.LAND.number());
             case MavCmd.NAV_RETURN_TO_LAUNCH:
                 return setMode(CopterMode.RTL, CopterMode.RTL.number());
-            case MavCmd.MISSION_START: {
-                if (v.missionRunner().hasNavItems() && p1 > 0) {
-                    v.missionRunner().setCurrent((int) p1);
+            case MavCmd.MISSION_START:
+                // as ArduCopter: a first or last item is not supported (DENIED); AUTO resumes or starts the mission
+                if (p1 != 0 || p2 != 0) {
+                    return MavResult.DENIED;
                 }
                 return setMode(CopterMode.AUTO, CopterMode.AUTO.number());
-            }
+            case MavCmd.DO_SET_MISSION_CURRENT:
+                return setMissionCurrent(c, p1, p2 == 1);
+            case MavCmd.RUN_PREARM_CHECKS:
+                return runPreArmChecks();
             case MavCmd.DO_REPOSITION: {
                 // as ArduCopter: outside a guided-type mode only with the change-mode flag, then GUIDED first
                 if (!v.modes().current().inGuidedMode()) {
@@ -319,10 +334,11 @@ final class GcsProtocol {
             case MavCmd.DO_CHANGE_SPEED:
                 return changeSpeed(p1, p2);
             case MavCmd.CONDITION_YAW:
-                if (!v.modes().current().isAutopilot()) {
-                    return MavResult.DENIED;
+                // as ArduCopter: any mode takes it (only the modes with automatic yaw turn); FAILED for bad angles
+                if (!(p1 >= 0 && p1 <= 360) || (p4 != 0 && p4 != 1)) {
+                    return MavResult.FAILED;
                 }
-                v.conditionYaw(p1, p4 != 0, p3);
+                v.conditionYaw(p1, p2, (int) p3, p4 == 1);
                 return MavResult.ACCEPTED;
             case MavCmd.DO_SET_HOME: {
                 int lat = isInt ? xE7 : Math.round(p5 * 1e7f);
@@ -362,8 +378,7 @@ final class GcsProtocol {
                 if (k < 0) {
                     return MavResult.FAILED; // as ArduPilot for a message id it has no sender for
                 }
-                // as ArduPilot: accepted, but HOME_POSITION is only sent once a home exists
-                if (k != S_HOME_POSITION || v.homeSet()) {
+                if (known(k)) {
                     c.send(build(k));
                 }
                 return MavResult.ACCEPTED;
@@ -397,6 +412,74 @@ final class GcsProtocol {
         return v.setMode(mode) == null ? MavResult.ACCEPTED : MavResult.FAILED;
     }
 
+    /**
+     * MAV_CMD_DO_SET_MISSION_CURRENT as GCS_Common's handler: DENIED for an item that does not exist, FAILED with no
+     * mission; else the item becomes current (0 restarts at 1; a mission that is not running stops there, so AUTO
+     * resumes at it; in AUTO the vehicle flies to it at once) and MISSION_CURRENT follows the ACK with the current
+     * navigation item. With {@code reset} (param2 = 1) the mission is reset (jump counters) and resumed: it runs from
+     * that item (mission_state ACTIVE) even outside AUTO, as AP_Mission's resume does.
+     */
+    private int setMissionCurrent(Connection c, float seqF, boolean reset) {
+        MissionRunner r = v.missionRunner();
+        int seq = (int) seqF;
+        if (!(seqF >= 0) || seq >= v.mission().size()) {
+            return MavResult.DENIED;
+        }
+        if (reset) {
+            r.reset();
+        }
+        boolean resumeHere = reset && (v.modes().current().id() != CopterMode.AUTO || !v.armed());
+        if (!setCurrent(seq, !resumeHere)) {
+            return MavResult.FAILED;
+        }
+        if (resumeHere) {
+            r.startFrom(r.resumeFrom(), announcer); // AP_Mission's resume outside a running AUTO: started, not flown
+        }
+        afterAck = () -> c.send(missionCurrent(r.reported()));
+        return MavResult.ACCEPTED;
+    }
+
+    /**
+     * AP_Mission's {@code set_current_cmd} with the mode told: a running mission (AUTO) flies to the item at once, and
+     * completes when there is no navigation item from there (false then, as for an item that is not there).
+     */
+    private boolean setCurrent(int seq, boolean tellMode) {
+        boolean running = v.missionRunner().state() == MissionRunner.State.RUNNING;
+        boolean ok = v.missionRunner().setCurrent(seq);
+        if (tellMode && (ok || running)) {
+            v.modes().current().missionCurrentChanged(Math.max(1, seq));
+        }
+        return ok;
+    }
+
+    /** Starts mission items without flying them: only AP_Mission's "Mission: N Type" texts. */
+    private final MissionRunner.Executor announcer = new MissionRunner.Executor() {
+        @Override
+        public void startNav(MissionItem item) {
+            v.missionCurrentChanged(item.seq());
+        }
+
+        @Override
+        public void runDo(MissionItem item) {
+            missionCommandStarted(item);
+        }
+    };
+
+    /**
+     * MAV_CMD_RUN_PREARM_CHECKS as GCS_Common's handler: TEMPORARILY_REJECTED while armed; else ACCEPTED, and then
+     * (after the ACK, as ArduPilot's queued texts) a "PreArm: ..." STATUSTEXT for the failing check, none when they pass.
+     */
+    private int runPreArmChecks() {
+        if (v.armed()) {
+            return MavResult.TEMPORARILY_REJECTED;
+        }
+        String failure = v.param(Vehicle.P_ARMING_CHECK) != 0 ? v.preArmFailure() : null;
+        if (failure != null) {
+            afterAck = () -> v.statustext(MavSeverity.CRITICAL, "PreArm: " + failure);
+        }
+        return MavResult.ACCEPTED;
+    }
+
     /** MAV_CMD_DO_CHANGE_SPEED as ArduCopter: a speed above 0, type 0/1 horizontal, 2 climb, 3 descent. */
     private int changeSpeed(float type, float speedMps) {
         if (!(speedMps > 0) || type < 0 || type > 3) {
@@ -426,7 +509,7 @@ final class GcsProtocol {
             g.setVelocity(p.vx(), p.vy(), -p.vz());
         }
         if ((mask & YAW_IGNORE) == 0) {
-            v.conditionYaw(Math.toDegrees(p.yaw()), false, 0);
+            v.conditionYaw(Math.toDegrees(p.yaw()), 0, 0, false); // an absolute heading, the shorter way
         }
     }
 
@@ -454,7 +537,7 @@ final class GcsProtocol {
             g.setVelocity(vx, vy, -p.vz());
         }
         if ((mask & YAW_IGNORE) == 0) {
-            v.conditionYaw(Math.toDegrees(p.yaw()), false, 0);
+            v.conditionYaw(Math.toDegrees(p.yaw()), 0, 0, false); // an absolute heading, the shorter way
         }
     }
 
@@ -567,7 +650,7 @@ final class GcsProtocol {
                 long iv = intervalTicks[k];
                 if (iv > 0 && tick >= nextTick[k]) {
                     nextTick[k] = tick + iv;
-                    if (k == S_HOME_POSITION && !v.homeSet()) {
+                    if (!known(k)) {
                         continue;
                     }
                     MavlinkMessage m = build(k);
@@ -670,6 +753,14 @@ final class GcsProtocol {
         }
     }
 
+    /**
+     * Whether message kind {@code k} has something to say, as ArduPilot's senders: HOME_POSITION once a home exists,
+     * LOCAL_POSITION_NED once the EKF has an origin; the others always.
+     */
+    private boolean known(int k) {
+        return k == S_HOME_POSITION ? v.homeSet() : k != S_LPN || v.hasPosition();
+    }
+
     MavlinkMessage build(int k) {
         Multicopter b = v.body();
         switch (k) {
@@ -690,9 +781,10 @@ final class GcsProtocol {
                 return new Heartbeat(2, 3, base, m.id().number(), status, 3);
             }
             case S_SYS_STATUS: {
-                long present = SENSORS_PRESENT | PREARM_CHECK;
-                long enabled = SENSORS_ENABLED;
-                long health = SENSORS_HEALTHY;
+                long terrain = v.param(Vehicle.P_TERRAIN_ENABLE) != 0 ? TERRAIN : 0;
+                long present = SENSORS_PRESENT | PREARM_CHECK | terrain;
+                long enabled = SENSORS_ENABLED | terrain;
+                long health = SENSORS_HEALTHY | terrain;
                 if (!v.gpsLock()) {
                     health &= ~(0x20L | AHRS); // GPS and AHRS unhealthy until the EKF uses GPS, as SITL
                 }
@@ -739,11 +831,15 @@ final class GcsProtocol {
                 return new Attitude(v.timeBootMs(), (float) b.rollRad(), (float) b.pitchRad(), (float) yaw, 0, 0,
                         (float) Math.toRadians(b.yawRateDegS));
             }
-            case S_GPI:
-                return new GlobalPositionInt(v.timeBootMs(), latE7(b), lonE7(b),
-                        (int) Math.round((v.originAltM() + b.z) * 1000), (int) Math.round((b.z - v.homeZ()) * 1000),
+            case S_GPI: {
+                // as ArduPilot: latitude, longitude and altitude stay 0 until the EKF has an origin
+                boolean located = v.hasPosition();
+                return new GlobalPositionInt(v.timeBootMs(), located ? latE7(b) : 0, located ? lonE7(b) : 0,
+                        located ? (int) Math.round((v.originAltM() + b.z) * 1000) : 0,
+                        (int) Math.round((b.z - v.homeZ()) * 1000),
                         (int) Math.round(b.vx * 100), (int) Math.round(b.vy * 100), (int) Math.round(-b.vz * 100),
                         (int) Math.round(b.yawDeg * 100) % 36000);
+            }
             case S_LPN:
                 return new LocalPositionNed(v.timeBootMs(), (float) b.x, (float) b.y, (float) -b.z, (float) b.vx,
                         (float) b.vy, (float) -b.vz);
@@ -788,8 +884,12 @@ final class GcsProtocol {
             default: {
                 // exactly ArduCopter SITL 4.7's bits (0xfbef): MISSION_FLOAT, PARAM_FLOAT, MISSION_INT, COMMAND_INT,
                 // FTP, SET_ATTITUDE_TARGET, SET_POSITION_TARGET_LOCAL_NED/GLOBAL_INT, TERRAIN, FLIGHT_TERMINATION,
-                // COMPASS_CALIBRATION, MAVLINK2, MISSION_FENCE, MISSION_RALLY (see docs/vehicle.md for what is served)
+                // COMPASS_CALIBRATION, MAVLINK2, MISSION_FENCE, MISSION_RALLY (see docs/vehicle.md for what is served);
+                // TERRAIN only while TERRAIN_ENABLE ≠ 0 (0 in sitl/copter.parm and here: 0xf9ef)
                 long caps = ARDUCOPTER_CAPABILITIES;
+                if (v.param(Vehicle.P_TERRAIN_ENABLE) == 0) {
+                    caps &= ~MavProtocolCapability.TERRAIN;
+                }
                 return new AutopilotVersion(caps, SW_VERSION, 0, 0, 0, GIT_HASH.clone(), new byte[8], new byte[8],
                         0, 0, v.sysId, new byte[18]);
             }
@@ -927,8 +1027,7 @@ final class GcsProtocol {
                 return;
             }
             // as ArduPilot: answered with MISSION_CURRENT carrying the asked seq (even 0), nothing when refused
-            if (v.missionRunner().setCurrent(s.seq())) {
-                v.modes().current().missionCurrentChanged(Math.max(1, s.seq()));
+            if (setCurrent(s.seq(), true)) {
                 c.send(missionCurrent(s.seq()));
             }
         }

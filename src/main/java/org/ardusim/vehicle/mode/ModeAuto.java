@@ -103,7 +103,7 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
     public void exit() {
         wp.stop();
         rtl.stop();
-        v.withMissionSpeed(false);
+        v.resetNavigationSpeeds();
         v.missionRunner().stop();
         started = false;
     }
@@ -199,7 +199,11 @@ public final class ModeAuto extends Mode implements MissionRunner.Executor {
                 }
                 break;
             case RTL:
-                rtl.run(dt);
+                if (rtl.state() == RtlNav.State.LAND && v.landed() && v.spooledDownAfterLanding()) {
+                    reached(); // ArduCopter's verify_RTL: landed at ground idle; the mission then ends and disarms
+                } else {
+                    rtl.run(dt);
+                }
                 break;
             case LAND_APPROACH:
                 v.flyTarget();

@@ -4,11 +4,14 @@ import org.ardusim.copter.CommandResult;
 import org.ardusim.copter.Copter;
 
 /**
- * The horizontal speed of GUIDED position moves ({@link Copter#moveTo}), set the way ArduCopter honours it: its
- * {@code WPNAV_SPEED} parameter (cm/s). MAV_CMD_DO_CHANGE_SPEED ({@link Copter#setSpeed}) does not do it in GUIDED:
- * ArduCopter 4.7 applies it there to the position controller only (ModeGuided::set_speed_xy_cms), which a
- * position target does not use — the waypoint navigator flies it at WPNAV_SPEED, re-read when the parameter
- * changes (AC_WPNav::update_wpnav). In AUTO, DO_CHANGE_SPEED does set the navigator's speed.
+ * The horizontal speed of GUIDED position moves ({@link Copter#moveTo}), set the way ArduCopter 4.7 keeps it. In
+ * GUIDED a position target is flown by the position controller, whose speed limits are read from
+ * {@code WPNAV_SPEED} (cm/s) when GUIDED starts and whenever it switches between take-off, position and velocity
+ * control; MAV_CMD_DO_CHANGE_SPEED ({@link Copter#setSpeed}) sets them only until the next such switch (the first
+ * target after entering GUIDED drops it), and a WPNAV_SPEED changed in flight waits for the next switch too. So a
+ * protocol sets WPNAV_SPEED before its GUIDED take-off (or before its first move after one): every later position
+ * move flies at that speed. Measured on SITL and on the embedded vehicle alike (docs/vehicle.md, "Speeds in
+ * GUIDED"). In AUTO, DO_CHANGE_SPEED sets the navigator's speed for the rest of the mission.
  */
 public final class GuidedSpeed {
     /** ArduCopter's range of WPNAV_SPEED, cm/s. */

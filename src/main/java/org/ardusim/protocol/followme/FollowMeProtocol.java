@@ -416,7 +416,7 @@ public final class FollowMeProtocol implements Protocol {
             r = c.takeOff(toAltM);
         }
         if (r.ok()) {
-            r = GuidedSpeed.set(c, master ? speedMps : 2 * speedMps);   // not DO_CHANGE_SPEED: see GuidedSpeed
+            r = GuidedSpeed.set(c, master ? speedMps : 2 * speedMps);   // before the first move, which reads it: see GuidedSpeed
         }
         return r;
     }

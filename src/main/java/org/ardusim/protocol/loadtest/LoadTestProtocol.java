@@ -279,7 +279,7 @@ public final class LoadTestProtocol implements Protocol {
             r = c.takeOff(altitudeM);
         }
         if (r.ok()) {
-            r = GuidedSpeed.set(c, speedMps);   // not DO_CHANGE_SPEED, which ArduCopter ignores in GUIDED moves
+            r = GuidedSpeed.set(c, speedMps);   // before the first move, which reads it: see GuidedSpeed
         }
         if (!r.ok()) {
             fail(uav, "take-off: " + r);

@@ -861,7 +861,7 @@ final class GcsProtocol {
             }
             case S_HOME_POSITION: {
                 MissionItem h = v.homeItem();
-                return new HomePosition(h.latE7(), h.lonE7(), (int) Math.round(h.altM() * 1000), (float) v.homeX(),
+                return new HomePosition(h.latE7(), h.lonE7(), Math.round(h.altM() * 1000), (float) v.homeX(),
                         (float) v.homeY(), (float) -v.homeZ(), new float[] {1, 0, 0, 0}, 0, 0, 0, v.timeBootMs() * 1000);
             }
             case S_EKF: {

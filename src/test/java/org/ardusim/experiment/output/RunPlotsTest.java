@@ -168,8 +168,10 @@ class RunPlotsTest {
         RunPlots.Plot losses = RunPlots.of(RunPlots.Inputs.of(s, CONFIG, List.of(), paths, out, Optional.empty()))
                 .stream().filter(p -> p.name().equals("radio_losses")).findFirst().orElseThrow();
         var chart = ((ChartPicture) losses.draw().get()).chart();
-        assertThat(chart.getCategoryPlot().getDataset().getRowKeys()).containsExactly("waited for the carrier (CS)");
-        assertThat(chart.getCategoryPlot().getDataset().getColumnKeys()).containsExactly("UAV 0", "UAV 1");
+        List<?> rows = chart.getCategoryPlot().getDataset().getRowKeys();
+        List<?> columns = chart.getCategoryPlot().getDataset().getColumnKeys();
+        assertThat(rows.toArray()).containsExactly("waited for the carrier (CS)");
+        assertThat(columns.toArray()).containsExactly("UAV 0", "UAV 1");
     }
 
     @Test

@@ -25,14 +25,16 @@ class ReadinessRunTest {
     @Test
     @Timeout(60)
     void aTimeoutNamesEveryUavNotReadyAndWhyAndWritesNoResults() throws Exception {
-        // embedded vehicles get their GPS fix after 2 s of their own time: at speed-up 1, after a 0.4 s timeout
+        // embedded vehicles get their GPS fix after 2 s of their own time: at speed-up 1, after a 0.4 s timeout; as
+        // ArduPilot, they send no position (GLOBAL_POSITION_INT at 0, 0) before their EKF has an origin
         ExperimentConfig c = ExperimentConfig.defaults().withAll(Map.of("missions.path", "missions/ten",
                 "uavs.count", "3", "uavs.readyTimeoutS", "0.4", "output.folder", dir.resolve("out").toString()));
         List<ReadinessProgress> heard = new CopyOnWriteArrayList<>();
         ExperimentRunner runner = listening(new ExperimentRunner(c).basePort(0), heard);
         assertThatThrownBy(runner::run).isInstanceOf(ExperimentException.class)
-                .hasMessageStartingWith("3 of 3 UAVs not ready to arm within 0.4 s (uavs.readyTimeoutS): UAV 0: GPS fix")
-                .hasMessageContaining("UAV 1: GPS fix").hasMessageContaining("UAV 2: GPS fix")
+                .hasMessageStartingWith("3 of 3 UAVs not ready to arm within 0.4 s (uavs.readyTimeoutS): UAV 0: no position yet, GPS fix")
+                .hasMessageContaining("UAV 1: no position yet, GPS fix")
+                .hasMessageContaining("UAV 2: no position yet, GPS fix")
                 .hasMessageContaining("EKF not using GPS");
         assertThat(heard).isNotEmpty();
         assertThat(heard.get(0).statusLine()).startsWith("waiting for UAVs ready to arm: 0/3, ");

@@ -968,8 +968,9 @@ COMPARATORS = {
     "land.disarm_after_touchdown_s": tol(1.5),
     "rtl.on_ground_after_touchdown_s": tol(1.0),
     "rtl.disarm_after_touchdown_s": tol(1.5),
+    # the turn time differs by the airframe's lag (docs/vehicle.md explains it): compared closely, so it shows
     "condition_yaw.guided_abs_90": lambda a, b: a is not None and b is not None and a[0] == b[0]
-        and a[1] is not None and b[1] is not None and abs(a[1] - b[1]) <= 0.8,
+        and a[1] is not None and b[1] is not None and abs(a[1] - b[1]) <= 0.3,
     "condition_yaw.guided_rel_ccw_90_at_30": lambda a, b: a is not None and b is not None and a[0] == b[0]
         and a[1] is not None and b[1] is not None and abs(a[1] - b[1]) <= 0.8,
     "guided_speed.first_target_mps": tol(0.5),

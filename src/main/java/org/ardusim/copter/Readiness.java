@@ -18,8 +18,6 @@ package org.ardusim.copter;
  */
 public record Readiness(boolean sysStatusSeen, boolean preArmKnown, boolean preArmHealthy, int ekfFlags,
                         int gpsFixType, String preArmText, int refused) {
-    /** MAV_SYS_STATUS_PREARM_CHECK. */
-    public static final long PREARM_CHECK_BIT = 0x10000000L;
     /** EKF_STATUS_REPORT flag bits (ArduPilot's EKF_STATUS_FLAGS). */
     public static final int EKF_ATTITUDE = 1;
     public static final int EKF_VELOCITY_HORIZ = 2;

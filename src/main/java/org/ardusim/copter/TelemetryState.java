@@ -3,6 +3,7 @@ package org.ardusim.copter;
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mavlink.MavLandedState;
 import org.ardusim.mavlink.MavModeFlag;
+import org.ardusim.mavlink.MavSysStatusSensor;
 import org.ardusim.mavlink.MavlinkFrame;
 import org.ardusim.mavlink.messages.BatteryStatus;
 import org.ardusim.mavlink.messages.EkfStatusReport;
@@ -183,9 +184,9 @@ final class TelemetryState {
                 SysStatus s = SysStatus.decode(f.reader());
                 voltage = s.voltageBattery() == 65535 ? Double.NaN : s.voltageBattery() / 1000.0;
                 batteryPct = s.batteryRemaining();
-                boolean known = (s.onboardControlSensorsEnabled() & Readiness.PREARM_CHECK_BIT) != 0;
+                boolean known = (s.onboardControlSensorsEnabled() & MavSysStatusSensor.PREARM_CHECK) != 0;
                 readiness = readiness.withPreArm(known,
-                        known && (s.onboardControlSensorsHealth() & Readiness.PREARM_CHECK_BIT) != 0);
+                        known && (s.onboardControlSensorsHealth() & MavSysStatusSensor.PREARM_CHECK) != 0);
             }
             case BatteryStatus.ID -> {
                 BatteryStatus b = BatteryStatus.decode(f.reader());

@@ -11,6 +11,7 @@ import org.ardusim.mavlink.MavLandedState;
 import org.ardusim.mavlink.MavMissionResult;
 import org.ardusim.mavlink.MavModeFlag;
 import org.ardusim.mavlink.MavProtocolCapability;
+import org.ardusim.mavlink.MavSysStatusSensor;
 import org.ardusim.mavlink.MavResult;
 import org.ardusim.mavlink.MavSeverity;
 import org.ardusim.mavlink.MavState;
@@ -101,8 +102,6 @@ final class GcsProtocol {
     private static final long SENSORS_PRESENT = 0x4231fc2fL;
     private static final long SENSORS_ENABLED = 0x4221fc2fL;
     private static final long SENSORS_HEALTHY = 0x4631fc2fL;
-    /** MAV_SYS_STATUS_TERRAIN: GCS_Copter reports it present, enabled and healthy whenever terrain is enabled. */
-    private static final long TERRAIN = 0x400000L;
 
     private static final long AHRS = 0x200000L, XY_CONTROL = 0x4000L, Z_CONTROL = 0x2000L;
 
@@ -117,8 +116,6 @@ final class GcsProtocol {
 
     /** AUTOPILOT_VERSION capabilities of ArduCopter SITL 4.7. */
     static final long ARDUCOPTER_CAPABILITIES = 0xfbefL;
-    /** MAV_SYS_STATUS_PREARM_CHECK. */
-    static final long PREARM_CHECK = 0x10000000L;
 
     private final Vehicle v;
     private final long[] overrideUs = new long[S_COUNT];
@@ -781,8 +778,8 @@ final class GcsProtocol {
                 return new Heartbeat(2, 3, base, m.id().number(), status, 3);
             }
             case S_SYS_STATUS: {
-                long terrain = v.param(Vehicle.P_TERRAIN_ENABLE) != 0 ? TERRAIN : 0;
-                long present = SENSORS_PRESENT | PREARM_CHECK | terrain;
+                long terrain = v.param(Vehicle.P_TERRAIN_ENABLE) != 0 ? MavSysStatusSensor.TERRAIN : 0;
+                long present = SENSORS_PRESENT | MavSysStatusSensor.PREARM_CHECK | terrain;
                 long enabled = SENSORS_ENABLED | terrain;
                 long health = SENSORS_HEALTHY | terrain;
                 if (!v.gpsLock()) {
@@ -803,9 +800,9 @@ final class GcsProtocol {
                 }
                 // GCS.cpp: the pre-arm bit is enabled when arming checks are, healthy when armed or they pass
                 if (v.param(Vehicle.P_ARMING_CHECK) != 0) {
-                    enabled |= PREARM_CHECK;
+                    enabled |= MavSysStatusSensor.PREARM_CHECK;
                     if (v.armed() || v.preArmChecksPassed()) {
-                        health |= PREARM_CHECK;
+                        health |= MavSysStatusSensor.PREARM_CHECK;
                     }
                 }
                 return new SysStatus(present, enabled, health, 150, (int) Math.round(v.battery().voltageV() * 1000),

@@ -17,6 +17,7 @@ import org.ardusim.mavlink.MavModeFlag;
 import org.ardusim.mavlink.MavParamType;
 import org.ardusim.mavlink.MavResult;
 import org.ardusim.mavlink.MavSeverity;
+import org.ardusim.mavlink.MavSysStatusSensor;
 import org.ardusim.mavlink.MavType;
 import org.ardusim.mavlink.MavlinkEncoder;
 import org.ardusim.mavlink.MavlinkFrame;
@@ -119,7 +120,7 @@ final class FakeVehicle implements LinkHandler {
 
     /** What ArduPilot publishes about being ready to arm: SYS_STATUS pre-arm bit, EKF flags, GPS fix. */
     void readiness(boolean preArmHealthy, int ekfFlags, int gpsFix) {
-        long bit = Readiness.PREARM_CHECK_BIT;
+        long bit = MavSysStatusSensor.PREARM_CHECK;
         send(new SysStatus(bit, bit, preArmHealthy ? bit : 0, 0, 12600, 0, 100, 0, 0, 0, 0, 0, 0, 0, 0, 0));
         send(new EkfStatusReport(ekfFlags, 0, 0, 0, 0, 0, 0));
         send(new GpsRawInt(0, gpsFix, 0, 0, 0, 0, 0, 0, 0, 10, 0, 0, 0, 0, 0, 0));

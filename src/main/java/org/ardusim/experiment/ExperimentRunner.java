@@ -95,6 +95,8 @@ public final class ExperimentRunner {
     private static final int PORT_RACE_RETRIES = 3;
     private static final Duration CONNECT_TIMEOUT = Duration.ofSeconds(60);
     private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
+    private static final long RESOURCE_PERIOD_MS = 1000;
+    private static final int MAX_NAMED = 3;   // UAVs named in a one-line outcome reason   // output.resources: one sample a wall second
     /** Experiment seconds every UAV not lost must stay disarmed, with one lost, before the test ends FAILED. */
     static final double LOST_GRACE_S = 10;
     /** Simulated seconds before an embedded vehicle has its GPS fix and EKF position (SITL takes about 30). */
@@ -108,6 +110,7 @@ public final class ExperimentRunner {
     private volatile Integer basePortOverride;
     private volatile PortRule portRule = PortRule.NEXT_FREE_BLOCK;
     private volatile RunResult result;
+    private volatile ProcessMonitor monitor;
     private final RunLogCapture runLog = new RunLogCapture();
     private final CountDownLatch setupGate = new CountDownLatch(1);
     private final CountDownLatch startGate = new CountDownLatch(1);
@@ -420,6 +423,8 @@ public final class ExperimentRunner {
     private RunResult runAttached(RunLogCapture logCapture) throws ExperimentException {
         Instant startedAt = Instant.now();
         Plan plan = prepare();
+        monitor = config.output().resources()
+                ? new ProcessMonitor(RESOURCE_PERIOD_MS, () -> machine.state().name()).start() : null;
         int count = plan.info().uavCount();
         var sim = config.simulation();
         try (Started s = new Started()) {
@@ -490,6 +495,9 @@ public final class ExperimentRunner {
             liveControllers = List.of();
             liveProtocol = null;
             machine.shutDown();
+            if (monitor != null) {
+                monitor.close();
+            }
         }
     }
 
@@ -699,7 +707,13 @@ public final class ExperimentRunner {
             RunLogCapture logCapture) {
         Protocol protocol = plan.protocol();
         int count = plan.info().uavCount();
-        PathRecorder recorder = new PathRecorder(count, config.home().altM());
+        PathRecorder recorder;
+        try {
+            recorder = new PathRecorder(writer.pathStore(count), config.home().altM());
+        } catch (IOException e) {
+            return new RunResult(Outcome.FAILED, "cannot record the paths in " + writer.dir() + ": " + oneLine(e),
+                    Optional.empty(), Optional.empty());
+        }
         List<CollisionEvent> collisions = new ArrayList<>();
         Outcome outcome;
         String reason;
@@ -737,6 +751,9 @@ public final class ExperimentRunner {
                 testStart = clock.nanoTime();
                 testStartWall = System.nanoTime();
                 testStarted = true;
+                if (monitor != null) {
+                    monitor.testStarted();
+                }
                 log("test started");
                 for (UavContext c : contexts) {
                     protocol.start(c);
@@ -755,6 +772,9 @@ public final class ExperimentRunner {
             reason = "protocol " + protocol.name() + " failed: " + oneLine(e);
         }
         double testDurationS = testStarted ? (clock.nanoTime() - testStart) / 1e9 : 0;
+        if (monitor != null) {
+            monitor.testEnded();
+        }
         log("test ended: " + outcome + " — " + reason);
         logClocks(s, testStarted ? testDurationS / ((System.nanoTime() - testStartWall) / 1e9) : Double.NaN);
         machine.shutDown();
@@ -1028,8 +1048,10 @@ public final class ExperimentRunner {
             uavs.add(UavResult.of(e.getKey(), e.getValue(), recorder.batteryUsedPercent(e.getKey()), groundZM)
                     .withLoss(loss));
         }
-        if (!lost.isEmpty()) {
-            reason = reason + "; link lost: " + String.join("; ", lost);
+        if (!lost.isEmpty()) {   // a few named; a thousand would make a thousand-line outcome
+            reason = reason + "; link lost: " + String.join("; ", lost.subList(0, Math.min(lost.size(), MAX_NAMED)))
+                    + (lost.size() > MAX_NAMED ? "; and " + (lost.size() - MAX_NAMED)
+                    + " more UAVs (each UAV's loss is in summary.json)" : "");
         }
         copySitlLogs(s, writer);
         Map<Integer, Map<String, Long>> perUav = new LinkedHashMap<>();
@@ -1040,7 +1062,7 @@ public final class ExperimentRunner {
                 config.simulation().seed(), uavs, RadioStatistics.ofPerUav(perUav), collisions,
                 protocolText == null ? "" : protocolText);
         return writeResults(writer, summary, plan.effective(), plan.missions(), paths, protocol, logCapture,
-                this::log);
+                monitor, this::log);
     }
 
     /**
@@ -1050,7 +1072,7 @@ public final class ExperimentRunner {
      */
     static RunResult writeResults(ResultsWriter writer, RunSummary summary, ExperimentConfig effective,
             List<Mission> missions, Map<Integer, List<PathSample>> paths, Protocol protocol, RunLogCapture runLog,
-            java.util.function.Consumer<String> log) {
+            ProcessMonitor monitor, java.util.function.Consumer<String> log) {
         try {
             writer.writeConfig(effective);
             writer.writeMissions(missions);
@@ -1063,13 +1085,22 @@ public final class ExperimentRunner {
             writer.writeSummary(summary);
             List<DrawnPlot> plots = writer.writePlots(RunPlots.Inputs.of(summary, effective, missions, paths,
                     writer.dir(), TileFolder.fromEnvironment()), log);
+            if (monitor != null) {
+                monitor.write(writer.dir());   // the last sample (and the peak) after every big file
+                log.accept(monitor.text());
+            }
             log.accept("results written: " + writer.folder().name());
             writer.appendLog(runLog.lines());
             writer.writeReportHtml(summary, plots);
             Path folder = writer.finish();
             return new RunResult(summary.outcome(), summary.outcomeReason(), Optional.of(folder),
                     Optional.of(summary));
-        } catch (IOException e) {
+        } catch (IOException | java.io.UncheckedIOException e) {
+            try {
+                writer.closeStores();
+            } catch (IOException ignored) {
+                // the folder is left unfinished anyway; the first failure is the one reported
+            }
             LOG.error("writing the results into {} failed: {}", writer.dir(), e.toString());
             return new RunResult(Outcome.FAILED, "writing results failed: " + oneLine(e) + " (folder left as "
                     + writer.dir() + ")", Optional.empty(), Optional.of(summary));

@@ -1,26 +1,26 @@
 package org.ardusim.experiment;
 
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import java.util.TreeMap;
 import org.ardusim.copter.Telemetry;
 import org.ardusim.experiment.output.PathSample;
+import org.ardusim.experiment.output.PathStore;
 
 /**
  * Samples every UAV's telemetry snapshot into {@link PathSample}s (the rows of {@code path_<id>.csv}) and remembers
- * the first and last battery percentage. Called only from the runner's supervisor thread; {@link #paths()} copies.
+ * the first and last battery percentage. Called only from the runner's supervisor thread. The samples go to a
+ * {@link PathStore} (on disk but for the last few per UAV), so a long run's memory does not grow with its paths.
  */
 final class PathRecorder {
-    private final List<List<PathSample>> paths = new ArrayList<>();
+    private final PathStore store;
     private final int[] firstBattery;
     private final int[] lastBattery;
     private final double originAltM;
 
-    PathRecorder(int uavCount, double originAltM) {
-        for (int i = 0; i < uavCount; i++) {
-            paths.add(new ArrayList<>());
-        }
+    /** A recorder into {@code store} (one path per UAV of the store). */
+    PathRecorder(PathStore store, double originAltM) {
+        this.store = store;
+        int uavCount = store.uavs();
         firstBattery = new int[uavCount];
         lastBattery = new int[uavCount];
         java.util.Arrays.fill(firstBattery, -1);
@@ -33,7 +33,7 @@ final class PathRecorder {
         if (!t.hasPosition() || !Double.isFinite(t.latitudeDeg())) {
             return;
         }
-        paths.get(uav).add(new PathSample(timeS, t.latitudeDeg(), t.longitudeDeg(), t.altitudeAmslM(),
+        store.add(uav, new PathSample(timeS, t.latitudeDeg(), t.longitudeDeg(), t.altitudeAmslM(),
                 t.localEastM(), t.localNorthM(), t.altitudeAmslM() - originAltM, t.groundSpeedMps(),
                 t.headingDeg(), t.mode() == null ? "" : t.mode().name()));
         if (t.batteryPercent() >= 0) {
@@ -44,13 +44,9 @@ final class PathRecorder {
         }
     }
 
-    /** Every UAV's samples so far, by UAV id. */
-    synchronized Map<Integer, List<PathSample>> paths() {
-        Map<Integer, List<PathSample>> m = new TreeMap<>();
-        for (int i = 0; i < paths.size(); i++) {
-            m.put(i, List.copyOf(paths.get(i)));
-        }
-        return m;
+    /** Every UAV's samples so far, by UAV id, read from the store one UAV at a time (nothing is copied here). */
+    Map<Integer, List<PathSample>> paths() {
+        return store.view();
     }
 
     /** Battery used by UAV {@code uav} in percent points, NaN when unknown. */

@@ -65,30 +65,41 @@ final class ReadinessWait {
     }
 
     /**
-     * Waits.
+     * Waits. A UAV whose link drops meanwhile (a busy machine starting a thousand vehicles, a SITL process slow to
+     * answer) is waited for again once its link is back, within the same timeout: only a link still down at the
+     * timeout, or another failure, ends the wait with an error.
      *
      * @return the wall-clock seconds waited; negative when the stop latch ended the wait
-     * @throws ExperimentException on the timeout (naming the UAVs not ready and why) or a link lost meanwhile
+     * @throws ExperimentException on the timeout (naming the UAVs not ready and why) or a failure meanwhile
      */
     double await() throws ExperimentException {
         long start = System.nanoTime();
+        long deadline = start + timeout.toNanos();
         List<CompletableFuture<CommandResult>> waits = new ArrayList<>(copters.size());
         for (Copter c : copters) {
             waits.add(c.waitUntilAsync(this::ready, timeout, "ready to arm"));
         }
-        CompletableFuture<Void> all = CompletableFuture.allOf(waits.toArray(CompletableFuture[]::new));
         while (true) {
-            double waitedS = (System.nanoTime() - start) / 1e9;
-            progress.accept(snapshot(waitedS));
-            try {
-                all.get(PROGRESS_NANOS, TimeUnit.NANOSECONDS);
+            long left = deadline - System.nanoTime();
+            for (int i = 0; i < waits.size() && left > 0; i++) {
+                CompletableFuture<CommandResult> w = waits.get(i);
+                if (w.isDone() && !w.isCancelled() && w.join().status() == CommandResult.Status.LINK_LOST) {
+                    waits.set(i, again(copters.get(i), Duration.ofNanos(left)));
+                }
+            }
+            if (waits.stream().allMatch(w -> w.isDone() && w.join().ok())
+                    || waits.stream().anyMatch(w -> w.isDone() && !w.join().ok()
+                            && w.join().status() != CommandResult.Status.LINK_LOST)
+                    || left <= 0) {
                 break;
+            }
+            progress.accept(snapshot((System.nanoTime() - start) / 1e9));
+            try {
+                CompletableFuture.allOf(waits.toArray(CompletableFuture[]::new))
+                        .get(Math.min(PROGRESS_NANOS, left), TimeUnit.NANOSECONDS);
             } catch (TimeoutException e) {
                 if (stop.getCount() == 0) {
                     return -1;
-                }
-                if (waits.stream().anyMatch(w -> w.isDone() && !w.join().ok())) {
-                    break;   // one failed (link lost, timeout): report now, not when the others are done
                 }
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
@@ -103,8 +114,11 @@ final class ReadinessWait {
             CompletableFuture<CommandResult> w = waits.get(i);
             if (w.isDone() && !w.join().ok() && w.join().status() != CommandResult.Status.TIMEOUT) {
                 Telemetry t = copters.get(i).telemetry();
-                throw new ExperimentException("UAV " + t.uavId() + ": " + w.join().message()
-                        + " while waiting to be ready to arm");
+                String m = w.join().message();
+                String who = m.startsWith("UAV " + t.uavId() + ":") ? "" : "UAV " + t.uavId() + ": ";
+                throw new ExperimentException(who + m
+                        + (w.join().status() == CommandResult.Status.LINK_LOST ? " (not back within "
+                        + timeoutSeconds() + " s, uavs.readyTimeoutS)" : "") + " while waiting to be ready to arm");
             }
         }
         waits.forEach(w -> w.cancel(false));
@@ -112,6 +126,27 @@ final class ReadinessWait {
             throw new ExperimentException(timeoutMessage(waitedS));
         }
         return waitedS;
+    }
+
+    /** Waits for the link of {@code c} to come back, then for it to be ready, in {@code left} at most. */
+    private CompletableFuture<CommandResult> again(Copter c, Duration left) {
+        long until = System.nanoTime() + left.toNanos();
+        CompletableFuture<CommandResult> lost = CompletableFuture.completedFuture(
+                CommandResult.of(CommandResult.Status.LINK_LOST, "UAV " + c.telemetry().uavId() + ": link lost"));
+        return c.linkUpAsync().orTimeout(left.toNanos(), TimeUnit.NANOSECONDS)
+                .handle((ok, e) -> e == null)
+                .thenCompose(up -> {
+                    long rest = until - System.nanoTime();
+                    if (!up || rest <= 0) {
+                        return lost;
+                    }
+                    return c.waitUntilAsync(this::ready, Duration.ofNanos(rest), "ready to arm");
+                });
+    }
+
+    private String timeoutSeconds() {
+        double s = timeout.toMillis() / 1000.0;
+        return s == Math.rint(s) ? String.valueOf((long) s) : String.valueOf(s);
     }
 
     private ReadinessProgress snapshot(double waitedS) {
@@ -133,9 +168,7 @@ final class ReadinessWait {
         ReadinessProgress p = snapshot(waitedS);
         int missing = p.total() - p.ready();
         String more = missing > p.notReady().size() ? "; and " + (missing - p.notReady().size()) + " more" : "";
-        double s = timeout.toMillis() / 1000.0;
         return String.format(Locale.ROOT, "%d of %d UAVs not ready to arm within %s s (uavs.readyTimeoutS): %s%s",
-                missing, p.total(), s == Math.rint(s) ? String.valueOf((long) s) : String.valueOf(s),
-                String.join("; ", p.notReady()), more);
+                missing, p.total(), timeoutSeconds(), String.join("; ", p.notReady()), more);
     }
 }

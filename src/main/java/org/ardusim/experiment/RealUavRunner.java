@@ -402,8 +402,14 @@ public final class RealUavRunner {
         Protocol p = plan.protocol();
         int id = plan.uavId();
         Clock clock = Clock.system(1.0);
-        PathRecorder recorder = new PathRecorder(1, plan.mission().map(m -> m.home().altM())
-                .orElse(experiment.home().altM()));
+        PathRecorder recorder;
+        try {
+            recorder = new PathRecorder(writer.pathStore(1), plan.mission().map(m -> m.home().altM())
+                    .orElse(experiment.home().altM()));
+        } catch (IOException e) {
+            return new RunResult(Outcome.FAILED, "cannot record the path in " + writer.dir() + ": " + e.getMessage(),
+                    Optional.empty(), Optional.empty());
+        }
         Outcome outcome;
         String reason;
         long testStart = clock.nanoTime();
@@ -555,7 +561,7 @@ public final class RealUavRunner {
         RunSummary summary = new RunSummary(p.name(), outcome, reason, startedAt, Instant.now(), testDurationS,
                 experiment.simulation().seed(), uavs, RadioStatistics.ofPerUav(perUav), List.of(),
                 protocolText == null ? "" : protocolText);
-        return ExperimentRunner.writeResults(writer, summary, experiment, missions, paths, p, runLog, this::log);
+        return ExperimentRunner.writeResults(writer, summary, experiment, missions, paths, p, runLog, null, this::log);
     }
 
     private RunResult notStarted(String why) {

@@ -129,6 +129,9 @@ public final class ConfigKeys {
             "each run writes a new results folder inside this folder (created if missing)");
     public static final ConfigKey OUTPUT_SAMPLE_RATE = number("output.pathSampleRateHz", 5, 4, true, 100, true,
             "Hz", "how often each UAV's position is recorded into path_<id>.csv and the mobility traces");
+    public static final ConfigKey OUTPUT_RESOURCES = bool("output.resources", false,
+            "also write resources.csv and cpu.csv: the simulator process's CPU, memory, threads and open files over "
+            + "the whole run, and its CPU split by part (wall-clock measurements, not reproducible results)");
 
     public static final ConfigKey GUI_QUALITY = enumKey("gui.renderingQuality", RenderingQuality.RQ3,
             "map drawing quality RQ1 (fastest) .. RQ4 (best), the paper's levels");
@@ -144,7 +147,7 @@ public final class ConfigKeys {
             COLLISION_ONCE,
             WIND_SPEED, WIND_DIRECTION,
             SIM_SPEEDUP, SIM_PHYSICS_RATE, SIM_SEED, SIM_TIME_LIMIT,
-            OUTPUT_FOLDER, OUTPUT_SAMPLE_RATE,
+            OUTPUT_FOLDER, OUTPUT_SAMPLE_RATE, OUTPUT_RESOURCES,
             GUI_QUALITY);
 
     private static final Map<String, ConfigKey> BY_NAME = byName();

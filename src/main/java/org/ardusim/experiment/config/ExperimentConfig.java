@@ -332,8 +332,8 @@ public final class ExperimentConfig {
     public record Simulation(double speedup, int physicsRateHz, long seed, double timeLimitS) {
     }
 
-    /** Key group {@code output}. */
-    public record Output(String folder, double pathSampleRateHz) {
+    /** Key group {@code output}; {@code resources}: write the process's resource samples too. */
+    public record Output(String folder, double pathSampleRateHz, boolean resources) {
         /** The folder as a path (relative to the working directory unless absolute). */
         public Path folderPath() {
             return Path.of(folder);
@@ -397,7 +397,8 @@ public final class ExperimentConfig {
     }
 
     public Output output() {
-        return new Output(s(ConfigKeys.OUTPUT_FOLDER), d(ConfigKeys.OUTPUT_SAMPLE_RATE));
+        return new Output(s(ConfigKeys.OUTPUT_FOLDER), d(ConfigKeys.OUTPUT_SAMPLE_RATE),
+                (Boolean) values.get(ConfigKeys.OUTPUT_RESOURCES.name()));
     }
 
     public Gui gui() {

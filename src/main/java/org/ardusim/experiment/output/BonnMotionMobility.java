@@ -7,7 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
-import java.util.SortedMap;
+import java.util.Map;
 
 /**
  * mobility.bonnmotion and mobility.params: the paths in BonnMotion's native 3-D format, which OMNeT++/INET's
@@ -25,7 +25,7 @@ public final class BonnMotionMobility {
     private BonnMotionMobility() {
     }
 
-    public static void write(Path movements, Path params, SortedMap<Integer, List<PathSample>> paths,
+    public static void write(Path movements, Path params, Map<Integer, List<PathSample>> paths,
             MobilityFrame frame, long seed) throws IOException {
         try (BufferedWriter w = Files.newBufferedWriter(movements, StandardCharsets.UTF_8)) {
             for (List<PathSample> path : paths.values()) {
@@ -37,10 +37,12 @@ public final class BonnMotionMobility {
                     if (line.length() > 0) {
                         line.append(' ');
                     }
-                    line.append(String.format(Locale.ROOT, "%.3f %.3f %.3f %.3f", frame.t(s), frame.x(s), frame.y(s),
-                            frame.z(s)));
+                    Decimal.append(line, frame.t(s), 3).append(' ');
+                    Decimal.append(line, frame.x(s), 3).append(' ');
+                    Decimal.append(line, frame.y(s), 3).append(' ');
+                    Decimal.append(line, frame.z(s), 3);
                 }
-                w.write(line.toString());
+                w.append(line);
                 w.write('\n');
             }
         }

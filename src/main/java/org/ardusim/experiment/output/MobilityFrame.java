@@ -1,7 +1,7 @@
 package org.ardusim.experiment.output;
 
 import java.util.List;
-import java.util.SortedMap;
+import java.util.Map;
 
 /**
  * The frame of the mobility traces: ns-2 and BonnMotion want coordinates and times ≥ 0, so the traces use the
@@ -14,7 +14,7 @@ public record MobilityFrame(double offsetXM, double offsetYM, double offsetZM, d
         double maxYM, double maxZM, double maxTimeS, int nodes) {
 
     /** The frame of a set of paths (UAVs without samples are left out of the traces and of {@code nodes}). */
-    public static MobilityFrame of(SortedMap<Integer, List<PathSample>> paths) {
+    public static MobilityFrame of(Map<Integer, List<PathSample>> paths) {
         double minX = 0;
         double minY = 0;
         double minZ = 0;

@@ -7,7 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
-import java.util.SortedMap;
+import java.util.Map;
 
 /**
  * mobility.ns2: the paths as an ns-2 movement file (the {@code setdest} format ns-2, ns-3's Ns2MobilityHelper and
@@ -23,7 +23,7 @@ public final class Ns2Mobility {
     private Ns2Mobility() {
     }
 
-    public static void write(Path file, SortedMap<Integer, List<PathSample>> paths, MobilityFrame frame)
+    public static void write(Path file, Map<Integer, List<PathSample>> paths, MobilityFrame frame)
             throws IOException {
         try (BufferedWriter w = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
             w.write("# ArduSim mobility trace, ns-2 setdest format, " + frame.nodes() + " nodes (node i = UAV i)\n");
@@ -38,6 +38,7 @@ public final class Ns2Mobility {
                 w.write(String.format(Locale.ROOT, "$node_(%d) set Y_ %.3f%n", id, frame.y(first)));
                 w.write(String.format(Locale.ROOT, "$node_(%d) set Z_ 0.000%n", id));
             }
+            StringBuilder line = new StringBuilder(80);
             for (var e : paths.entrySet()) {
                 int id = e.getKey();
                 List<PathSample> path = e.getValue();
@@ -49,8 +50,13 @@ public final class Ns2Mobility {
                     if (dt <= 0 || d < STILL_M) {
                         continue;
                     }
-                    w.write(String.format(Locale.ROOT, "$ns_ at %.3f \"$node_(%d) setdest %.3f %.3f %.3f\"%n",
-                            frame.t(a), id, frame.x(b), frame.y(b), d / dt));
+                    line.setLength(0);
+                    Decimal.append(line.append("$ns_ at "), frame.t(a), 3).append(" \"$node_(").append(id)
+                            .append(") setdest ");
+                    Decimal.append(line, frame.x(b), 3).append(' ');
+                    Decimal.append(line, frame.y(b), 3).append(' ');
+                    Decimal.append(line, d / dt, 3).append("\"\n");
+                    w.append(line);
                 }
             }
         }

@@ -9,7 +9,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 
 /**
  * {@code path_<id>.csv}: one UAV's path, a header then one row per {@link PathSample}. Columns (see
@@ -31,10 +30,24 @@ public final class PathCsv {
 
     /** One row, without line end. */
     public static String row(PathSample s) {
-        return String.format(Locale.ROOT, "%.3f,%.7f,%.7f,%.3f,%.3f,%.3f,%.3f,%s,%.1f,%s", s.timeS(), s.latDeg(),
-                s.lonDeg(), s.altM(), s.xM(), s.yM(), s.zM(),
-                Double.isNaN(s.speedMps()) ? "" : String.format(Locale.ROOT, "%.3f", s.speedMps()), s.headingDeg(),
-                field(s.mode()));
+        return append(new StringBuilder(96), s).toString();
+    }
+
+    /** Appends one row, without line end, to {@code b}. */
+    public static StringBuilder append(StringBuilder b, PathSample s) {
+        Decimal.append(b, s.timeS(), 3).append(',');
+        Decimal.append(b, s.latDeg(), 7).append(',');
+        Decimal.append(b, s.lonDeg(), 7).append(',');
+        Decimal.append(b, s.altM(), 3).append(',');
+        Decimal.append(b, s.xM(), 3).append(',');
+        Decimal.append(b, s.yM(), 3).append(',');
+        Decimal.append(b, s.zM(), 3).append(',');
+        if (!Double.isNaN(s.speedMps())) {
+            Decimal.append(b, s.speedMps(), 3);
+        }
+        b.append(',');
+        Decimal.append(b, s.headingDeg(), 1).append(',');
+        return b.append(field(s.mode()));
     }
 
     /** Writes a whole path. */
@@ -88,9 +101,12 @@ public final class PathCsv {
             out.write('\n');
         }
 
+        private final StringBuilder line = new StringBuilder(128);
+
         public void append(PathSample s) throws IOException {
-            out.write(row(s));
-            out.write('\n');
+            line.setLength(0);
+            PathCsv.append(line, s).append('\n');
+            out.append(line);
         }
 
         @Override

@@ -6,8 +6,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Locale;
-import java.util.SortedMap;
+import java.util.Map;
 
 /**
  * paths.kml: the flown paths for Google Earth, one Placemark {@code UAV <id>} per UAV with a coloured LineString.
@@ -21,7 +20,7 @@ public final class PathsKml {
     private PathsKml() {
     }
 
-    public static void write(Path file, SortedMap<Integer, List<PathSample>> paths) throws IOException {
+    public static void write(Path file, Map<Integer, List<PathSample>> paths) throws IOException {
         try (BufferedWriter w = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
             w.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
             w.write("<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n  <Document>\n    <name>ArduSim paths</name>\n");
@@ -37,8 +36,13 @@ public final class PathsKml {
                 w.write("      <styleUrl>#uav" + Math.floorMod(e.getKey(), COLOURS.length) + "</styleUrl>\n");
                 w.write("      <LineString>\n        <altitudeMode>relativeToGround</altitudeMode>\n");
                 w.write("        <coordinates>\n");
+                StringBuilder line = new StringBuilder(48);
                 for (PathSample s : e.getValue()) {
-                    w.write(String.format(Locale.ROOT, "          %.7f,%.7f,%.2f%n", s.lonDeg(), s.latDeg(), s.zM()));
+                    line.setLength(0);
+                    Decimal.append(line.append("          "), s.lonDeg(), 7).append(',');
+                    Decimal.append(line, s.latDeg(), 7).append(',');
+                    Decimal.append(line, s.zM(), 2).append('\n');
+                    w.append(line);
                 }
                 w.write("        </coordinates>\n      </LineString>\n    </Placemark>\n");
             }

@@ -12,8 +12,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
-import java.util.SortedMap;
-import java.util.TreeMap;
 import java.util.function.Consumer;
 import java.util.stream.Stream;
 import org.ardusim.experiment.config.ExperimentConfig;
@@ -42,6 +40,7 @@ public final class ResultsWriter {
     public static final String REPORT_HTML = "report.html";
 
     private final ResultsFolder folder;
+    private final List<PathStore> stores = new ArrayList<>();
 
     public ResultsWriter(ResultsFolder folder) {
         this.folder = folder;
@@ -72,10 +71,20 @@ public final class ResultsWriter {
 
     /** Every UAV's {@code path_<id>.csv}, then paths.kml and the mobility traces, from paths held in memory. */
     public void writePaths(Map<Integer, List<PathSample>> paths, long seed) throws IOException {
-        for (var e : new TreeMap<>(paths).entrySet()) {
+        for (var e : PathStore.ascending(paths).entrySet()) {
             PathCsv.write(folder.file(PathCsv.fileName(e.getKey())), e.getValue());
         }
         writeMobility(paths, seed);
+    }
+
+    /**
+     * A store for the paths recorded during the run, spooled into a hidden file of the folder that {@link #finish()}
+     * deletes (the caller may close it sooner).
+     */
+    public synchronized PathStore pathStore(int uavs) throws IOException {
+        PathStore s = new PathStore(folder.dir().resolve(".paths-" + stores.size() + ".spool.tmp"), uavs);
+        stores.add(s);
+        return s;
     }
 
     /** A streaming writer for one UAV's {@code path_<id>.csv}, to fill during the run; the caller closes it. */
@@ -85,7 +94,7 @@ public final class ResultsWriter {
 
     /** paths.kml, mobility.ns2, mobility.bonnmotion and mobility.params (the CSVs are not touched). */
     public void writeMobility(Map<Integer, List<PathSample>> paths, long seed) throws IOException {
-        SortedMap<Integer, List<PathSample>> sorted = new TreeMap<>(paths);
+        Map<Integer, List<PathSample>> sorted = PathStore.ascending(paths);   // one path read at a time
         PathsKml.write(folder.file(PATHS_KML), sorted);
         MobilityFrame frame = MobilityFrame.of(sorted);
         Ns2Mobility.write(folder.file(NS2), sorted, frame);
@@ -157,6 +166,23 @@ public final class ResultsWriter {
 
     /** Renames the folder to its final name; returns it. */
     public Path finish() throws IOException {
+        closeStores();
         return folder.finish();
+    }
+
+    /** Closes (and deletes) every path store made here; also when the folder is left unfinished. */
+    public synchronized void closeStores() throws IOException {
+        IOException first = null;
+        for (PathStore st : stores) {
+            try {
+                st.close();
+            } catch (IOException e) {
+                first = first == null ? e : first;
+            }
+        }
+        stores.clear();
+        if (first != null) {
+            throw first;
+        }
     }
 }

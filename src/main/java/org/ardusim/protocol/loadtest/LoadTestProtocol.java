@@ -87,10 +87,8 @@ public final class LoadTestProtocol implements Protocol {
     private AtomicReferenceArray<Copter> copters = new AtomicReferenceArray<>(0);
     private volatile MarkTracker referenceTracker;
     private final AtomicBoolean observing = new AtomicBoolean();
-    private final AtomicBoolean sampling = new AtomicBoolean();
     private final AtomicLong sent = new AtomicLong();
     private final AtomicLong received = new AtomicLong();
-    private final ResourceSampler resources = new ResourceSampler();
     private final List<String> failures = new java.util.concurrent.CopyOnWriteArrayList<>();
     private volatile boolean referenceDone;
     private java.util.concurrent.atomic.AtomicIntegerArray listening = new java.util.concurrent.atomic.AtomicIntegerArray(0);
@@ -242,9 +240,6 @@ public final class LoadTestProtocol implements Protocol {
     public void start(UavContext uav) {
         copters.set(uav.uavId(), uav.copter());
         startObserver(uav);
-        if (sampling.compareAndSet(false, true)) {
-            uav.startThread("resources", () -> sampleResources(uav.clock()));
-        }
         AtomicBoolean talking = new AtomicBoolean(true);
         startTraffic(uav, talking);
         uav.startThread("loadtest", () -> {
@@ -448,21 +443,6 @@ public final class LoadTestProtocol implements Protocol {
     }
 
     /** Once a second of wall time, from the start of the test to its end. */
-    private void sampleResources(Clock clock) {
-        long startNanos = clock.nanoTime();
-        Duration second = Duration.ofNanos((long) (1e9 * speedup));
-        long next = startNanos;
-        try {
-            while (!Thread.currentThread().isInterrupted()) {
-                resources.sample((clock.nanoTime() - startNanos) / 1e9 / speedup);
-                next += second.toNanos();
-                clock.sleepUntil(next);
-            }
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-    }
-
     /** The straight path of each UAV (overlapped: one line in practice). */
     @Override
     public java.util.Optional<org.ardusim.protocol.MapDrawing> mapDrawing() {
@@ -559,7 +539,6 @@ public final class LoadTestProtocol implements Protocol {
         } else {
             b.append(" — no lags computed");
         }
-        b.append('\n').append(resources.text());
         for (String f : failures) {
             b.append('\n').append(f);
         }
@@ -572,27 +551,29 @@ public final class LoadTestProtocol implements Protocol {
             return;
         }
         double[][] times = timesS();
-        StringBuilder m = new StringBuilder("uav,mark_m,time_s\n");
-        for (int u = 0; u < uavCount; u++) {
-            for (int k = 0; k < marksM.length; k++) {
-                if (!Double.isNaN(times[u][k])) {
-                    m.append(String.format(Locale.ROOT, "%d,%.1f,%.4f%n", u, marksM[k], times[u][k]));
+        // streamed: at 1000 UAVs and 598 marks each file has 598 000 rows
+        try (java.io.BufferedWriter w = Files.newBufferedWriter(folder.resolve("marks.csv"))) {
+            w.write("uav,mark_m,time_s\n");
+            for (int u = 0; u < uavCount; u++) {
+                for (int k = 0; k < marksM.length; k++) {
+                    if (!Double.isNaN(times[u][k])) {
+                        w.write(String.format(Locale.ROOT, "%d,%.1f,%.4f%n", u, marksM[k], times[u][k]));
+                    }
                 }
             }
         }
-        Files.writeString(folder.resolve("marks.csv"), m);
         double[] ref = referenceTimes();
         if (ref != null) {
             ReferenceFile.write(folder.resolve("reference.csv"), marksM, ref);
         }
         LagStats lag = lagStats();
         if (lag != null) {
-            StringBuilder l = new StringBuilder("uav,mark_m,lag_s\n");
-            for (LagStats.Lag x : lag.lags()) {
-                l.append(String.format(Locale.ROOT, "%d,%.1f,%.4f%n", x.uav(), x.markM(), x.lagS()));
+            try (java.io.BufferedWriter w = Files.newBufferedWriter(folder.resolve("lag.csv"))) {
+                w.write("uav,mark_m,lag_s\n");
+                for (LagStats.Lag x : lag.lags()) {
+                    w.write(String.format(Locale.ROOT, "%d,%.1f,%.4f%n", x.uav(), x.markM(), x.lagS()));
+                }
             }
-            Files.writeString(folder.resolve("lag.csv"), l);
         }
-        resources.write(folder.resolve("resources.csv"));
     }
 }

@@ -37,6 +37,7 @@ class LoadTestRunTest {
                 "uavs.count", String.valueOf(uavs),
                 "simulation.timeLimitS", "600",
                 "collision.enabled", "false",
+                "output.resources", "true",
                 "output.folder", dir.resolve(out).toString()));
         options.forEach((k, v) -> c.put("protocol.options." + k, v));
         RunResult r = on.runner(on.config(c, 10, 3)).run();
@@ -68,9 +69,21 @@ class LoadTestRunTest {
         }
         assertThat(pairs).hasSize(3 * marks);
         assertThat(csv(folder.resolve("reference.csv"))).hasSize(marks);
+        // output.resources: the runner's samples over the whole run, the last after the results were written
+        assertThat(Files.readAllLines(folder.resolve("resources.csv")).get(0))
+                .isEqualTo(org.ardusim.experiment.ProcessMonitor.RESOURCES_HEADER);
         List<String[]> res = csv(folder.resolve("resources.csv"));
-        assertThat(res).isNotEmpty();
-        assertThat(Double.parseDouble(res.get(res.size() - 1)[2])).as("RSS MB").isGreaterThan(10);
+        assertThat(res).hasSizeGreaterThan(2);
+        String[] last = res.get(res.size() - 1);
+        assertThat(Double.parseDouble(last[3])).as("RSS MB").isGreaterThan(10);
+        assertThat(Double.parseDouble(last[4])).as("RSS peak MB").isGreaterThanOrEqualTo(Double.parseDouble(last[3]));
+        assertThat(res.stream().map(x -> x[1])).contains("TEST_IN_PROGRESS");
+        Map<String, String[]> cpu = new HashMap<>();
+        csv(folder.resolve("cpu.csv")).forEach(row -> cpu.put(row[0], row));
+        assertThat(cpu).containsKeys("physics", "mavlink", "radio_medium", "protocol", "runner", "gc", "other");
+        assertThat(Double.parseDouble(cpu.get("mavlink")[3])).as("MAVLink CPU s in the test").isGreaterThan(0);
+        assertThat(Double.parseDouble(cpu.get("protocol")[3])).as("protocol CPU s in the test").isGreaterThan(0);
+        assertThat(Files.readString(folder.resolve("run.log"))).contains("process: RSS peak");
         String text = r.summary().orElseThrow().protocolResult();
         assertThat(text).contains("3 of 3 UAVs flew the 7 marks").contains("mean").contains("median")
                 .contains("max").contains("per-UAV mean lag").contains("reference flight of UAV 0");

@@ -1,0 +1,334 @@
+package org.ardusim.experiment;
+
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryUsage;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Supplier;
+import java.util.regex.Pattern;
+
+/**
+ * What the simulator's own process costs over a whole run, from the first UAV started to the last results file
+ * written: one sample a period (CPU, resident memory, its high-water mark, heap, threads, open files and
+ * sockets) and the CPU time of every thread grouped by the part of the simulator it belongs to. The runner
+ * writes {@code resources.csv} and {@code cpu.csv} when {@code output.resources} is on; both are wall-clock
+ * measurements of this machine, so they are not part of a run's reproducible results.
+ *
+ * <p>Linux reads {@code /proc/self}; elsewhere memory and file columns are NaN / −1 and the CPU split is empty.
+ */
+public final class ProcessMonitor implements AutoCloseable {
+    /** {@code resources.csv}'s header. */
+    public static final String RESOURCES_HEADER =
+            "wall_s,state,cpu_percent,rss_mb,rss_peak_mb,heap_used_mb,heap_committed_mb,threads,open_files,sockets";
+    /** {@code cpu.csv}'s header. */
+    public static final String CPU_HEADER = "part,run_cpu_s,run_percent,test_cpu_s,test_percent";
+
+    /**
+     * The parts of the simulator, by the thread names (as the kernel keeps them: 15 characters) that belong to
+     * each; the first part whose pattern matches a thread takes it, the last catches the rest.
+     */
+    public enum Part {
+        /** The embedded vehicles' shared physics loop (with the vehicles' own MAVLink encoding). */
+        PHYSICS("ardusim-physics.*"),
+        /** MAVLink on both ends: the vehicles' socket loop and the Controllers' link loop. */
+        MAVLINK("ardusim-vehicle.*|ardusim-link.*|ardusim-sitl.*"),
+        /** The simulated radio medium's delivery thread. */
+        RADIO_MEDIUM("radio-medium.*"),
+        /** Protocol threads, one set per UAV ({@code uav<i>-<name>}), with the radio API calls they make. */
+        PROTOCOL("uav\\d+-.*"),
+        /** The Swing event thread and the map's sampling. */
+        GUI("AWT-.*|ardusim-gui.*|map-tiles.*"),
+        /** The runner: supervisor, path recording, collision checks, clock pacing, this monitor. */
+        RUNNER("main|ardusim-.*"),
+        /** The JVM's garbage collector. */
+        GC("GC Thread.*|G1 .*|GC .*|VM Periodic.*"),
+        /** The JIT compilers. */
+        JIT("C1 Compiler.*|C2 Compiler.*"),
+        /** Everything else (VM thread, signal dispatcher, pools of libraries). */
+        OTHER(".*");
+
+        private final Pattern names;
+
+        Part(String regex) {
+            names = Pattern.compile(regex);
+        }
+
+        /** The part a thread of this (kernel) name belongs to. */
+        public static Part of(String threadName) {
+            for (Part p : values()) {
+                if (p.names.matcher(threadName).matches()) {
+                    return p;
+                }
+            }
+            return OTHER;
+        }
+    }
+
+    /** One sample; NaN / −1 where the platform does not tell. */
+    public record Sample(double wallS, String state, double cpuPercent, double rssMb, double rssPeakMb,
+            double heapUsedMb, double heapCommittedMb, int threads, int openFiles, int sockets) {
+    }
+
+    private static final Path PROC = Path.of("/proc/self");
+    private static final long CLOCK_TICKS_PER_S = 100;   // USER_HZ: the unit of /proc/<pid>/task/<tid>/stat times
+
+    private final long periodNanos;
+    private final Supplier<String> state;
+    private final long startNanos = System.nanoTime();
+    private final List<Sample> samples = new ArrayList<>();
+    private final CountDownLatch stop = new CountDownLatch(1);
+    private final Map<Part, Double> atStart;
+    private Map<Part, Double> testStart;
+    private Map<Part, Double> testEnd;
+    private long lastCpuNanos = processCpuNanos();
+    private long lastSampleNanos = startNanos;
+    private Thread thread;
+
+    /** A monitor sampling every {@code periodMillis}; {@code state} names the experiment's state per sample. */
+    public ProcessMonitor(long periodMillis, Supplier<String> state) {
+        if (periodMillis <= 0) {
+            throw new IllegalArgumentException("period must be > 0 ms, got " + periodMillis);
+        }
+        this.periodNanos = TimeUnit.MILLISECONDS.toNanos(periodMillis);
+        this.state = state;
+        this.atStart = cpuByPart();
+    }
+
+    /** Starts the sampling thread ({@code ardusim-resources}); the first sample is taken at once. */
+    public synchronized ProcessMonitor start() {
+        if (thread == null) {
+            thread = new Thread(this::loop, "ardusim-resources");
+            thread.setDaemon(true);
+            thread.start();
+        }
+        return this;
+    }
+
+    private void loop() {
+        try {
+            do {
+                sample();
+            } while (!stop.await(periodNanos, TimeUnit.NANOSECONDS));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** Takes one sample now (the thread does this each period; the runner once more at the very end). */
+    public synchronized Sample sample() {
+        long now = System.nanoTime();
+        long cpu = processCpuNanos();
+        double pct = Double.NaN;
+        if (cpu >= 0 && lastCpuNanos >= 0 && now > lastSampleNanos) {
+            pct = 100.0 * (cpu - lastCpuNanos) / (now - lastSampleNanos);
+        }
+        lastCpuNanos = cpu;
+        lastSampleNanos = now;
+        MemoryUsage heap = ManagementFactory.getMemoryMXBean().getHeapMemoryUsage();
+        int[] files = openFiles();
+        Sample s = new Sample((now - startNanos) / 1e9, state.get(), pct, statusMb("VmRSS"), statusMb("VmHWM"),
+                heap.getUsed() / 1048576.0, heap.getCommitted() / 1048576.0,
+                ManagementFactory.getThreadMXBean().getThreadCount(), files[0], files[1]);
+        samples.add(s);
+        return s;
+    }
+
+    /** Marks the start of the test: {@code cpu.csv}'s test columns count from here. */
+    public synchronized void testStarted() {
+        testStart = cpuByPart();
+    }
+
+    /** Marks the end of the test. */
+    public synchronized void testEnded() {
+        if (testStart != null && testEnd == null) {
+            testEnd = cpuByPart();
+        }
+    }
+
+    /** Every sample so far. */
+    public synchronized List<Sample> samples() {
+        return List.copyOf(samples);
+    }
+
+    /** The process's resident-set high-water mark so far, MB (NaN where unknown): the whole run's peak. */
+    public static double peakRssMb() {
+        return statusMb("VmHWM");
+    }
+
+    /**
+     * CPU seconds per part since this monitor was made ({@code run}) and between {@link #testStarted()} and
+     * {@link #testEnded()} ({@code test}; to now when the test has not ended).
+     */
+    public synchronized Map<Part, double[]> cpuSplit() {
+        Map<Part, Double> now = cpuByPart();
+        Map<Part, double[]> out = new LinkedHashMap<>();
+        Map<Part, Double> end = testEnd != null ? testEnd : now;
+        for (Part p : Part.values()) {
+            double run = now.getOrDefault(p, 0.0) - atStart.getOrDefault(p, 0.0);
+            double test = testStart == null ? 0 : end.getOrDefault(p, 0.0) - testStart.getOrDefault(p, 0.0);
+            out.put(p, new double[] {Math.max(0, run), Math.max(0, test)});
+        }
+        return out;
+    }
+
+    /** Writes {@code resources.csv} (every sample, one more taken now) and {@code cpu.csv} into {@code folder}. */
+    public void write(Path folder) throws IOException {
+        stopSampling();
+        sample();
+        try (BufferedWriter w = Files.newBufferedWriter(folder.resolve("resources.csv"), StandardCharsets.UTF_8)) {
+            w.write(RESOURCES_HEADER);
+            w.write('\n');
+            for (Sample s : samples()) {
+                w.write(String.format(Locale.ROOT, "%.2f,%s,%.1f,%.1f,%.1f,%.1f,%.1f,%d,%d,%d%n", s.wallS(),
+                        s.state(), s.cpuPercent(), s.rssMb(), s.rssPeakMb(), s.heapUsedMb(), s.heapCommittedMb(),
+                        s.threads(), s.openFiles(), s.sockets()));
+            }
+        }
+        Map<Part, double[]> split = cpuSplit();
+        double runTotal = split.values().stream().mapToDouble(v -> v[0]).sum();
+        double testTotal = split.values().stream().mapToDouble(v -> v[1]).sum();
+        try (BufferedWriter w = Files.newBufferedWriter(folder.resolve("cpu.csv"), StandardCharsets.UTF_8)) {
+            w.write(CPU_HEADER);
+            w.write('\n');
+            for (var e : split.entrySet()) {
+                double[] v = e.getValue();
+                w.write(String.format(Locale.ROOT, "%s,%.2f,%.1f,%.2f,%.1f%n",
+                        e.getKey().name().toLowerCase(Locale.ROOT), v[0], runTotal > 0 ? 100 * v[0] / runTotal : 0,
+                        v[1], testTotal > 0 ? 100 * v[1] / testTotal : 0));
+            }
+        }
+    }
+
+    /** One line for run.log: peak RSS, mean CPU and the largest parts of the test's CPU. */
+    public synchronized String text() {
+        double sum = 0;
+        int n = 0;
+        for (Sample s : samples) {
+            if (Double.isFinite(s.cpuPercent())) {
+                sum += s.cpuPercent();
+                n++;
+            }
+        }
+        StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
+                "process: RSS peak %.0f MB, CPU mean %.0f %% (100 %% = one core), %d samples", peakRssMb(),
+                n == 0 ? Double.NaN : sum / n, samples.size()));
+        Map<Part, double[]> split = cpuSplit();
+        double total = split.values().stream().mapToDouble(v -> v[1]).sum();
+        if (total > 0) {
+            b.append("; test CPU");
+            split.entrySet().stream().sorted((x, y) -> Double.compare(y.getValue()[1], x.getValue()[1])).limit(4)
+                    .forEach(e -> b.append(String.format(Locale.ROOT, " %s %.0f %%",
+                            e.getKey().name().toLowerCase(Locale.ROOT), 100 * e.getValue()[1] / total)));
+        }
+        return b.toString();
+    }
+
+    private void stopSampling() {
+        stop.countDown();
+        Thread t;
+        synchronized (this) {
+            t = thread;
+        }
+        if (t != null && t != Thread.currentThread()) {
+            try {
+                t.join(TimeUnit.NANOSECONDS.toMillis(periodNanos) + 5000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+    }
+
+    @Override
+    public void close() {
+        stopSampling();
+    }
+
+    /** CPU seconds (user + system) of every live thread of this process, summed by part. */
+    static Map<Part, Double> cpuByPart() {
+        Map<Part, Double> out = new LinkedHashMap<>();
+        Path tasks = PROC.resolve("task");
+        if (!Files.isDirectory(tasks)) {
+            return out;
+        }
+        try (DirectoryStream<Path> ds = Files.newDirectoryStream(tasks)) {
+            for (Path task : ds) {
+                String stat;
+                try {
+                    stat = Files.readString(task.resolve("stat"), StandardCharsets.ISO_8859_1);
+                } catch (IOException e) {
+                    continue;   // the thread ended between the listing and the read
+                }
+                int open = stat.indexOf('(');
+                int close = stat.lastIndexOf(')');
+                if (open < 0 || close < open) {
+                    continue;
+                }
+                String name = stat.substring(open + 1, close);
+                String[] f = stat.substring(close + 2).split(" ");
+                // after the name: state(0) ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt utime(11)
+                double s = (Long.parseLong(f[11]) + Long.parseLong(f[12])) / (double) CLOCK_TICKS_PER_S;
+                out.merge(Part.of(name), s, Double::sum);
+            }
+        } catch (IOException | RuntimeException e) {
+            return out;
+        }
+        return out;
+    }
+
+    private static double statusMb(String key) {
+        try {
+            for (String line : Files.readAllLines(PROC.resolve("status"), StandardCharsets.ISO_8859_1)) {
+                if (line.startsWith(key + ":")) {
+                    String[] f = line.substring(key.length() + 1).trim().split("\\s+");
+                    return Long.parseLong(f[0]) / 1024.0;   // kB
+                }
+            }
+        } catch (IOException | RuntimeException e) {
+            return Double.NaN;
+        }
+        return Double.NaN;
+    }
+
+    /** {open files, of which sockets}; −1 each where there is no /proc. */
+    private static int[] openFiles() {
+        Path fd = PROC.resolve("fd");
+        if (!Files.isDirectory(fd)) {
+            return new int[] {-1, -1};
+        }
+        int files = 0;
+        int sockets = 0;
+        try (DirectoryStream<Path> ds = Files.newDirectoryStream(fd)) {
+            for (Path p : ds) {
+                files++;
+                try {
+                    if (Files.readSymbolicLink(p).toString().startsWith("socket:")) {
+                        sockets++;
+                    }
+                } catch (IOException e) {
+                    // closed between the listing and the read
+                }
+            }
+        } catch (IOException e) {
+            return new int[] {-1, -1};
+        }
+        return new int[] {files, sockets};
+    }
+
+    private static long processCpuNanos() {
+        if (ManagementFactory.getOperatingSystemMXBean() instanceof com.sun.management.OperatingSystemMXBean os) {
+            return os.getProcessCpuTime();
+        }
+        return -1;
+    }
+}

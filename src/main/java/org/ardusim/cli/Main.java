@@ -14,6 +14,7 @@ import picocli.CommandLine.Command;
             GuiCommand.class,
             RunCommand.class,
             BatchCommand.class,
+            StudyCommand.class,
             VehiclesCommand.class,
             UavCommand.class,
             CompanionCommand.class,

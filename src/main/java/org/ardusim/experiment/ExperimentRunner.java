@@ -96,7 +96,8 @@ public final class ExperimentRunner {
     private static final Duration CONNECT_TIMEOUT = Duration.ofSeconds(60);
     private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
     private static final long RESOURCE_PERIOD_MS = 1000;
-    private static final int MAX_NAMED = 3;   // UAVs named in a one-line outcome reason   // output.resources: one sample a wall second
+    private static final int MAX_NAMED = 3;
+    private static final int PARAM_ATTEMPTS = 3;   // setting the vehicles' parameters, through link losses   // UAVs named in a one-line outcome reason   // output.resources: one sample a wall second
     /** Experiment seconds every UAV not lost must stay disarmed, with one lost, before the test ends FAILED. */
     static final double LOST_GRACE_S = 10;
     /** Simulated seconds before an embedded vehicle has its GPS fix and EKF position (SITL takes about 30). */
@@ -267,6 +268,11 @@ public final class ExperimentRunner {
         logCapture.attach();
         try {
             result = runAttached(logCapture);
+            ProcessMonitor m = monitor;
+            if (m != null && result.folder().isPresent()) {
+                // after every vehicle, link and thread of the run is closed: what is left (threads, sockets)
+                m.appendFinal(result.folder().get(), "ENDED");
+            }
             return result;
         } finally {
             logCapture.detach();
@@ -425,6 +431,15 @@ public final class ExperimentRunner {
         Plan plan = prepare();
         monitor = config.output().resources()
                 ? new ProcessMonitor(RESOURCE_PERIOD_MS, () -> machine.state().name()).start() : null;
+        if (monitor != null) {
+            ProcessMonitor m = monitor;
+            machine.addListener(new ExperimentListener() {
+                @Override
+                public void stateChanged(ExperimentState from, ExperimentState to) {
+                    m.sample();   // a row at each change: when the UAVs were ready, when the test ended, exactly
+                }
+            });
+        }
         int count = plan.info().uavCount();
         var sim = config.simulation();
         try (Started s = new Started()) {
@@ -685,22 +700,50 @@ public final class ExperimentRunner {
             params.put("SIM_WIND_SPD", wind.speedMps());
             params.put("SIM_WIND_DIR", wind.directionDeg());
         }
-        List<CompletableFuture<CommandResult>> futures = new ArrayList<>();
-        for (Controller c : controllers) {
-            for (var p : params.entrySet()) {
-                futures.add(c.setParamAsync(p.getKey(), p.getValue()));
+        // as the readiness wait: a link lost meanwhile (a busy machine starting many vehicles) is waited out and the
+        // parameters set again, a few times, before the run gives up
+        List<Integer> pending = new ArrayList<>();
+        for (int i = 0; i < controllers.size(); i++) {
+            pending.add(i);
+        }
+        Duration linkWait = Duration.ofMillis((long) (config.uavs().readyTimeoutS() * 1000));
+        for (int attempt = 1; ; attempt++) {
+            List<CompletableFuture<CommandResult>> futures = new ArrayList<>();
+            for (int i : pending) {
+                Controller c = controllers.get(i);
+                for (var p : params.entrySet()) {
+                    futures.add(attempt == 1 ? c.setParamAsync(p.getKey(), p.getValue())
+                            : c.linkUpAsync().orTimeout(linkWait.toMillis(), TimeUnit.MILLISECONDS)
+                                    .handle((x, e) -> e == null)
+                                    .thenCompose(up -> up ? c.setParamAsync(p.getKey(), p.getValue())
+                                            : CompletableFuture.completedFuture(CommandResult.of(
+                                                    CommandResult.Status.LINK_LOST, "link not back within "
+                                                    + linkWait.toSeconds() + " s (uavs.readyTimeoutS)"))));
+                }
             }
-        }
-        if (!awaitAll(futures, "setting vehicle parameters")) {
-            return false;
-        }
-        for (int k = 0; k < futures.size(); k++) {
-            CommandResult r = futures.get(k).join();
-            if (!r.ok()) {
-                throw new ExperimentException("UAV " + (k / params.size()) + ": setting parameters failed: " + r);
+            if (!awaitAll(futures, "setting vehicle parameters")) {
+                return false;
             }
+            List<Integer> again = new ArrayList<>();
+            for (int k = 0; k < futures.size(); k++) {
+                int uav = pending.get(k / params.size());
+                CommandResult r = futures.get(k).join();
+                if (r.ok()) {
+                    continue;
+                }
+                if (r.status() != CommandResult.Status.LINK_LOST || attempt == PARAM_ATTEMPTS) {
+                    throw new ExperimentException("UAV " + uav + ": setting parameters failed: " + r);
+                }
+                if (!again.contains(uav)) {
+                    again.add(uav);
+                }
+            }
+            if (again.isEmpty()) {
+                return true;
+            }
+            log("setting parameters again on " + again.size() + " UAV(s) after a link loss");
+            pending = again;
         }
-        return true;
     }
 
     private RunResult test(Plan plan, Started s, PacedClock clock, ResultsWriter writer, Instant startedAt,

@@ -22,8 +22,9 @@ import java.util.regex.Pattern;
  * What the simulator's own process costs over a whole run, from the first UAV started to the last results file
  * written: one sample a period (CPU, resident memory, its high-water mark, heap, threads, open files and
  * sockets) and the CPU time of every thread grouped by the part of the simulator it belongs to. The runner
- * writes {@code resources.csv} and {@code cpu.csv} when {@code output.resources} is on; both are wall-clock
- * measurements of this machine, so they are not part of a run's reproducible results.
+ * writes {@code resources.csv} (a row a period, one at each state change, one after writing, and a last one in
+ * state {@code ENDED} once the run has closed everything) and {@code cpu.csv} when {@code output.resources} is
+ * on; both are wall-clock measurements of this machine, so they are not part of a run's reproducible results.
  *
  * <p>Linux reads {@code /proc/self}; elsewhere memory and file columns are NaN / −1 and the CPU split is empty.
  */
@@ -88,9 +89,10 @@ public final class ProcessMonitor implements AutoCloseable {
     private final long startNanos = System.nanoTime();
     private final List<Sample> samples = new ArrayList<>();
     private final CountDownLatch stop = new CountDownLatch(1);
-    private final Map<Part, Double> atStart;
-    private Map<Part, Double> testStart;
-    private Map<Part, Double> testEnd;
+    // CPU seconds by thread id at the marks: a thread that ended keeps the last figure seen of it
+    private final Map<Integer, Task> atStart;
+    private Map<Integer, Task> testStart;
+    private Map<Integer, Task> testEnd;
     private long lastCpuNanos = processCpuNanos();
     private long lastSampleNanos = startNanos;
     private Thread thread;
@@ -102,7 +104,7 @@ public final class ProcessMonitor implements AutoCloseable {
         }
         this.periodNanos = TimeUnit.MILLISECONDS.toNanos(periodMillis);
         this.state = state;
-        this.atStart = cpuByPart();
+        this.atStart = cpuByTask();
     }
 
     /** Starts the sampling thread ({@code ardusim-resources}); the first sample is taken at once. */
@@ -146,13 +148,13 @@ public final class ProcessMonitor implements AutoCloseable {
 
     /** Marks the start of the test: {@code cpu.csv}'s test columns count from here. */
     public synchronized void testStarted() {
-        testStart = cpuByPart();
+        testStart = cpuByTask();
     }
 
     /** Marks the end of the test. */
     public synchronized void testEnded() {
         if (testStart != null && testEnd == null) {
-            testEnd = cpuByPart();
+            testEnd = cpuByTask();
         }
     }
 
@@ -171,13 +173,26 @@ public final class ProcessMonitor implements AutoCloseable {
      * {@link #testEnded()} ({@code test}; to now when the test has not ended).
      */
     public synchronized Map<Part, double[]> cpuSplit() {
-        Map<Part, Double> now = cpuByPart();
+        Map<Integer, Task> latest = new java.util.HashMap<>(atStart);
+        for (Map<Integer, Task> m : java.util.Arrays.asList(testStart, testEnd, cpuByTask())) {
+            if (m != null) {
+                latest.putAll(m);
+            }
+        }
         Map<Part, double[]> out = new LinkedHashMap<>();
-        Map<Part, Double> end = testEnd != null ? testEnd : now;
         for (Part p : Part.values()) {
-            double run = now.getOrDefault(p, 0.0) - atStart.getOrDefault(p, 0.0);
-            double test = testStart == null ? 0 : end.getOrDefault(p, 0.0) - testStart.getOrDefault(p, 0.0);
-            out.put(p, new double[] {Math.max(0, run), Math.max(0, test)});
+            out.put(p, new double[2]);
+        }
+        latest.forEach((tid, t) -> {
+            Task before = atStart.get(tid);
+            out.get(t.part())[0] += Math.max(0, t.cpuS() - (before == null ? 0 : before.cpuS()));
+        });
+        if (testStart != null) {
+            Map<Integer, Task> end = testEnd != null ? testEnd : cpuByTask();
+            end.forEach((tid, t) -> {
+                Task before = testStart.get(tid);
+                out.get(t.part())[1] += Math.max(0, t.cpuS() - (before == null ? 0 : before.cpuS()));
+            });
         }
         return out;
     }
@@ -190,9 +205,7 @@ public final class ProcessMonitor implements AutoCloseable {
             w.write(RESOURCES_HEADER);
             w.write('\n');
             for (Sample s : samples()) {
-                w.write(String.format(Locale.ROOT, "%.2f,%s,%.1f,%.1f,%.1f,%.1f,%.1f,%d,%d,%d%n", s.wallS(),
-                        s.state(), s.cpuPercent(), s.rssMb(), s.rssPeakMb(), s.heapUsedMb(), s.heapCommittedMb(),
-                        s.threads(), s.openFiles(), s.sockets()));
+                w.write(row(s));
             }
         }
         Map<Part, double[]> split = cpuSplit();
@@ -208,6 +221,31 @@ public final class ProcessMonitor implements AutoCloseable {
                         v[1], testTotal > 0 ? 100 * v[1] / testTotal : 0));
             }
         }
+    }
+
+    /**
+     * Appends one more row, taken now in state {@code state}, to the {@code resources.csv} of a finished folder:
+     * the runner's last word, after it closed everything the run opened. Quietly nothing when the file is gone.
+     */
+    public void appendFinal(Path folder, String state) {
+        Path f = folder.resolve("resources.csv");
+        if (!Files.isRegularFile(f)) {
+            return;
+        }
+        Sample s = sample();
+        try {
+            Files.writeString(f, row(new Sample(s.wallS(), state, s.cpuPercent(), s.rssMb(), s.rssPeakMb(),
+                    s.heapUsedMb(), s.heapCommittedMb(), s.threads(), s.openFiles(), s.sockets())),
+                    StandardCharsets.UTF_8, java.nio.file.StandardOpenOption.APPEND);
+        } catch (IOException e) {
+            // the folder is finished; a missing last row is not worth failing the run
+        }
+    }
+
+    private static String row(Sample s) {
+        return String.format(Locale.ROOT, "%.2f,%s,%.1f,%.1f,%.1f,%.1f,%.1f,%d,%d,%d%n", s.wallS(), s.state(),
+                s.cpuPercent(), s.rssMb(), s.rssPeakMb(), s.heapUsedMb(), s.heapCommittedMb(), s.threads(),
+                s.openFiles(), s.sockets());
     }
 
     /** One line for run.log: peak RSS, mean CPU and the largest parts of the test's CPU. */
@@ -254,9 +292,13 @@ public final class ProcessMonitor implements AutoCloseable {
         stopSampling();
     }
 
-    /** CPU seconds (user + system) of every live thread of this process, summed by part. */
-    static Map<Part, Double> cpuByPart() {
-        Map<Part, Double> out = new LinkedHashMap<>();
+    /** One thread's part and CPU seconds (user + system). */
+    record Task(Part part, double cpuS) {
+    }
+
+    /** Every live thread of this process by thread id. */
+    static Map<Integer, Task> cpuByTask() {
+        Map<Integer, Task> out = new java.util.HashMap<>();
         Path tasks = PROC.resolve("task");
         if (!Files.isDirectory(tasks)) {
             return out;
@@ -278,7 +320,7 @@ public final class ProcessMonitor implements AutoCloseable {
                 String[] f = stat.substring(close + 2).split(" ");
                 // after the name: state(0) ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt utime(11)
                 double s = (Long.parseLong(f[11]) + Long.parseLong(f[12])) / (double) CLOCK_TICKS_PER_S;
-                out.merge(Part.of(name), s, Double::sum);
+                out.put(Integer.parseInt(task.getFileName().toString()), new Task(Part.of(name), s));
             }
         } catch (IOException | RuntimeException e) {
             return out;

@@ -77,7 +77,8 @@ class LoadTestRunTest {
         String[] last = res.get(res.size() - 1);
         assertThat(Double.parseDouble(last[3])).as("RSS MB").isGreaterThan(10);
         assertThat(Double.parseDouble(last[4])).as("RSS peak MB").isGreaterThanOrEqualTo(Double.parseDouble(last[3]));
-        assertThat(res.stream().map(x -> x[1])).contains("TEST_IN_PROGRESS");
+        assertThat(res.stream().map(x -> x[1])).contains("UAVS_CONFIGURED", "TEST_IN_PROGRESS", "TEST_FINISHED");
+        assertThat(last[1]).as("the last row, after the run closed everything").isEqualTo("ENDED");
         Map<String, String[]> cpu = new HashMap<>();
         csv(folder.resolve("cpu.csv")).forEach(row -> cpu.put(row[0], row));
         assertThat(cpu).containsKeys("physics", "mavlink", "radio_medium", "protocol", "runner", "gc", "other");

@@ -91,8 +91,12 @@ public final class ExperimentRunner {
     private static final Logger LOG = LoggerFactory.getLogger(ExperimentRunner.class);
     /** TCP port of vehicle 0 when not told otherwise, as SITL instance 0 (the default of uavs.basePort). */
     public static final int DEFAULT_BASE_PORT = 5760;
-    /** Times the embedded fleet looks further when a port it chose was taken before it bound it. */
-    private static final int PORT_RACE_RETRIES = 3;
+    /**
+     * Times the embedded fleet looks further when a port it chose was taken before it bound it: by another process
+     * (runs of this JVM claim their blocks, {@link PortBlocks#claimFirstFreeBlock}), e.g. several shards of a
+     * sweep started at once on one machine, each stepping over the blocks the others took first.
+     */
+    private static final int PORT_RACE_RETRIES = 10;
     private static final Duration CONNECT_TIMEOUT = Duration.ofSeconds(60);
     private static final Duration THREAD_STOP_DEADLINE = Duration.ofSeconds(5);
     /** Experiment seconds every UAV not lost must stay disarmed, with one lost, before the test ends FAILED. */
@@ -559,8 +563,10 @@ public final class ExperimentRunner {
         boolean search = base != 0 && portRule == PortRule.NEXT_FREE_BLOCK;
         Optional<PortBlocks.Port> firstBusy = Optional.empty();
         for (int attempt = 0; ; attempt++) {
+            PortBlocks.Claim claim = null;   // held until the fleet has bound its ports (or failed to)
             if (search) {
-                PortBlocks.Choice c = chooseBlock(base, count, PortBlocks.Layout.EMBEDDED);
+                claim = claimBlock(base, count, PortBlocks.Layout.EMBEDDED);
+                PortBlocks.Choice c = claim.choice();
                 firstBusy = firstBusy.or(c::busy);
                 base = c.basePort();
             }
@@ -586,18 +592,25 @@ public final class ExperimentRunner {
                 firstBusy = firstBusy.or(() -> PortBlocks.firstBusy(bound, count, PortBlocks.Layout.EMBEDDED,
                         PortBlocks.LOOPBACK)).or(() -> Optional.of(new PortBlocks.Port(PortBlocks.Kind.TCP, bound)));
                 base = next.getAsInt();
+            } finally {
+                if (claim != null) {
+                    claim.close();
+                }
             }
         }
     }
 
-    /** The rule of {@link PortRule#NEXT_FREE_BLOCK}: the first free block from {@code base}, or why none is. */
-    private static PortBlocks.Choice chooseBlock(int base, int count, PortBlocks.Layout layout)
+    /**
+     * The rule of {@link PortRule#NEXT_FREE_BLOCK}: the first free block from {@code base} not claimed by another
+     * run of this JVM, claimed for this one (close the claim once the vehicles have bound it), or why none is.
+     */
+    private static PortBlocks.Claim claimBlock(int base, int count, PortBlocks.Layout layout)
             throws ExperimentException {
         if (!PortBlocks.fits(base, count, layout)) {
             throw new ExperimentException(ConfigKeys.UAVS_BASE_PORT.name() + " " + base + ": the ports of " + count
                     + " UAV(s) from it do not fit below 65536");
         }
-        return PortBlocks.firstFreeBlock(base, count, layout, PortBlocks.LOOPBACK).orElseThrow(
+        return PortBlocks.claimFirstFreeBlock(base, count, layout, PortBlocks.LOOPBACK).orElseThrow(
                 () -> new ExperimentException("no free block of ports for " + count + " UAV(s) from port " + base
                         + " up to 65535 (" + ConfigKeys.UAVS_BASE_PORT.name() + ")"));
     }
@@ -612,6 +625,7 @@ public final class ExperimentRunner {
 
     private void startSitl(Started s, List<Home> homes) throws ExperimentException {
         var sim = config.simulation();
+        PortBlocks.Claim claim = null;   // held until the SITL processes listen (or failed to start)
         try {
             Path binary = ExperimentChecks.sitlBinary(config);
             List<SitlHome> sitlHomes = homes.stream()
@@ -619,9 +633,11 @@ public final class ExperimentRunner {
             int base = configuredBasePort();
             PortBlocks.Choice choice = null;
             if (base == 0) {
-                base = chooseBlock(SitlOptions.SITL_BASE_PORT, homes.size(), PortBlocks.Layout.SITL).basePort();
+                claim = claimBlock(SitlOptions.SITL_BASE_PORT, homes.size(), PortBlocks.Layout.SITL);
+                base = claim.choice().basePort();
             } else if (portRule == PortRule.NEXT_FREE_BLOCK) {
-                choice = chooseBlock(base, homes.size(), PortBlocks.Layout.SITL);
+                claim = claimBlock(base, homes.size(), PortBlocks.Layout.SITL);
+                choice = claim.choice();
                 base = choice.basePort();
             }
             SitlOptions o = SitlOptions.of(binary, homes.size()).withBasePort(base)
@@ -633,6 +649,10 @@ public final class ExperimentRunner {
             }
         } catch (SitlException | IllegalArgumentException e) {
             throw new ExperimentException("SITL: " + e.getMessage());
+        } finally {
+            if (claim != null) {
+                claim.close();
+            }
         }
     }
 

@@ -30,6 +30,11 @@ import org.ardusim.sitl.SitlOptions;
  * a busy port there is the error it always was. Checked by binding each port on the loopback address and
  * closing it: another program may still take a port between the check and the vehicles' own bind (the run then
  * fails naming the port, or, for the embedded fleet, searches once more from the next block).
+ *
+ * <p>Within one JVM there is no such race: runs that choose at the same time ({@code batch --jobs K}) go through
+ * {@link #claimFirstFreeBlock}, which chooses and claims a block in one step; a claimed block counts as busy to
+ * every other choice until its run has bound its ports and closed the {@link Claim} (from then on the bound
+ * sockets themselves keep the block busy).
  */
 public final class PortBlocks {
     /** Ports a UAV's flight controller binds are TCP or UDP. */
@@ -122,6 +127,42 @@ public final class PortBlocks {
         }
     }
 
+    /**
+     * A block chosen by a run of this JVM that has not bound its ports yet: busy to every other
+     * {@link #claimFirstFreeBlock}. Close it once the vehicles have bound their ports (or failed to).
+     */
+    public static final class Claim implements AutoCloseable {
+        private final Choice choice;
+        private final int first;
+        private final int last;
+
+        private Claim(Choice choice, int first, int last) {
+            this.choice = choice;
+            this.first = first;
+            this.last = last;
+        }
+
+        /** The block claimed. */
+        public Choice choice() {
+            return choice;
+        }
+
+        /** Gives the block back; idempotent. */
+        @Override
+        public void close() {
+            synchronized (CLAIMS) {
+                CLAIMS.remove(this);
+            }
+        }
+
+        private boolean overlaps(int from, int to) {
+            return from <= last && first <= to;
+        }
+    }
+
+    /** The blocks claimed now in this JVM (ports are the process's, so this one registry is too). */
+    private static final List<Claim> CLAIMS = new ArrayList<>();
+
     private PortBlocks() {
     }
 
@@ -173,6 +214,31 @@ public final class PortBlocks {
             }
         }
         return Optional.empty();
+    }
+
+    /**
+     * {@link #firstFreeBlock}, skipping every block claimed in this JVM (as busy), and claims the block chosen, all
+     * in one step: two runs choosing at once never get the same or overlapping blocks. Empty when none fits.
+     */
+    public static Optional<Claim> claimFirstFreeBlock(int from, int count, Layout layout, Probe probe) {
+        synchronized (CLAIMS) {
+            Probe notClaimed = port -> {
+                for (Claim c : CLAIMS) {
+                    if (c.overlaps(port.number(), port.number())) {
+                        return false;
+                    }
+                }
+                return probe.free(port);
+            };
+            Optional<Choice> choice = firstFreeBlock(from, count, layout, notClaimed);
+            if (choice.isEmpty()) {
+                return Optional.empty();
+            }
+            int base = choice.get().basePort();
+            Claim claim = new Claim(choice.get(), base, base + 10 * (count - 1) + layout.span());
+            CLAIMS.add(claim);
+            return Optional.of(claim);
+        }
     }
 
     /** The base after a block that turned out busy when the fleet bound it: where the search goes on. */

@@ -15,16 +15,29 @@ import org.slf4j.LoggerFactory;
  * logged exception: the console shows only its first line) for its run.log. Attached to
  * logback's root logger when logback is the SLF4J backend; otherwise collects only what the runner adds itself.
  * Keeps at most {@link #MAX_LINES} lines (then counts the rest).
+ *
+ * <p>Several runs at once in one JVM ({@code batch --jobs K}) each keep their own lines: {@link #attach()} marks the
+ * calling thread (the run's supervisor) as the run's, and every thread it starts, directly or through the threads
+ * it started, inherits the mark (an inheritable thread-local). A line logged on a thread of another run is not
+ * kept; one logged on a thread of no run (the GUI's event thread, say) is kept by every run attached, as before.
  */
 final class RunLogCapture extends AppenderBase<ILoggingEvent> {
     static final int MAX_LINES = 200_000;
     private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("HH:mm:ss.SSS")
             .withZone(ZoneId.systemDefault());
+    /** The run whose threads these are: set on a run's supervisor thread, inherited by the threads it starts. */
+    private static final InheritableThreadLocal<RunLogCapture> OWNER = new InheritableThreadLocal<>();
     private final List<String> lines = new ArrayList<>();
     private long dropped;
     private Logger root;
+    private Thread ownerThread;
+    private RunLogCapture previousOwner;
 
+    /** Starts collecting; the calling thread, and every thread it starts from now on, are this run's. */
     void attach() {
+        ownerThread = Thread.currentThread();
+        previousOwner = OWNER.get();
+        OWNER.set(this);
         if (LoggerFactory.getLogger(org.slf4j.Logger.ROOT_LOGGER_NAME) instanceof Logger r) {
             setContext(r.getLoggerContext());
             setName("ardusim-run-log");
@@ -34,17 +47,30 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
         }
     }
 
+    /** Stops collecting; call on the thread that attached. */
     void detach() {
         if (root != null) {
             root.detachAppender(this);
             stop();
             root = null;
         }
+        if (ownerThread == Thread.currentThread()) {
+            if (previousOwner == null) {
+                OWNER.remove();
+            } else {
+                OWNER.set(previousOwner);
+            }
+            ownerThread = null;
+        }
     }
 
     @Override
     protected void append(ILoggingEvent e) {
         if (!e.getLevel().isGreaterOrEqual(ch.qos.logback.classic.Level.INFO)) {
+            return;
+        }
+        RunLogCapture owner = OWNER.get();   // appenders run on the logging thread
+        if (owner != null && owner != this) {
             return;
         }
         String line = TIME.format(Instant.ofEpochMilli(e.getTimeStamp())) + " " + e.getLevel() + " "

@@ -4,8 +4,15 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.net.InetAddress;
 import java.net.ServerSocket;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Optional;
 import java.util.Set;
+import java.util.concurrent.CyclicBarrier;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
 import org.ardusim.experiment.PortBlocks.Choice;
 import org.ardusim.experiment.PortBlocks.Kind;
 import org.ardusim.experiment.PortBlocks.Layout;
@@ -87,5 +94,49 @@ class PortBlocksTest {
         assertThat(PortBlocks.portsText(5800, 1)).isEqualTo("5800");
         assertThat(PortBlocks.portsText(5800, 3)).isEqualTo("5800, 5810, 5820");
         assertThat(PortBlocks.portsText(5800, 10)).isEqualTo("5800, 5810, …, 5890");
+    }
+
+    @Test
+    void runsClaimingAtOnceGetDisjointBlocksAndAClosedClaimFreesItsBlock() throws Exception {
+        // a probe that finds every port free (as two runs of one JVM do before either has bound): only the claims
+        // keep them apart; a range of its own (no real socket is bound here)
+        int threads = 8;
+        CyclicBarrier together = new CyclicBarrier(threads);
+        ExecutorService pool = Executors.newFixedThreadPool(threads);
+        List<PortBlocks.Claim> claims = new ArrayList<>();
+        try {
+            List<Future<PortBlocks.Claim>> fs = new ArrayList<>();
+            for (int i = 0; i < threads; i++) {
+                fs.add(pool.submit(() -> {
+                    together.await(10, TimeUnit.SECONDS);
+                    return PortBlocks.claimFirstFreeBlock(41000, 3, Layout.EMBEDDED, busy()).orElseThrow();
+                }));
+            }
+            for (Future<PortBlocks.Claim> f : fs) {
+                claims.add(f.get(10, TimeUnit.SECONDS));
+            }
+            assertThat(claims.stream().map(c -> c.choice().basePort()))
+                    .as("eight blocks of 3·10 ports side by side, none twice")
+                    .containsExactlyInAnyOrder(41000, 41030, 41060, 41090, 41120, 41150, 41180, 41210);
+            PortBlocks.Claim first = claims.stream().filter(c -> c.choice().basePort() == 41000).findFirst()
+                    .orElseThrow();
+            assertThat(first.choice().moved()).isFalse();
+            assertThat(claims).filteredOn(c -> c != first).allMatch(c -> c.choice().moved());
+            first.close();
+            try (PortBlocks.Claim again = PortBlocks.claimFirstFreeBlock(41000, 3, Layout.EMBEDDED, busy())
+                    .orElseThrow()) {
+                assertThat(again.choice().basePort()).as("given back: free again").isEqualTo(41000);
+            }
+            try (PortBlocks.Claim sitl = PortBlocks.claimFirstFreeBlock(40990, 1, Layout.SITL, busy()).orElseThrow();
+                    PortBlocks.Claim embedded = PortBlocks.claimFirstFreeBlock(40995, 1, Layout.EMBEDDED, busy())
+                            .orElseThrow()) {
+                assertThat(sitl.choice().basePort()).isEqualTo(40990);
+                assertThat(embedded.choice().basePort()).as("40995 is the claimed SITL block's UDP RC input")
+                        .isEqualTo(41005);
+            }
+        } finally {
+            claims.forEach(PortBlocks.Claim::close);
+            pool.shutdownNow();
+        }
     }
 }

@@ -10,11 +10,15 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.ardusim.experiment.config.ConfigException;
+import org.ardusim.experiment.config.ConfigKey;
+import org.ardusim.experiment.config.ConfigKeys;
 import org.ardusim.experiment.config.ExperimentConfig;
 
 /**
@@ -35,6 +39,12 @@ import org.ardusim.experiment.config.ExperimentConfig;
  * @param parameters the varied keys, in file order
  */
 public record Sweep(List<Run> runs, List<String> parameters) {
+    /**
+     * The keys left out of {@link #fingerprint()}: where a run's results go and which ports its vehicles use, not
+     * what it simulates (shards of one sweep may write to different folders and machines' ports differ).
+     */
+    public static final List<String> NOT_FINGERPRINTED = List.of(ConfigKeys.OUTPUT_FOLDER.name(),
+            ConfigKeys.UAVS_BASE_PORT.name());
 
     /**
      * One run of the sweep.
@@ -161,5 +171,38 @@ public record Sweep(List<Run> runs, List<String> parameters) {
             throw new ConfigException(problems.stream().distinct().toList());
         }
         return new Sweep(List.copyOf(runs), List.copyOf(vary.keySet()));
+    }
+
+    /**
+     * What identifies the sweep, as 16 hexadecimal digits: a SHA-256 of the varied keys and, for every run in order,
+     * its index, repetition, values and every configuration key's value (and whether it was given) but those of
+     * {@link #NOT_FINGERPRINTED}. The same batch file with the same flags gives the same fingerprint on any
+     * machine; another file, another flag, a changed base or another number of repetitions gives another.
+     */
+    public String fingerprint() {
+        StringBuilder b = new StringBuilder("ardusim-sweep-1\n");
+        b.append("parameters=").append(String.join("\u001f", parameters)).append('\n');
+        for (Run r : runs) {
+            b.append("run=").append(r.index()).append(" repetition=").append(r.repetition()).append('\n');
+            r.values().forEach((k, v) -> b.append("vary ").append(k).append('=').append(v).append('\n'));
+            for (ConfigKey k : ConfigKeys.all()) {
+                if (NOT_FINGERPRINTED.contains(k.name())) {
+                    continue;
+                }
+                b.append(k.name()).append(r.config().isExplicit(k.name()) ? "=!" : "=")
+                        .append(r.config().getText(k.name())).append('\n');
+            }
+        }
+        try {
+            byte[] hash = MessageDigest.getInstance("SHA-256").digest(b.toString()
+                    .getBytes(StandardCharsets.UTF_8));
+            StringBuilder hex = new StringBuilder();
+            for (int i = 0; i < 8; i++) {
+                hex.append(String.format("%02x", hash[i]));
+            }
+            return hex.toString();
+        } catch (NoSuchAlgorithmException e) {
+            throw new IllegalStateException("no SHA-256 in this JVM", e);   // every Java SE platform has it
+        }
     }
 }

@@ -76,13 +76,28 @@ public final class BatchIndexHtml {
         return out;
     }
 
-    /** The run's folder linking to its report (or to the folder, for one written before reports existed). */
+    /**
+     * The run's folder linking to its report (or to the folder, for one written before reports existed): a plain
+     * name, or a relative path with {@code /} (a merged index points into its shards' folders).
+     */
     private static String folderCell(Path dir, String folder) {
-        if (folder.isEmpty() || folder.contains("/") || folder.contains("\\") || folder.startsWith(".")) {
-            return Html.text(folder);   // no folder (the run failed before it had one), or not a plain name
+        if (!relativePath(folder)) {
+            return Html.text(folder);   // no folder (the run failed before it had one), or not a relative path
         }
         Path report = dir.resolve(folder).resolve(ResultsWriter.REPORT_HTML);
         String target = Files.isRegularFile(report) ? folder + "/" + ResultsWriter.REPORT_HTML : folder + "/";
         return "<a href=\"" + Html.href(target) + "\">" + Html.text(folder) + "</a>";
+    }
+
+    private static boolean relativePath(String folder) {
+        if (folder.isEmpty() || folder.startsWith("/") || folder.contains("\\") || folder.contains(":")) {
+            return false;
+        }
+        for (String part : folder.split("/", -1)) {
+            if (part.isEmpty() || part.equals(".")) {
+                return false;
+            }
+        }
+        return true;
     }
 }

@@ -180,6 +180,24 @@ class BatchJobsTest {
     }
 
     @Test
+    @Timeout(60)
+    void withTwoJobsAFailedRunIsInTheIndexWithItsReasonTheOtherRunsToTheirEndAndTheExitIs1() throws Exception {
+        Path bad = Files.writeString(dir.resolve("bad.waypoints"),
+                "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t39.482\t-0.346\t0\t1\n1\t0\t3\n");
+        Path failing = Files.writeString(dir.resolve("failing.json"), """
+                {"base": {"uavs": {"basePort": %d}, "simulation": {"speedup": 20, "timeLimitS": 2}},
+                 "vary": {"missions.path": ["%s", "missions/single-square.waypoints", "%s"]}}
+                """.formatted(BASE_PORT, bad, bad));
+        Path out = dir.resolve("failing");
+        Captured c = Captured.run("batch", failing.toString(), "--output", out.toString(), "--jobs", "2");
+        assertThat(c.code()).as(c.err()).isEqualTo(1);
+        List<Map<String, String>> rows = IndexRows.all(out.resolve(BatchIndex.CSV));
+        assertThat(rows.stream().map(r -> r.get("outcome"))).containsExactly("FAILED", "TIME_LIMIT", "FAILED");
+        assertThat(rows.get(0).get("outcome_reason")).contains("bad.waypoints:3");
+        assertThat(c.err().lines().toList()).last().asString().isEqualTo("run 3/3 · 0 running · 2 failed");
+    }
+
+    @Test
     void badShardsJobsAndMergesAreOneLineAndExit2() {
         assertOneLineUsageError("--shard 4/4: I is 0-based, 0..3 for N = 4 (a Slurm array: --array=0-3",
                 "batch", batch.toString(), "--shard", "4/4");

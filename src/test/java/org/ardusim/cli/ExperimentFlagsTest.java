@@ -93,7 +93,7 @@ class ExperimentFlagsTest {
         Path batch = Files.writeString(dir.resolve("sweep.json"), "{\"vary\": {\"radio.model\": [\"UNRESTRICTED\"]}}");
         List<String> first = role.equals("batch") ? List.of(role, batch.toString()) : List.of(role);
         Map<List<String>, String> cases = Map.of(
-                List.of("--uavs", "0"), "uavs.count must be 1..1000, got 0",
+                List.of("--uavs", "0"), "uavs.count must be 1..5000, got 0",
                 List.of("--speedup", "fast"), "simulation.speedup must be a number (×), got 'fast'",
                 List.of("--base-port", "abc"), "Invalid value for option '--base-port': 'abc' is not an int",
                 List.of("--base-port", "70000"), "--base-port must be 0..65535, got 70000",

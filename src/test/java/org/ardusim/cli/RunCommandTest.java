@@ -39,7 +39,7 @@ class RunCommandTest {
     void badConfigValueIsAUsageErrorInOneLine() {
         Captured o = run("run", "--uavs", "0", "--output", dir.toString());
         assertThat(o.code()).isEqualTo(Main.EXIT_USAGE);
-        assertThat(o.err().lines()).containsExactly("ardusim run: uavs.count must be 1..1000, got 0");
+        assertThat(o.err().lines()).containsExactly("ardusim run: uavs.count must be 1..5000, got 0");
         noStackTrace(o);
     }
 

@@ -114,7 +114,7 @@ class ConfigDialogTest {
         assertThat(Edt.call(d::startEnabled)).isTrue();
 
         Edt.run(() -> d.setFieldText("uavs.count", "0"));
-        assertThat(Edt.call(() -> d.reasonShown("uavs.count"))).isEqualTo("Must be 1..1000, got 0");
+        assertThat(Edt.call(() -> d.reasonShown("uavs.count"))).isEqualTo("Must be 1..5000, got 0");
         assertThat(Edt.call(d::startEnabled)).isFalse();
 
         Edt.run(() -> d.setFieldText("uavs.count", "ten"));

@@ -34,7 +34,7 @@ public final class ConfigDocs {
         s.append("  falls back to a default.\n");
         s.append("- A value of the wrong type is refused naming the key\n");
         s.append("  (`uavs.count must be an integer, got \"ten\"`); a value out of range is reported before\n");
-        s.append("  anything starts (`uavs.count must be 1..1000, got 0`).\n");
+        s.append("  anything starts (`uavs.count must be 1..5000, got 0`).\n");
         s.append("- Enum values are written in capitals; when read they are matched ignoring case, `-` standing\n");
         s.append("  for `_` (`fixed-range`).\n");
         s.append("- `null` means \"none\" for the keys whose type says so; on the command line write `none`.\n");

@@ -269,7 +269,7 @@ public final class ConfigKey {
     }
 
     /**
-     * Why a value lies outside this key's range ({@code uavs.count must be 1..1000, got 0}), or empty when it is
+     * Why a value lies outside this key's range ({@code uavs.count must be 1..5000, got 0}), or empty when it is
      * fine. Only numbers have ranges.
      */
     public Optional<String> rangeProblem(Object value) {

@@ -28,7 +28,7 @@ public final class ConfigKeys {
     public static final double DEFAULT_HOME_LAT_DEG = 39.482;
     public static final double DEFAULT_HOME_LON_DEG = -0.346;
 
-    public static final ConfigKey UAVS_COUNT = integer("uavs.count", 1, 1, 1000, "",
+    public static final ConfigKey UAVS_COUNT = integer("uavs.count", 1, 1, 5000, "",
             "number of UAVs; with missions given on the command line and no count, the runner uses one per mission");
     public static final ConfigKey UAVS_BACKEND = enumKey("uavs.backend", Backend.EMBEDDED,
             "flight controllers: EMBEDDED (built-in virtual ArduCopter) or SITL (one ArduPilot SITL process a UAV)");

@@ -246,7 +246,7 @@ public final class ExperimentConfig {
     }
 
     /**
-     * Every bad value, one line each naming the key ({@code uavs.count must be 1..1000, got 0}); empty when the
+     * Every bad value, one line each naming the key ({@code uavs.count must be 1..5000, got 0}); empty when the
      * configuration can be run. Also checks that the missions path exists when given and that names are not blank.
      * Reads the file system for the missions path only. Whether the backend can start (the SITL binary, found by
      * its lookup order) is checked by the experiment package ({@code ExperimentChecks}), which knows the backends.

@@ -85,7 +85,7 @@ public record StudyPlan(String name, LoadTest loadtest, LoadTest beyond, Sitl si
         if (o.has("soak")) {
             JsonObject s = obj(o, "soak");
             known(s, SOAK, "soak.");
-            soak = new Soak((int) num(s, "uavs", "soak.", 1000, 1, 10_000), num(s, "minutes", "soak.", 30, 0.5, 1440),
+            soak = new Soak((int) num(s, "uavs", "soak.", 1000, 1, 5000), num(s, "minutes", "soak.", 30, 0.5, 1440),
                     !s.has("communications") || s.get("communications").getAsBoolean(),
                     num(s, "speedup", "soak.", 1, 0.1, 100));
         }
@@ -108,7 +108,7 @@ public record StudyPlan(String name, LoadTest loadtest, LoadTest beyond, Sitl si
         if (comms.isEmpty()) {
             throw new IllegalArgumentException(part + ".communications must list false and/or true");
         }
-        return new LoadTest(counts(o, part + ".uavs", 1, 10_000), List.copyOf(comms),
+        return new LoadTest(counts(o, part + ".uavs", 1, 5000), List.copyOf(comms),
                 (int) num(o, "repetitions", part + ".", 1, 1, 100), num(o, "lengthM", part + ".", 3000, 20, 100_000),
                 num(o, "speedMps", part + ".", 10, 0.5, 50), num(o, "altitudeM", part + ".", 5, 1, 500),
                 num(o, "markM", part + ".", 5, 0.5, 1000), num(o, "packetsPerS", part + ".", 5, 0.1, 1000),

@@ -184,7 +184,7 @@ class ExperimentConfigTest {
         c = with(c, "collision.periodS", "0");
         c = with(c, "missions.speedMps", "-1");
         assertThat(c.validate()).containsExactly(
-                "uavs.count must be 1..1000, got 0",
+                "uavs.count must be 1..5000, got 0",
                 "home.latDeg must be -90..90 deg, got 91",
                 "home.headingDeg must be ≥ 0 and < 360 deg, got 360",
                 "missions.speedMps must be 0..50 m/s, got -1",

@@ -81,7 +81,7 @@ class StudyTest {
     void aBadPlanIsRefusedInOneLineNamingTheKey() throws Exception {
         Path f = dir.resolve("bad.json");
         Files.writeString(f, "{\"loadtest\": {\"uavs\": [1, 0]}}");
-        assertThatThrownBy(() -> StudyPlan.read(f)).hasMessage(f + ": loadtest.uavs must be 1..10000, got 0");
+        assertThatThrownBy(() -> StudyPlan.read(f)).hasMessage(f + ": loadtest.uavs must be 1..5000, got 0");
         Files.writeString(f, "{\"loadtest\": {\"uavs\": [1], \"lenghtM\": 3}}");
         assertThatThrownBy(() -> StudyPlan.read(f)).hasMessageStartingWith(f + ": unknown key loadtest.lenghtM");
         Files.writeString(f, "{\"name\": \"x\"}");

@@ -52,8 +52,8 @@ public final class ProcessMonitor implements AutoCloseable {
         GUI("AWT-.*|ardusim-gui.*|map-tiles.*"),
         /** The runner: supervisor, path recording, collision checks, clock pacing, this monitor. */
         RUNNER("main|ardusim-.*"),
-        /** The JVM's garbage collector. */
-        GC("GC Thread.*|G1 .*|GC .*|VM Periodic.*"),
+        /** The JVM's garbage collector, and the VM thread, where the serial collector (the launcher's) runs. */
+        GC("GC Thread.*|G1 .*|GC .*|VM Periodic.*|VM Thread"),
         /** The JIT compilers. */
         JIT("C1 Compiler.*|C2 Compiler.*"),
         /** Everything else (VM thread, signal dispatcher, pools of libraries). */

@@ -16,12 +16,19 @@ import java.util.Map;
 /**
  * The figures of one study run, read from its results folder: outcome, readiness, the process's CPU and memory
  * ({@code resources.csv}, {@code cpu.csv}; threads and sockets left: at the last row, once the run closed
- * everything, against the first, before it started anything), the radio totals and the UAVs' flight times ({@code summary.json}) and
- * every lag ({@code lag.csv}, load test only; NaN-free, sorted).
+ * everything, against the first, before it started anything), the radio totals and the UAVs' flight times
+ * ({@code summary.json}) and every lag ({@code lag.csv}, load test only; NaN-free, sorted), and how fast the vehicles' clocks ran against the
+ * asked speed-up and how far the experiment clock was paced down to follow them ({@code run.log}; NaN when the log
+ * does not say).
  */
 record RunFigures(String outcome, double readyS, double cpuMeanPercent, double rssPeakMb, double heapPeakMb,
         int threadsMax, int threadsLeft, int socketsLeft, Map<String, Double> testCpuS, Map<String, Long> radio,
-        double flightTimeMeanS, double[] lagsS, Map<Double, double[]> lagByMark) {
+        double flightTimeMeanS, double[] lagsS, Map<Double, double[]> lagByMark, double vehicleClock,
+        double pacedLowest) {
+    private static final java.util.regex.Pattern CLOCK =
+            java.util.regex.Pattern.compile("vehicle clocks \\(from heartbeats\\): ([0-9.]+)× mean");
+    private static final java.util.regex.Pattern PACED =
+            java.util.regex.Pattern.compile("experiment clock paced to the vehicles: lowest ([0-9.]+)×");
 
     static RunFigures read(Path folder) throws IOException {
         JsonObject summary = JsonParser.parseString(Files.readString(folder.resolve("summary.json"),
@@ -86,12 +93,27 @@ record RunFigures(String outcome, double readyS, double cpuMeanPercent, double r
                 }
             }
         }
+        double clock = Double.NaN;
+        double paced = Double.NaN;
+        Path log = folder.resolve("run.log");
+        if (Files.isRegularFile(log)) {
+            for (String line : Files.readAllLines(log, StandardCharsets.UTF_8)) {
+                java.util.regex.Matcher m = CLOCK.matcher(line);
+                if (m.find()) {
+                    clock = Double.parseDouble(m.group(1));
+                }
+                m = PACED.matcher(line);
+                if (m.find()) {
+                    paced = Double.parseDouble(m.group(1));
+                }
+            }
+        }
         double[] sorted = lags.stream().mapToDouble(Double::doubleValue).sorted().toArray();
         Map<Double, double[]> marks = new LinkedHashMap<>();
         byMark.forEach((m, v) -> marks.put(m, v.stream().mapToDouble(Double::doubleValue).sorted().toArray()));
         return new RunFigures(outcome, readyS, cpuN == 0 ? Double.NaN : cpuSum / cpuN, rssPeak, heapPeak,
                 threadsMax, threadsEnd - threadsFirst, socketsEnd - socketsFirst, cpu, radio,
-                flown == 0 ? Double.NaN : flight / flown, sorted, marks);
+                flown == 0 ? Double.NaN : flight / flown, sorted, marks, clock, paced);
     }
 
     /** The q-quantile (0..1) of sorted values, linear between neighbours; NaN when there are none. */

@@ -36,6 +36,8 @@ final class StudyReport {
     static final double SOFT_MEAN_S = 0.1;
     /** ...and maximum lag under this. */
     static final double SOFT_MAX_S = 0.5;
+    /** ...and the vehicles' clocks at least this fraction of the asked rate (the experiment clock follows them). */
+    static final double MIN_CLOCK = 0.99;
     private static final int W = 1000;
     private static final int H = 560;
     private static final Color QUIET = new Color(0x2E7D32);
@@ -48,9 +50,11 @@ final class StudyReport {
     record Point(String part, int uavs, boolean comms, int runs, int failed, double lagMean, double lagMedian,
             double lagP95, double lagMax, double cpuMean, double rssPeak, double carrierPercent,
             double collisionPercent, double readyS, double[] lags, Map<Double, double[]> byMark,
-            Map<String, Double> cpuSplit) {
+            Map<String, Double> cpuSplit, double vehicleClock) {
+        /** Mean and max lag under the limits, with the vehicles' clocks at the asked rate (else lags mislead). */
         boolean softRealTime() {
-            return failed == 0 && lags.length > 0 && lagMean < SOFT_MEAN_S && lagMax < SOFT_MAX_S;
+            return failed == 0 && lags.length > 0 && lagMean < SOFT_MEAN_S && lagMax < SOFT_MAX_S
+                    && !(vehicleClock < MIN_CLOCK);
         }
     }
 
@@ -62,7 +66,7 @@ final class StudyReport {
         Study.writeCsv(out.resolve("runs.csv"), "part,id,uavs,communications,repetition,outcome,wall_s,ready_s,"
                 + "cpu_mean_percent,rss_peak_mb,heap_peak_mb,threads_max,threads_left,sockets_left,lag_mean_s,"
                 + "lag_median_s,lag_p95_s,lag_max_s,sent,waited_carrier,collided,potentially_received,delivered,"
-                + "carrier_wait_percent,collision_percent,flight_time_mean_s,failure", rows);
+                + "carrier_wait_percent,collision_percent,flight_time_mean_s,vehicle_clock,paced_lowest,failure", rows);
         List<Point> points = points(done);
         writePoints(out, points);
         StringBuilder md = new StringBuilder("# Study `" + plan.name() + "`\n\n");
@@ -78,7 +82,7 @@ final class StudyReport {
     private static String runRow(Done d) {
         Study.Run r = d.run();
         if (d.figures().isEmpty()) {
-            return String.format(Locale.ROOT, "%s,%s,%d,%b,%d,FAILED,%.1f,,,,,,,,,,,,,,,,,,,,%s", r.part(), r.id(),
+            return String.format(Locale.ROOT, "%s,%s,%d,%b,%d,FAILED,%.1f,,,,,,,,,,,,,,,,,,,,,,%s", r.part(), r.id(),
                     r.uavs(), r.communications(), r.repetition(), d.wallS(), csvText(d.failure()));
         }
         RunFigures f = d.figures().get();
@@ -87,13 +91,14 @@ final class StudyReport {
         long collided = f.radio().getOrDefault("collided", 0L);
         long potential = f.radio().getOrDefault("potentiallyReceived", 0L);
         return String.format(Locale.ROOT, "%s,%s,%d,%b,%d,%s,%.1f,%.1f,%.1f,%.1f,%.1f,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,"
-                        + "%d,%d,%d,%d,%d,%.2f,%.2f,%.1f,%s", r.part(), r.id(), r.uavs(), r.communications(),
+                        + "%d,%d,%d,%d,%d,%.2f,%.2f,%.1f,%.3f,%.3f,%s", r.part(), r.id(), r.uavs(), r.communications(),
                 r.repetition(), f.outcome(), d.wallS(), f.readyS(), f.cpuMeanPercent(), f.rssPeakMb(), f.heapPeakMb(),
                 f.threadsMax(), f.threadsLeft(), f.socketsLeft(), RunFigures.mean(f.lagsS()),
                 RunFigures.quantile(f.lagsS(), 0.5), RunFigures.quantile(f.lagsS(), 0.95),
                 f.lagsS().length == 0 ? Double.NaN : f.lagsS()[f.lagsS().length - 1], sent, waited, collided,
                 potential, f.radio().getOrDefault("delivered", 0L), percent(waited, sent),
-                percent(collided, potential), f.flightTimeMeanS(), csvText(d.failure()));
+                percent(collided, potential), f.flightTimeMeanS(), f.vehicleClock(), f.pacedLowest(),
+                csvText(d.failure()));
     }
 
     private static List<Point> points(List<Done> done) {
@@ -114,6 +119,7 @@ final class StudyReport {
             double cpu = 0;
             double rss = 0;
             double ready = 0;
+            double clock = Double.NaN;
             long sent = 0;
             long waited = 0;
             long collided = 0;
@@ -131,6 +137,9 @@ final class StudyReport {
                 cpu += f.cpuMeanPercent();
                 rss = Math.max(rss, f.rssPeakMb());
                 ready += f.readyS();
+                if (Double.isFinite(f.vehicleClock())) {
+                    clock = Double.isNaN(clock) ? f.vehicleClock() : Math.min(clock, f.vehicleClock());
+                }
                 sent += f.radio().getOrDefault("sent", 0L);
                 waited += f.radio().getOrDefault("waitedCarrier", 0L);
                 collided += f.radio().getOrDefault("collided", 0L);
@@ -143,7 +152,7 @@ final class StudyReport {
                     RunFigures.quantile(all, 0.5), RunFigures.quantile(all, 0.95),
                     all.length == 0 ? Double.NaN : all[all.length - 1], ok == 0 ? Double.NaN : cpu / ok,
                     ok == 0 ? Double.NaN : rss, percent(waited, sent), percent(collided, potential),
-                    ok == 0 ? Double.NaN : ready / ok, all, byMark, split));
+                    ok == 0 ? Double.NaN : ready / ok, all, byMark, split, clock));
         }
         return out;
     }
@@ -296,14 +305,15 @@ final class StudyReport {
             return;
         }
         md.append("## Load test (every UAV on one straight overlapped path)\n\n");
-        md.append("| UAVs | comms | runs | lag mean s | median s | p95 s | max s | soft real time | CPU % | "
-                + "RSS peak MB | ready s | carrier wait % | collided % |\n");
-        md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        md.append("| UAVs | comms | runs | lag mean s | median s | p95 s | max s | vehicle clock | soft real time | "
+                + "CPU % | RSS peak MB | ready s | carrier wait % | collided % |\n");
+        md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for (Point p : points) {
-            md.append(String.format(Locale.ROOT, "| %s | %s | %d%s | %.3f | %.3f | %.3f | %.3f | %s | %.0f | %.0f | "
-                            + "%.1f | %s | %s |%n", label(p), p.comms() ? "yes" : "no", p.runs(),
+            md.append(String.format(Locale.ROOT, "| %s | %s | %d%s | %.3f | %.3f | %.3f | %.3f | %.2f× | %s | %.0f | "
+                            + "%.0f | %.1f | %s | %s |%n", label(p), p.comms() ? "yes" : "no", p.runs(),
                     p.failed() > 0 ? " (" + p.failed() + " failed)" : "", p.lagMean(), p.lagMedian(), p.lagP95(),
-                    p.lagMax(), p.lags().length == 0 ? "—" : p.softRealTime() ? "yes" : "no", p.cpuMean(),
+                    p.lagMax(), p.vehicleClock(), p.lags().length == 0 ? "—" : p.softRealTime() ? "yes" : "no",
+                    p.cpuMean(),
                     p.rssPeak(), p.readyS(), p.comms() ? String.format(Locale.ROOT, "%.1f", p.carrierPercent()) : "—",
                     p.comms() ? String.format(Locale.ROOT, "%.1f", p.collisionPercent()) : "—"));
         }
@@ -319,9 +329,9 @@ final class StudyReport {
             }
             if (points.stream().anyMatch(p -> p.comms() == comms)) {
                 md.append(String.format(Locale.ROOT, "%nLargest UAV count in soft real time (mean lag < %.1f s and "
-                        + "max < %.1f s, every smaller count too) %s communications: **%s**.%n", SOFT_MEAN_S,
-                        SOFT_MAX_S, comms ? "with" : "without", best.map(p -> String.valueOf(p.uavs()))
-                        .orElse("none")));
+                        + "max < %.1f s, the vehicles' clocks at ≥ %.2f× of the asked rate, every smaller count too) "
+                        + "%s communications: **%s**.%n", SOFT_MEAN_S, SOFT_MAX_S, MIN_CLOCK,
+                        comms ? "with" : "without", best.map(p -> String.valueOf(p.uavs())).orElse("none")));
             }
         }
         md.append("\n");

@@ -8,23 +8,23 @@ package org.ardusim.radio;
  */
 public final class Airtime {
 
-  /** UDP 8 + IPv4 20 + LLC/SNAP 8 + MAC header 24 + FCS 4. */
-  public static final int OVERHEAD_BYTES = 64;
-  public static final long PREAMBLE_NANOS = 20_000;
-  public static final long SYMBOL_NANOS = 4_000;
-  public static final int DATA_BITS_PER_SYMBOL = 24;
-  /** Airtime of the largest frame ({@link Radio#MAX_PAYLOAD_BYTES}). */
-  public static final long MAX_NANOS = nanos(Radio.MAX_PAYLOAD_BYTES);
+    /** UDP 8 + IPv4 20 + LLC/SNAP 8 + MAC header 24 + FCS 4. */
+    public static final int OVERHEAD_BYTES = 64;
+    public static final long PREAMBLE_NANOS = 20_000;
+    public static final long SYMBOL_NANOS = 4_000;
+    public static final int DATA_BITS_PER_SYMBOL = 24;
+    /** Airtime of the largest frame ({@link Radio#MAX_PAYLOAD_BYTES}). */
+    public static final long MAX_NANOS = nanos(Radio.MAX_PAYLOAD_BYTES);
 
-  private Airtime() {}
+    private Airtime() {}
 
-  /** Airtime of a frame carrying {@code payloadBytes} of UDP payload, in nanoseconds. */
-  public static long nanos(int payloadBytes) {
-    if (payloadBytes < 0) {
-      throw new IllegalArgumentException("negative payload length " + payloadBytes);
+    /** Airtime of a frame carrying {@code payloadBytes} of UDP payload, in nanoseconds. */
+    public static long nanos(int payloadBytes) {
+        if (payloadBytes < 0) {
+            throw new IllegalArgumentException("negative payload length " + payloadBytes);
+        }
+        long bits = 16L + 8L * (payloadBytes + OVERHEAD_BYTES) + 6L;
+        long symbols = (bits + DATA_BITS_PER_SYMBOL - 1) / DATA_BITS_PER_SYMBOL;
+        return PREAMBLE_NANOS + SYMBOL_NANOS * symbols;
     }
-    long bits = 16L + 8L * (payloadBytes + OVERHEAD_BYTES) + 6L;
-    long symbols = (bits + DATA_BITS_PER_SYMBOL - 1) / DATA_BITS_PER_SYMBOL;
-    return PREAMBLE_NANOS + SYMBOL_NANOS * symbols;
-  }
 }

@@ -11,27 +11,27 @@ import java.util.SplittableRandom;
  */
 public interface ChannelModel {
 
-  /** The name used in configuration files, e.g. {@code FIXED_RANGE}. */
-  String name();
+    /** The name used in configuration files, e.g. {@code FIXED_RANGE}. */
+    String name();
 
-  /** Distance beyond which nothing is received; {@link Double#POSITIVE_INFINITY} when unlimited. */
-  double maxRangeM();
+    /** Distance beyond which nothing is received; {@link Double#POSITIVE_INFINITY} when unlimited. */
+    double maxRangeM();
 
-  /** Probability in [0, 1] that a frame sent over {@code distanceM} is lost. */
-  double lossProbability(double distanceM);
+    /** Probability in [0, 1] that a frame sent over {@code distanceM} is lost. */
+    double lossProbability(double distanceM);
 
-  /**
-   * One draw for one frame at one receiver. Implementations draw from {@code receiverRandom}
-   * exactly once per call whatever the distance, so a receiver's stream advances by one per frame
-   * it could hear and never depends on what other receivers draw.
-   */
-  default boolean delivers(double distanceM, SplittableRandom receiverRandom) {
-    double u = receiverRandom.nextDouble();
-    return u >= lossProbability(distanceM);
-  }
+    /**
+     * One draw for one frame at one receiver. Implementations draw from {@code receiverRandom}
+     * exactly once per call whatever the distance, so a receiver's stream advances by one per frame
+     * it could hear and never depends on what other receivers draw.
+     */
+    default boolean delivers(double distanceM, SplittableRandom receiverRandom) {
+        double u = receiverRandom.nextDouble();
+        return u >= lossProbability(distanceM);
+    }
 
-  /** Whether positions matter at all (false only for the unrestricted model). */
-  default boolean rangeLimited() {
-    return Double.isFinite(maxRangeM());
-  }
+    /** Whether positions matter at all (false only for the unrestricted model). */
+    default boolean rangeLimited() {
+        return Double.isFinite(maxRangeM());
+    }
 }

@@ -7,18 +7,18 @@ package org.ardusim.radio;
  */
 public interface MediumObserver {
 
-  MediumObserver NONE = new MediumObserver() {};
+    MediumObserver NONE = new MediumObserver() {};
 
-  /**
-   * A frame went on air.
-   *
-   * @param frameId sequence number of the frame in the medium (0, 1, 2, ...)
-   * @param requestNanos when the send was called
-   * @param readyNanos when the sender was first allowed to start (own previous frame ended)
-   */
-  default void onTransmission(long frameId, int sender, int payloadBytes, long requestNanos,
-      long readyNanos, long startNanos, long endNanos, boolean waitedOwnFrame, boolean waitedCarrier) {}
+    /**
+     * A frame went on air.
+     *
+     * @param frameId sequence number of the frame in the medium (0, 1, 2, ...)
+     * @param requestNanos when the send was called
+     * @param readyNanos when the sender was first allowed to start (own previous frame ended)
+     */
+    default void onTransmission(long frameId, int sender, int payloadBytes, long requestNanos,
+            long readyNanos, long startNanos, long endNanos, boolean waitedOwnFrame, boolean waitedCarrier) {}
 
-  /** The outcome of frame {@code frameId} at {@code receiver} was decided at {@code atNanos}. */
-  default void onOutcome(long frameId, int receiver, ReceptionOutcome outcome, long atNanos) {}
+    /** The outcome of frame {@code frameId} at {@code receiver} was decided at {@code atNanos}. */
+    default void onOutcome(long frameId, int receiver, ReceptionOutcome outcome, long atNanos) {}
 }

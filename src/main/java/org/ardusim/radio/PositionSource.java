@@ -8,15 +8,15 @@ package org.ardusim.radio;
 @FunctionalInterface
 public interface PositionSource {
 
-  /** Writes the current position of UAV {@code uavId} into {@code outM[0..2]}, in metres. */
-  void positionM(int uavId, double[] outM);
+    /** Writes the current position of UAV {@code uavId} into {@code outM[0..2]}, in metres. */
+    void positionM(int uavId, double[] outM);
 
-  /** A source where UAV i stays at {@code xyzM[i]}; handy for tests and benchmarks. */
-  static PositionSource fixed(double[][] xyzM) {
-    double[][] copy = new double[xyzM.length][];
-    for (int i = 0; i < xyzM.length; i++) {
-      copy[i] = xyzM[i].clone();
+    /** A source where UAV i stays at {@code xyzM[i]}; handy for tests and benchmarks. */
+    static PositionSource fixed(double[][] xyzM) {
+        double[][] copy = new double[xyzM.length][];
+        for (int i = 0; i < xyzM.length; i++) {
+            copy[i] = xyzM[i].clone();
+        }
+        return (uavId, outM) -> System.arraycopy(copy[uavId], 0, outM, 0, 3);
     }
-    return (uavId, outM) -> System.arraycopy(copy[uavId], 0, outM, 0, 3);
-  }
 }

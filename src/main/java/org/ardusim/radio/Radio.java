@@ -13,47 +13,47 @@ import java.util.Optional;
  */
 public interface Radio extends AutoCloseable {
 
-  /** The largest payload one frame carries: a 1500 B Ethernet/WiFi MTU minus IPv4 (20) and UDP (8). */
-  int MAX_PAYLOAD_BYTES = 1472;
+    /** The largest payload one frame carries: a 1500 B Ethernet/WiFi MTU minus IPv4 (20) and UDP (8). */
+    int MAX_PAYLOAD_BYTES = 1472;
 
-  /** The UAV this radio belongs to (0-based). */
-  int uavId();
+    /** The UAV this radio belongs to (0-based). */
+    int uavId();
 
-  /**
-   * Broadcasts {@code payload} to every UAV that can hear it. Blocks until the frame has started
-   * on air: in simulation, after this UAV's previous frame has ended and, with carrier sensing,
-   * after the medium is free (plus DIFS and backoff with DCF).
-   *
-   * @throws IllegalArgumentException when the payload is longer than {@link #MAX_PAYLOAD_BYTES}
-   * @throws RadioClosedException when the radio is (or gets) closed
-   * @throws InterruptedException when interrupted while waiting for the medium (nothing is sent)
-   */
-  void send(byte[] payload) throws InterruptedException;
+    /**
+     * Broadcasts {@code payload} to every UAV that can hear it. Blocks until the frame has started
+     * on air: in simulation, after this UAV's previous frame has ended and, with carrier sensing,
+     * after the medium is free (plus DIFS and backoff with DCF).
+     *
+     * @throws IllegalArgumentException when the payload is longer than {@link #MAX_PAYLOAD_BYTES}
+     * @throws RadioClosedException when the radio is (or gets) closed
+     * @throws InterruptedException when interrupted while waiting for the medium (nothing is sent)
+     */
+    void send(byte[] payload) throws InterruptedException;
 
-  /** Waits until a frame is available and returns it. */
-  byte[] receive() throws InterruptedException;
+    /** Waits until a frame is available and returns it. */
+    byte[] receive() throws InterruptedException;
 
-  /** Waits at most {@code timeout} for a frame; empty when none arrived in time. */
-  Optional<byte[]> receive(Duration timeout) throws InterruptedException;
+    /** Waits at most {@code timeout} for a frame; empty when none arrived in time. */
+    Optional<byte[]> receive(Duration timeout) throws InterruptedException;
 
-  /** Returns a frame that has already arrived, or empty, without waiting. */
-  Optional<byte[]> poll();
+    /** Returns a frame that has already arrived, or empty, without waiting. */
+    Optional<byte[]> poll();
 
-  /** A consistent snapshot of this UAV's counters. */
-  RadioStats stats();
+    /** A consistent snapshot of this UAV's counters. */
+    RadioStats stats();
 
-  /** Releases this radio; blocked callers get {@link RadioClosedException}. Idempotent. */
-  @Override
-  void close();
+    /** Releases this radio; blocked callers get {@link RadioClosedException}. Idempotent. */
+    @Override
+    void close();
 
-  /** Checks the payload limit with a message that says what was wrong. */
-  static void checkPayload(int uavId, byte[] payload) {
-    if (payload == null) {
-      throw new IllegalArgumentException("UAV " + uavId + ": payload must not be null");
+    /** Checks the payload limit with a message that says what was wrong. */
+    static void checkPayload(int uavId, byte[] payload) {
+        if (payload == null) {
+            throw new IllegalArgumentException("UAV " + uavId + ": payload must not be null");
+        }
+        if (payload.length > MAX_PAYLOAD_BYTES) {
+            throw new IllegalArgumentException("UAV " + uavId + ": payload of " + payload.length
+                    + " bytes refused, a frame carries at most " + MAX_PAYLOAD_BYTES + " bytes");
+        }
     }
-    if (payload.length > MAX_PAYLOAD_BYTES) {
-      throw new IllegalArgumentException("UAV " + uavId + ": payload of " + payload.length
-          + " bytes refused, a frame carries at most " + MAX_PAYLOAD_BYTES + " bytes");
-    }
-  }
 }

@@ -8,19 +8,19 @@ import java.util.concurrent.locks.Condition;
  */
 public interface RadioClock {
 
-  /** Experiment time in nanoseconds; monotonic, arbitrary origin. */
-  long nanoTime();
+    /** Experiment time in nanoseconds; monotonic, arbitrary origin. */
+    long nanoTime();
 
-  /**
-   * Waits on {@code condition}, whose lock the caller holds, until it is signalled, the thread is
-   * interrupted, or this clock reaches {@code deadlineNanos} ({@link Long#MAX_VALUE}: no
-   * deadline). May return early (spurious wake-up); callers re-check their state in a loop.
-   */
-  void awaitUntil(Condition condition, long deadlineNanos) throws InterruptedException;
+    /**
+     * Waits on {@code condition}, whose lock the caller holds, until it is signalled, the thread is
+     * interrupted, or this clock reaches {@code deadlineNanos} ({@link Long#MAX_VALUE}: no
+     * deadline). May return early (spurious wake-up); callers re-check their state in a loop.
+     */
+    void awaitUntil(Condition condition, long deadlineNanos) throws InterruptedException;
 
-  /**
-   * Registers an action this clock runs after each jump of its time, so that waiters of a clock
-   * that does not flow by itself can be woken. Clocks that flow (the system clock) never call it.
-   */
-  default void onAdvance(Runnable action) {}
+    /**
+     * Registers an action this clock runs after each jump of its time, so that waiters of a clock
+     * that does not flow by itself can be woken. Clocks that flow (the system clock) never call it.
+     */
+    default void onAdvance(Runnable action) {}
 }

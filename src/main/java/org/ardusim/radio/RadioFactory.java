@@ -3,22 +3,22 @@ package org.ardusim.radio;
 /** Builds the radios of a simulation or of a real UAV from their configuration. */
 public final class RadioFactory {
 
-  private RadioFactory() {}
+    private RadioFactory() {}
 
-  /** A simulated medium for {@code uavCount} UAVs; get each UAV's radio with {@code radio(i)}. */
-  public static SimulatedMedium simulated(RadioConfig config, int uavCount, PositionSource positions,
-      RadioClock clock) {
-    return new SimulatedMedium(config, uavCount, positions, clock, MediumObserver.NONE);
-  }
+    /** A simulated medium for {@code uavCount} UAVs; get each UAV's radio with {@code radio(i)}. */
+    public static SimulatedMedium simulated(RadioConfig config, int uavCount, PositionSource positions,
+            RadioClock clock) {
+        return new SimulatedMedium(config, uavCount, positions, clock, MediumObserver.NONE);
+    }
 
-  /** Same, with an observer of every frame and outcome. */
-  public static SimulatedMedium simulated(RadioConfig config, int uavCount, PositionSource positions,
-      RadioClock clock, MediumObserver observer) {
-    return new SimulatedMedium(config, uavCount, positions, clock, observer);
-  }
+    /** Same, with an observer of every frame and outcome. */
+    public static SimulatedMedium simulated(RadioConfig config, int uavCount, PositionSource positions,
+            RadioClock clock, MediumObserver observer) {
+        return new SimulatedMedium(config, uavCount, positions, clock, observer);
+    }
 
-  /** The radio of a real UAV, over UDP broadcast. */
-  public static Radio udp(UdpRadioConfig config) {
-    return new UdpRadio(config);
-  }
+    /** The radio of a real UAV, over UDP broadcast. */
+    public static Radio udp(UdpRadioConfig config) {
+        return new UdpRadio(config);
+    }
 }

@@ -21,55 +21,55 @@ package org.ardusim.radio;
  * @param foreignIgnored UDP only: datagrams on the port without our magic and version, ignored
  */
 public record RadioStats(
-    long sent,
-    long waitedOwnFrame,
-    long waitedCarrier,
-    long potentiallyReceived,
-    long lostChannel,
-    long lostTransmitting,
-    long collided,
-    long droppedBufferFull,
-    long delivered,
-    long leftInBuffer,
-    long inFlight,
-    long foreignIgnored) {
+        long sent,
+        long waitedOwnFrame,
+        long waitedCarrier,
+        long potentiallyReceived,
+        long lostChannel,
+        long lostTransmitting,
+        long collided,
+        long droppedBufferFull,
+        long delivered,
+        long leftInBuffer,
+        long inFlight,
+        long foreignIgnored) {
 
-  public static final RadioStats ZERO = new RadioStats(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+    public static final RadioStats ZERO = new RadioStats(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
 
-  /** Element-wise sum, for totals. */
-  public RadioStats plus(RadioStats o) {
-    return new RadioStats(
-        sent + o.sent,
-        waitedOwnFrame + o.waitedOwnFrame,
-        waitedCarrier + o.waitedCarrier,
-        potentiallyReceived + o.potentiallyReceived,
-        lostChannel + o.lostChannel,
-        lostTransmitting + o.lostTransmitting,
-        collided + o.collided,
-        droppedBufferFull + o.droppedBufferFull,
-        delivered + o.delivered,
-        leftInBuffer + o.leftInBuffer,
-        inFlight + o.inFlight,
-        foreignIgnored + o.foreignIgnored);
-  }
+    /** Element-wise sum, for totals. */
+    public RadioStats plus(RadioStats o) {
+        return new RadioStats(
+                sent + o.sent,
+                waitedOwnFrame + o.waitedOwnFrame,
+                waitedCarrier + o.waitedCarrier,
+                potentiallyReceived + o.potentiallyReceived,
+                lostChannel + o.lostChannel,
+                lostTransmitting + o.lostTransmitting,
+                collided + o.collided,
+                droppedBufferFull + o.droppedBufferFull,
+                delivered + o.delivered,
+                leftInBuffer + o.leftInBuffer,
+                inFlight + o.inFlight,
+                foreignIgnored + o.foreignIgnored);
+    }
 
-  /** Carrier-sense percentage: sends that had to wait for the medium, over all sends. */
-  public double carrierSensePercent() {
-    return sent == 0 ? 0.0 : 100.0 * waitedCarrier / sent;
-  }
+    /** Carrier-sense percentage: sends that had to wait for the medium, over all sends. */
+    public double carrierSensePercent() {
+        return sent == 0 ? 0.0 : 100.0 * waitedCarrier / sent;
+    }
 
-  /**
-   * Collision percentage: receptions destroyed by a collision over the receptions whose signal
-   * reached the receiver and whose outcome is decided
-   * ({@code potentiallyReceived - lostChannel - inFlight}).
-   */
-  public double collisionPercent() {
-    long reached = potentiallyReceived - lostChannel - inFlight;
-    return reached <= 0 ? 0.0 : 100.0 * collided / reached;
-  }
+    /**
+     * Collision percentage: receptions destroyed by a collision over the receptions whose signal
+     * reached the receiver and whose outcome is decided
+     * ({@code potentiallyReceived - lostChannel - inFlight}).
+     */
+    public double collisionPercent() {
+        long reached = potentiallyReceived - lostChannel - inFlight;
+        return reached <= 0 ? 0.0 : 100.0 * collided / reached;
+    }
 
-  /** Sum of the receiver-side outcome buckets; equals {@link #potentiallyReceived()} in simulation. */
-  public long outcomesAccounted() {
-    return lostChannel + lostTransmitting + collided + droppedBufferFull + delivered + leftInBuffer + inFlight;
-  }
+    /** Sum of the receiver-side outcome buckets; equals {@link #potentiallyReceived()} in simulation. */
+    public long outcomesAccounted() {
+        return lostChannel + lostTransmitting + collided + droppedBufferFull + delivered + leftInBuffer + inFlight;
+    }
 }

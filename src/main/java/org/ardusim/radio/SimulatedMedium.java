@@ -50,779 +50,780 @@ import java.util.concurrent.locks.ReentrantLock;
  */
 public final class SimulatedMedium implements AutoCloseable {
 
-  /** 802.11a DIFS = SIFS 16 µs + 2 slots of 9 µs. */
-  public static final long DIFS_NANOS = 34_000;
-  /** 802.11a slot time. */
-  public static final long SLOT_NANOS = 9_000;
-  /** Broadcast frames are never retried, so the contention window stays at CWmin. */
-  public static final int CW_MIN = 15;
-  /** Assumed upper bound of any UAV's speed, used to size the spatial grid's slack. */
-  public static final double DEFAULT_MAX_SPEED_MPS = 100.0;
-  /** Experiment time between two rebuilds of the spatial grid. */
-  public static final long GRID_REFRESH_NANOS = 100_000_000L;
+    /** 802.11a DIFS = SIFS 16 µs + 2 slots of 9 µs. */
+    public static final long DIFS_NANOS = 34_000;
+    /** 802.11a slot time. */
+    public static final long SLOT_NANOS = 9_000;
+    /** Broadcast frames are never retried, so the contention window stays at CWmin. */
+    public static final int CW_MIN = 15;
+    /** Assumed upper bound of any UAV's speed, used to size the spatial grid's slack. */
+    public static final double DEFAULT_MAX_SPEED_MPS = 100.0;
+    /** Experiment time between two rebuilds of the spatial grid. */
+    public static final long GRID_REFRESH_NANOS = 100_000_000L;
 
-  private static final long RETAIN_NANOS = DIFS_NANOS + CW_MIN * SLOT_NANOS + Airtime.MAX_NANOS + 1_000;
-  private static final Comparator<Intent> INTENT_ORDER =
-      Comparator.comparingLong((Intent i) -> i.timeNanos).thenComparingInt(i -> i.node.id);
+    private static final long RETAIN_NANOS = DIFS_NANOS + CW_MIN * SLOT_NANOS + Airtime.MAX_NANOS + 1_000;
+    private static final Comparator<Intent> INTENT_ORDER =
+            Comparator.comparingLong((Intent i) -> i.timeNanos).thenComparingInt(i -> i.node.id);
 
-  private final ChannelModel model;
-  private final boolean rangeLimited;
-  private final double maxRangeM;
-  private final boolean carrierSensing;
-  private final boolean collisionDetection;
-  private final boolean dcf;
-  private final int bufferBytes;
-  private final long stageBytes;
-  private final PositionSource positions;
-  private final RadioClock clock;
-  private final MediumObserver observer;
-  private final Node[] nodes;
-  private final SpatialGrid grid;
+    private final ChannelModel model;
+    private final boolean rangeLimited;
+    private final double maxRangeM;
+    private final boolean carrierSensing;
+    private final boolean collisionDetection;
+    private final boolean dcf;
+    private final int bufferBytes;
+    private final long stageBytes;
+    private final PositionSource positions;
+    private final RadioClock clock;
+    private final MediumObserver observer;
+    private final Node[] nodes;
+    private final SpatialGrid grid;
 
-  private final ReentrantLock lock = new ReentrantLock();
-  private final PriorityQueue<Intent> intents = new PriorityQueue<>(INTENT_ORDER);
-  /** When sleeping receivers have a frame due: served by the delivery thread. */
-  private final PriorityQueue<Wake> wakes = new PriorityQueue<>(Comparator.comparingLong((Wake w) -> w.atNanos));
-  private final Condition deliveryReady = lock.newCondition();
-  private long deliveryDeadlineNanos = Long.MAX_VALUE;
-  private final Thread delivery;
-  /** Frames in start order, kept while they can still matter for carrier sensing. */
-  private final ArrayDeque<Frame> recent = new ArrayDeque<>();
-  private final double[] senderPos = new double[3];
-  private final double[] receiverPos = new double[3];
-  private long lastAdvanceNanos = Long.MIN_VALUE;
-  private long gridBuiltNanos = Long.MIN_VALUE;
-  private long nextFrameId;
-  private boolean closed;
+    private final ReentrantLock lock = new ReentrantLock();
+    private final PriorityQueue<Intent> intents = new PriorityQueue<>(INTENT_ORDER);
+    /** When sleeping receivers have a frame due: served by the delivery thread. */
+    private final PriorityQueue<Wake> wakes = new PriorityQueue<>(Comparator.comparingLong((Wake w) -> w.atNanos));
+    private final Condition deliveryReady = lock.newCondition();
+    private long deliveryDeadlineNanos = Long.MAX_VALUE;
+    private final Thread delivery;
+    /** Frames in start order, kept while they can still matter for carrier sensing. */
+    private final ArrayDeque<Frame> recent = new ArrayDeque<>();
+    private final double[] senderPos = new double[3];
+    private final double[] receiverPos = new double[3];
+    private long lastAdvanceNanos = Long.MIN_VALUE;
+    private long gridBuiltNanos = Long.MIN_VALUE;
+    private long nextFrameId;
+    private boolean closed;
 
-  /**
-   * @param positions where the UAVs are; may be null only for the UNRESTRICTED model
-   * @param observer sees every frame and outcome ({@link MediumObserver#NONE} for none)
-   */
-  public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, RadioClock clock,
-      MediumObserver observer) {
-    this(config, uavCount, positions, clock, observer, DEFAULT_MAX_SPEED_MPS);
-  }
-
-  public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, RadioClock clock,
-      MediumObserver observer, double maxSpeedMps) {
-    Objects.requireNonNull(config, "config");
-    this.clock = Objects.requireNonNull(clock, "clock");
-    this.observer = observer == null ? MediumObserver.NONE : observer;
-    if (uavCount < 1) {
-      throw new IllegalArgumentException("a medium needs at least one UAV, got " + uavCount);
+    /**
+     * @param positions where the UAVs are; may be null only for the UNRESTRICTED model
+     * @param observer sees every frame and outcome ({@link MediumObserver#NONE} for none)
+     */
+    public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, RadioClock clock,
+            MediumObserver observer) {
+        this(config, uavCount, positions, clock, observer, DEFAULT_MAX_SPEED_MPS);
     }
-    this.model = config.model();
-    this.rangeLimited = model.rangeLimited();
-    this.maxRangeM = model.maxRangeM();
-    if (rangeLimited && positions == null) {
-      throw new IllegalArgumentException("channel model " + model.name() + " needs a PositionSource");
-    }
-    if (!(maxSpeedMps >= 0)) {
-      throw new IllegalArgumentException("maximum UAV speed must be >= 0, got " + maxSpeedMps);
-    }
-    this.positions = positions;
-    this.carrierSensing = config.carrierSensing();
-    this.collisionDetection = config.collisionDetection();
-    this.dcf = config.dcf();
-    this.bufferBytes = config.bufferBytes();
-    this.stageBytes = 2L * config.bufferBytes();
-    this.nodes = new Node[uavCount];
-    for (int i = 0; i < uavCount; i++) {
-      nodes[i] = new Node(i, config.seed());
-    }
-    this.grid = rangeLimited
-        ? new SpatialGrid(uavCount, maxRangeM + maxSpeedMps * GRID_REFRESH_NANOS / 1e9)
-        : null;
-    clock.onAdvance(this::wakeEveryone);
-    this.delivery = new Thread(this::deliveryLoop, "radio-medium-delivery");
-    delivery.setDaemon(true);
-    delivery.start();
-  }
 
-  /** The radio of UAV {@code uavId}. */
-  public Radio radio(int uavId) {
-    if (uavId < 0 || uavId >= nodes.length) {
-      throw new IllegalArgumentException("no UAV " + uavId + " in a medium of " + nodes.length);
+    public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, RadioClock clock,
+            MediumObserver observer, double maxSpeedMps) {
+        Objects.requireNonNull(config, "config");
+        this.clock = Objects.requireNonNull(clock, "clock");
+        this.observer = observer == null ? MediumObserver.NONE : observer;
+        if (uavCount < 1) {
+            throw new IllegalArgumentException("a medium needs at least one UAV, got " + uavCount);
+        }
+        this.model = config.model();
+        this.rangeLimited = model.rangeLimited();
+        this.maxRangeM = model.maxRangeM();
+        if (rangeLimited && positions == null) {
+            throw new IllegalArgumentException("channel model " + model.name() + " needs a PositionSource");
+        }
+        if (!(maxSpeedMps >= 0)) {
+            throw new IllegalArgumentException("maximum UAV speed must be >= 0, got " + maxSpeedMps);
+        }
+        this.positions = positions;
+        this.carrierSensing = config.carrierSensing();
+        this.collisionDetection = config.collisionDetection();
+        this.dcf = config.dcf();
+        this.bufferBytes = config.bufferBytes();
+        this.stageBytes = 2L * config.bufferBytes();
+        this.nodes = new Node[uavCount];
+        for (int i = 0; i < uavCount; i++) {
+            nodes[i] = new Node(i, config.seed());
+        }
+        this.grid = rangeLimited
+                ? new SpatialGrid(uavCount, maxRangeM + maxSpeedMps * GRID_REFRESH_NANOS / 1e9)
+                : null;
+        clock.onAdvance(this::wakeEveryone);
+        this.delivery = new Thread(this::deliveryLoop, "radio-medium-delivery");
+        delivery.setDaemon(true);
+        delivery.start();
     }
-    return nodes[uavId].radio;
-  }
 
-  public int uavCount() {
-    return nodes.length;
-  }
-
-  public ChannelModel channelModel() {
-    return model;
-  }
-
-  /** Counters summed over all UAVs, in one consistent snapshot. */
-  public RadioStats totalStats() {
-    lock.lock();
-    try {
-      long now = advance(clock.nanoTime());
-      RadioStats sum = RadioStats.ZERO;
-      for (Node n : nodes) {
-        settle(n, now);
-        sum = sum.plus(n.snapshot());
-      }
-      return sum;
-    } finally {
-      lock.unlock();
+    /** The radio of UAV {@code uavId}. */
+    public Radio radio(int uavId) {
+        if (uavId < 0 || uavId >= nodes.length) {
+            throw new IllegalArgumentException("no UAV " + uavId + " in a medium of " + nodes.length);
+        }
+        return nodes[uavId].radio;
     }
-  }
 
-  /** Sends registered and not yet on air (for tests and monitoring). */
-  int waitingSenders() {
-    lock.lock();
-    try {
-      return intents.size();
-    } finally {
-      lock.unlock();
+    public int uavCount() {
+        return nodes.length;
     }
-  }
 
-  /** Threads sleeping in a receive call (for tests and monitoring). */
-  int waitingReceivers() {
-    lock.lock();
-    try {
-      int n = 0;
-      for (Node node : nodes) {
-        n += node.rxWaiters;
-      }
-      return n;
-    } finally {
-      lock.unlock();
+    public ChannelModel channelModel() {
+        return model;
     }
-  }
 
-  /** Closes every radio and stops the delivery thread; blocked callers get {@link RadioClosedException}. */
-  @Override
-  public void close() {
-    lock.lock();
-    try {
-      closed = true;
-      for (Node n : nodes) {
-        n.closed = true;
-        n.txReady.signalAll();
-        n.rxReady.signalAll();
-      }
-      deliveryReady.signalAll();
-    } finally {
-      lock.unlock();
-    }
-    if (Thread.currentThread() != delivery) {
-      boolean interrupted = false;
-      while (delivery.isAlive()) {
+    /** Counters summed over all UAVs, in one consistent snapshot. */
+    public RadioStats totalStats() {
+        lock.lock();
         try {
-          delivery.join();
-        } catch (InterruptedException e) {
-          interrupted = true;
-        }
-      }
-      if (interrupted) {
-        Thread.currentThread().interrupt();
-      }
-    }
-  }
-
-  // ---------------------------------------------------------------- sending
-
-  /**
-   * Like {@code radio(uavId).send(payload)}, but the send is requested at the experiment instant
-   * {@code atNanos} instead of whenever the calling thread gets to run: the call registers the
-   * request at once and blocks until the frame has started. An instant already past counts as now.
-   * For load generators and lockstep hosts, whose traffic must not depend on thread wake-up
-   * latency.
-   */
-  public void sendAt(int uavId, byte[] payload, long atNanos) throws InterruptedException {
-    if (uavId < 0 || uavId >= nodes.length) {
-      throw new IllegalArgumentException("no UAV " + uavId + " in a medium of " + nodes.length);
-    }
-    send(nodes[uavId], payload, atNanos);
-  }
-
-  private void send(Node s, byte[] payload, long atNanos) throws InterruptedException {
-    Radio.checkPayload(s.id, payload);
-    byte[] copy = payload.clone();
-    lock.lockInterruptibly();
-    try {
-      long now = advance(clock.nanoTime());
-      while (s.intent != null) { // another thread of the same UAV is sending: take turns
-        ensureOpen(s);
-        clock.awaitUntil(s.txReady, Long.MAX_VALUE);
-        now = advance(clock.nanoTime());
-      }
-      ensureOpen(s);
-      Intent in = new Intent(s, copy);
-      in.requestNanos = Math.max(now, atNanos);
-      in.waitedOwnFrame = s.ownEndNanos > in.requestNanos;
-      in.readyNanos = Math.max(in.requestNanos, s.ownEndNanos);
-      in.idleFromNanos = in.readyNanos;
-      if (dcf) {
-        in.slotsLeft = s.backoffRandom.nextInt(CW_MIN + 1);
-        in.timeNanos = in.readyNanos + DIFS_NANOS + in.slotsLeft * SLOT_NANOS;
-      } else {
-        in.timeNanos = in.readyNanos;
-      }
-      s.intent = in;
-      intents.add(in);
-      advance(now);
-      try {
-        while (!in.committed) {
-          ensureOpen(s);
-          clock.awaitUntil(s.txReady, in.timeNanos);
-          advance(clock.nanoTime());
-        }
-      } catch (InterruptedException | RadioClosedException e) {
-        if (in.committed) {
-          if (e instanceof InterruptedException) {
-            Thread.currentThread().interrupt(); // the frame is on air: report success, keep the flag
-            return;
-          }
-        } else {
-          intents.remove(in);
-          s.intent = null;
-          s.txReady.signalAll();
-        }
-        throw e;
-      }
-    } finally {
-      lock.unlock();
-    }
-  }
-
-  /** Commits, in timestamp order, every intent due at or before {@code now}; returns the medium time. */
-  private long advance(long now) {
-    if (now < lastAdvanceNanos) {
-      now = lastAdvanceNanos;
-    }
-    lastAdvanceNanos = now;
-    Intent in;
-    while ((in = intents.peek()) != null && in.timeNanos <= now) {
-      intents.poll();
-      process(in);
-    }
-    long cutoff = now - RETAIN_NANOS;
-    while (!recent.isEmpty() && recent.peekFirst().startNanos < cutoff) {
-      recent.pollFirst();
-    }
-    return now;
-  }
-
-  /** Decides, at its instant, whether an intent starts its frame or defers. */
-  private void process(Intent in) {
-    long t = in.timeNanos;
-    if (!carrierSensing) {
-      commit(in, t);
-      return;
-    }
-    Node s = in.node;
-    if (rangeLimited) {
-      positions.positionM(s.id, senderPos);
-    }
-    // A frame is sensed at t when it started strictly before t and ends after t; frames starting
-    // exactly at t are simultaneous decisions and are not sensed (they collide).
-    long from = dcf ? in.idleFromNanos : t;
-    long firstStart = Long.MAX_VALUE;
-    long busyEnd = Long.MIN_VALUE;
-    for (Iterator<Frame> it = recent.descendingIterator(); it.hasNext(); ) {
-      Frame f = it.next();
-      if (f.startNanos < from - Airtime.MAX_NANOS) {
-        break; // this and every older frame ended before 'from'
-      }
-      if (f.sender != s.id && f.startNanos < t && f.endNanos > from && senses(f)) {
-        firstStart = Math.min(firstStart, f.startNanos);
-        busyEnd = Math.max(busyEnd, f.endNanos);
-      }
-    }
-    if (busyEnd == Long.MIN_VALUE) {
-      commit(in, t);
-      return;
-    }
-    in.waitedCarrier = true;
-    if (dcf) {
-      // backoff slots counted down while the medium was idle after DIFS are kept (frozen counter)
-      long idleStart = in.idleFromNanos + DIFS_NANOS;
-      if (firstStart > idleStart) {
-        in.slotsLeft = Math.max(0, in.slotsLeft - (int) ((firstStart - idleStart) / SLOT_NANOS));
-      }
-      in.idleFromNanos = busyEnd;
-      in.timeNanos = busyEnd + DIFS_NANOS + in.slotsLeft * SLOT_NANOS;
-    } else {
-      in.timeNanos = busyEnd;
-    }
-    intents.add(in);
-  }
-
-  private boolean senses(Frame f) {
-    return !rangeLimited || distance(senderPos, f.xM, f.yM, f.zM) <= maxRangeM;
-  }
-
-  /** Starts the intent's frame at {@code t} and offers it to every receiver in range. */
-  private void commit(Intent in, long t) {
-    Node s = in.node;
-    int len = in.payload.length;
-    Frame f = new Frame(nextFrameId++, s.id, in.payload, t, t + Airtime.nanos(len));
-    if (rangeLimited) {
-      positions.positionM(s.id, senderPos);
-      f.xM = senderPos[0];
-      f.yM = senderPos[1];
-      f.zM = senderPos[2];
-    }
-    s.ownEndNanos = f.endNanos;
-    s.intent = null;
-    in.committed = true;
-    s.sent++;
-    if (in.waitedOwnFrame) {
-      s.waitedOwnFrame++;
-    }
-    if (in.waitedCarrier) {
-      s.waitedCarrier++;
-    }
-    recent.addLast(f);
-    observer.onTransmission(f.id, s.id, len, in.requestNanos, in.readyNanos, t, f.endNanos,
-        in.waitedOwnFrame, in.waitedCarrier);
-    for (Arrival a : s.pending) { // half duplex: what the sender was hearing is lost
-      if (a.frame.endNanos > t) {
-        a.lostTransmitting = true;
-      }
-    }
-    if (rangeLimited) {
-      if (t - gridBuiltNanos >= GRID_REFRESH_NANOS || gridBuiltNanos == Long.MIN_VALUE) {
-        grid.rebuild(positions);
-        gridBuiltNanos = t;
-      }
-      grid.forEachNear(f.xM, f.yM, id -> offer(f, nodes[id], t));
-    } else {
-      for (Node r : nodes) {
-        offer(f, r, t);
-      }
-    }
-    s.txReady.signalAll();
-  }
-
-  /** Frame {@code f}, starting at {@code t}, reaches receiver {@code r} if it is in range. */
-  private void offer(Frame f, Node r, long t) {
-    if (r.id == f.sender || r.closed) {
-      return;
-    }
-    double d = 0.0;
-    if (rangeLimited) {
-      positions.positionM(r.id, receiverPos);
-      d = distance(receiverPos, f.xM, f.yM, f.zM);
-      if (d > maxRangeM) {
-        return;
-      }
-    }
-    r.potentiallyReceived++;
-    boolean heard = model.delivers(d, r.channelRandom); // exactly one draw per (frame, receiver)
-    boolean overlapped = false;
-    if (collisionDetection && r.airEndNanos > t) {
-      overlapped = true;
-      for (Arrival a : r.pending) {
-        if (a.frame.endNanos > t) {
-          a.overlapped = true;
-        }
-      }
-    }
-    if (f.endNanos > r.airEndNanos) {
-      r.airEndNanos = f.endNanos; // even an undecodable frame occupies the air at r
-    }
-    if (!heard) {
-      r.lostChannel++;
-      observer.onOutcome(f.id, r.id, ReceptionOutcome.LOST_CHANNEL, t);
-      return;
-    }
-    if (r.ownEndNanos > t) {
-      r.lostTransmitting++;
-      observer.onOutcome(f.id, r.id, ReceptionOutcome.LOST_TRANSMITTING, t);
-      return;
-    }
-    settle(r, t);
-    int len = f.payload.length;
-    long used = collisionDetection ? r.pendingBytes : r.pendingBytes + r.rxBytes;
-    long capacity = collisionDetection ? stageBytes : bufferBytes;
-    if (used + len > capacity) {
-      r.droppedBufferFull++;
-      observer.onOutcome(f.id, r.id, ReceptionOutcome.DROPPED_BUFFER_FULL, t);
-      return;
-    }
-    Arrival a = new Arrival(f);
-    a.overlapped = overlapped;
-    r.pending.add(a);
-    r.pendingBytes += len;
-    if (r.rxWaiters > 0 && !overlapped) {
-      scheduleWake(r, f.endNanos);
-    }
-  }
-
-  // ---------------------------------------------------------------- receiving
-
-  /**
-   * Decides, in end-time order, every frame pending at {@code r} that ended by {@code upTo}.
-   * Callers have advanced the medium to at least {@code upTo}, so no frame that could overlap
-   * them is still unknown.
-   */
-  private void settle(Node r, long upTo) {
-    while (!r.pending.isEmpty()) {
-      int best = -1;
-      long bestEnd = Long.MAX_VALUE;
-      for (int i = 0; i < r.pending.size(); i++) {
-        long end = r.pending.get(i).frame.endNanos;
-        if (end <= upTo && end < bestEnd) {
-          best = i;
-          bestEnd = end;
-        }
-      }
-      if (best < 0) {
-        return;
-      }
-      Arrival a = r.pending.remove(best);
-      int len = a.frame.payload.length;
-      r.pendingBytes -= len;
-      ReceptionOutcome outcome;
-      if (a.lostTransmitting) {
-        r.lostTransmitting++;
-        outcome = ReceptionOutcome.LOST_TRANSMITTING;
-      } else if (a.overlapped) {
-        r.collided++;
-        outcome = ReceptionOutcome.COLLIDED;
-      } else if (collisionDetection && r.rxBytes + len > bufferBytes) {
-        r.droppedBufferFull++;
-        outcome = ReceptionOutcome.DROPPED_BUFFER_FULL;
-      } else {
-        r.rx.addLast(a);
-        r.rxBytes += len;
-        outcome = ReceptionOutcome.RECEIVED;
-      }
-      observer.onOutcome(a.frame.id, r.id, outcome, bestEnd);
-    }
-  }
-
-  /** Takes the next received frame, waiting until {@code deadline} (experiment time) at most. */
-  private byte[] take(Node r, boolean wait, long timeoutNanos) throws InterruptedException {
-    lock.lockInterruptibly();
-    try {
-      long now = advance(clock.nanoTime());
-      long deadline = !wait ? now : timeoutNanos == Long.MAX_VALUE ? Long.MAX_VALUE : saturatedAdd(now, timeoutNanos);
-      while (true) {
-        ensureOpen(r);
-        settle(r, now);
-        Arrival a = r.rx.pollFirst();
-        if (a != null) {
-          r.rxBytes -= a.frame.payload.length;
-          r.delivered++;
-          return a.frame.payload.clone();
-        }
-        if (now >= deadline) {
-          return null;
-        }
-        long next = nextDeliverableEnd(r);
-        if (next < deadline) {
-          scheduleWake(r, next);
-        }
-        r.rxWaiters++;
-        try {
-          clock.awaitUntil(r.rxReady, deadline); // woken by the delivery thread when a frame is due
-        } finally {
-          r.rxWaiters--;
-        }
-        now = advance(clock.nanoTime());
-      }
-    } finally {
-      lock.unlock();
-    }
-  }
-
-  private static long nextDeliverableEnd(Node r) {
-    long next = Long.MAX_VALUE;
-    for (Arrival p : r.pending) {
-      if (!p.overlapped && !p.lostTransmitting && p.frame.endNanos < next) {
-        next = p.frame.endNanos;
-      }
-    }
-    return next;
-  }
-
-  /** Asks the delivery thread to look at sleeping receiver {@code r} at {@code atNanos}. */
-  private void scheduleWake(Node r, long atNanos) {
-    if (atNanos >= r.wakeAtNanos) {
-      return; // it will be looked at earlier anyway
-    }
-    r.wakeAtNanos = atNanos;
-    wakes.add(new Wake(atNanos, r));
-    if (atNanos < deliveryDeadlineNanos) {
-      deliveryReady.signal();
-    }
-  }
-
-  /**
-   * The delivery thread: sleeps until the earliest instant a sleeping receiver has a frame due,
-   * decides the frames that ended and wakes only the receivers that got one. Frames that collided
-   * wake nobody, and every receiver wakes once per delivered frame, not once at the start and once
-   * at the end. Stopped by {@link #close()}.
-   */
-  private void deliveryLoop() {
-    lock.lock();
-    try {
-      while (!closed) {
-        long now = advance(clock.nanoTime());
-        Wake w;
-        while ((w = wakes.peek()) != null && w.atNanos <= now) {
-          wakes.poll();
-          Node r = w.node;
-          if (r.wakeAtNanos != w.atNanos) {
-            continue; // superseded by an earlier wake that has already been served
-          }
-          r.wakeAtNanos = Long.MAX_VALUE;
-          if (r.rxWaiters == 0) {
-            continue;
-          }
-          settle(r, now);
-          if (!r.rx.isEmpty()) {
-            r.rxReady.signalAll();
-          } else {
-            long next = nextDeliverableEnd(r);
-            if (next != Long.MAX_VALUE) {
-              scheduleWake(r, next);
+            long now = advance(clock.nanoTime());
+            RadioStats sum = RadioStats.ZERO;
+            for (Node n : nodes) {
+                settle(n, now);
+                sum = sum.plus(n.snapshot());
             }
-          }
+            return sum;
+        } finally {
+            lock.unlock();
         }
-        Wake head = wakes.peek();
-        deliveryDeadlineNanos = head == null ? Long.MAX_VALUE : head.atNanos;
-        clock.awaitUntil(deliveryReady, deliveryDeadlineNanos);
-        deliveryDeadlineNanos = Long.MIN_VALUE; // awake: nobody needs to signal
-      }
-    } catch (InterruptedException e) {
-      Thread.currentThread().interrupt();
-    } finally {
-      lock.unlock();
-    }
-  }
-
-  private RadioStats stats(Node r) {
-    lock.lock();
-    try {
-      settle(r, advance(clock.nanoTime()));
-      return r.snapshot();
-    } finally {
-      lock.unlock();
-    }
-  }
-
-  private void closeRadio(Node n) {
-    lock.lock();
-    try {
-      n.closed = true;
-      n.txReady.signalAll();
-      n.rxReady.signalAll();
-    } finally {
-      lock.unlock();
-    }
-  }
-
-  private void wakeEveryone() {
-    lock.lock();
-    try {
-      for (Node n : nodes) {
-        n.txReady.signalAll();
-        n.rxReady.signalAll();
-      }
-      deliveryReady.signalAll();
-    } finally {
-      lock.unlock();
-    }
-  }
-
-  private void ensureOpen(Node n) {
-    if (n.closed || closed) {
-      throw new RadioClosedException("UAV " + n.id + ": radio is closed");
-    }
-  }
-
-  private static double distance(double[] p, double x, double y, double z) {
-    double dx = p[0] - x;
-    double dy = p[1] - y;
-    double dz = p[2] - z;
-    return Math.sqrt(dx * dx + dy * dy + dz * dz);
-  }
-
-  private static long saturatedAdd(long a, long b) {
-    long r = a + b;
-    return ((a ^ r) & (b ^ r)) < 0 ? Long.MAX_VALUE : r;
-  }
-
-  /** Seed of stream {@code stream} of UAV {@code uavId}, independent of every other stream. */
-  static long streamSeed(long rootSeed, long stream, int uavId) {
-    return mix64(mix64(rootSeed ^ mix64(stream)) + 0x9E3779B97F4A7C15L * (uavId + 1L));
-  }
-
-  private static long mix64(long z) {
-    z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
-    z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
-    return z ^ (z >>> 31);
-  }
-
-  // ---------------------------------------------------------------- state
-
-  private static final long CHANNEL_STREAM = 0x6368616E6E656CL; // "channel"
-  private static final long BACKOFF_STREAM = 0x6261636B6F6666L; // "backoff"
-
-  private static final class Frame {
-    final long id;
-    final int sender;
-    final byte[] payload;
-    final long startNanos;
-    final long endNanos;
-    double xM;
-    double yM;
-    double zM;
-
-    Frame(long id, int sender, byte[] payload, long startNanos, long endNanos) {
-      this.id = id;
-      this.sender = sender;
-      this.payload = payload;
-      this.startNanos = startNanos;
-      this.endNanos = endNanos;
-    }
-  }
-
-  /** A frame in one receiver's collision stage. */
-  private static final class Arrival {
-    final Frame frame;
-    boolean overlapped;
-    boolean lostTransmitting;
-
-    Arrival(Frame frame) {
-      this.frame = frame;
-    }
-  }
-
-  private static final class Wake {
-    final long atNanos;
-    final Node node;
-
-    Wake(long atNanos, Node node) {
-      this.atNanos = atNanos;
-      this.node = node;
-    }
-  }
-
-  /** A send waiting for its instant. */
-  private static final class Intent {
-    final Node node;
-    final byte[] payload;
-    long requestNanos;
-    long readyNanos;
-    long idleFromNanos;
-    long timeNanos;
-    int slotsLeft;
-    boolean waitedOwnFrame;
-    boolean waitedCarrier;
-    boolean committed;
-
-    Intent(Node node, byte[] payload) {
-      this.node = node;
-      this.payload = payload;
-    }
-  }
-
-  private final class Node {
-    final int id;
-    final Condition txReady = lock.newCondition();
-    final Condition rxReady = lock.newCondition();
-    final SplittableRandom channelRandom;
-    final SplittableRandom backoffRandom;
-    final SimRadio radio = new SimRadio(this);
-    long ownEndNanos = Long.MIN_VALUE;
-    Intent intent;
-    final ArrayList<Arrival> pending = new ArrayList<>();
-    long pendingBytes;
-    final ArrayDeque<Arrival> rx = new ArrayDeque<>();
-    long rxBytes;
-    long airEndNanos = Long.MIN_VALUE;
-    int rxWaiters;
-    long wakeAtNanos = Long.MAX_VALUE;
-    boolean closed;
-    long sent;
-    long waitedOwnFrame;
-    long waitedCarrier;
-    long potentiallyReceived;
-    long lostChannel;
-    long lostTransmitting;
-    long collided;
-    long droppedBufferFull;
-    long delivered;
-
-    Node(int id, long rootSeed) {
-      this.id = id;
-      this.channelRandom = new SplittableRandom(streamSeed(rootSeed, CHANNEL_STREAM, id));
-      this.backoffRandom = new SplittableRandom(streamSeed(rootSeed, BACKOFF_STREAM, id));
     }
 
-    RadioStats snapshot() {
-      return new RadioStats(sent, waitedOwnFrame, waitedCarrier, potentiallyReceived, lostChannel,
-          lostTransmitting, collided, droppedBufferFull, delivered, rx.size(), pending.size(), 0);
-    }
-  }
-
-  private final class SimRadio implements Radio {
-    private final Node node;
-
-    SimRadio(Node node) {
-      this.node = node;
+    /** Sends registered and not yet on air (for tests and monitoring). */
+    int waitingSenders() {
+        lock.lock();
+        try {
+            return intents.size();
+        } finally {
+            lock.unlock();
+        }
     }
 
-    @Override
-    public int uavId() {
-      return node.id;
+    /** Threads sleeping in a receive call (for tests and monitoring). */
+    int waitingReceivers() {
+        lock.lock();
+        try {
+            int n = 0;
+            for (Node node : nodes) {
+                n += node.rxWaiters;
+            }
+            return n;
+        } finally {
+            lock.unlock();
+        }
     }
 
-    @Override
-    public void send(byte[] payload) throws InterruptedException {
-      SimulatedMedium.this.send(node, payload, Long.MIN_VALUE);
-    }
-
-    @Override
-    public byte[] receive() throws InterruptedException {
-      return take(node, true, Long.MAX_VALUE);
-    }
-
-    @Override
-    public Optional<byte[]> receive(Duration timeout) throws InterruptedException {
-      long nanos;
-      try {
-        nanos = Math.max(0, timeout.toNanos());
-      } catch (ArithmeticException e) {
-        nanos = Long.MAX_VALUE;
-      }
-      return Optional.ofNullable(take(node, true, nanos));
-    }
-
-    @Override
-    public Optional<byte[]> poll() {
-      try {
-        return Optional.ofNullable(take(node, false, 0));
-      } catch (InterruptedException e) {
-        Thread.currentThread().interrupt();
-        return Optional.empty();
-      }
-    }
-
-    @Override
-    public RadioStats stats() {
-      return SimulatedMedium.this.stats(node);
-    }
-
+    /** Closes every radio and stops the delivery thread; blocked callers get {@link RadioClosedException}. */
     @Override
     public void close() {
-      closeRadio(node);
+        lock.lock();
+        try {
+            closed = true;
+            for (Node n : nodes) {
+                n.closed = true;
+                n.txReady.signalAll();
+                n.rxReady.signalAll();
+            }
+            deliveryReady.signalAll();
+        } finally {
+            lock.unlock();
+        }
+        if (Thread.currentThread() != delivery) {
+            boolean interrupted = false;
+            while (delivery.isAlive()) {
+                try {
+                    delivery.join();
+                } catch (InterruptedException e) {
+                    interrupted = true;
+                }
+            }
+            if (interrupted) {
+                Thread.currentThread().interrupt();
+            }
+        }
     }
 
-    @Override
-    public String toString() {
-      return "simulated radio of UAV " + node.id;
+    // ---------------------------------------------------------------- sending
+
+    /**
+     * Like {@code radio(uavId).send(payload)}, but the send is requested at the experiment instant
+     * {@code atNanos} instead of whenever the calling thread gets to run: the call registers the
+     * request at once and blocks until the frame has started. An instant already past counts as now.
+     * For load generators and lockstep hosts, whose traffic must not depend on thread wake-up
+     * latency.
+     */
+    public void sendAt(int uavId, byte[] payload, long atNanos) throws InterruptedException {
+        if (uavId < 0 || uavId >= nodes.length) {
+            throw new IllegalArgumentException("no UAV " + uavId + " in a medium of " + nodes.length);
+        }
+        send(nodes[uavId], payload, atNanos);
     }
-  }
+
+    private void send(Node s, byte[] payload, long atNanos) throws InterruptedException {
+        Radio.checkPayload(s.id, payload);
+        byte[] copy = payload.clone();
+        lock.lockInterruptibly();
+        try {
+            long now = advance(clock.nanoTime());
+            while (s.intent != null) { // another thread of the same UAV is sending: take turns
+                ensureOpen(s);
+                clock.awaitUntil(s.txReady, Long.MAX_VALUE);
+                now = advance(clock.nanoTime());
+            }
+            ensureOpen(s);
+            Intent in = new Intent(s, copy);
+            in.requestNanos = Math.max(now, atNanos);
+            in.waitedOwnFrame = s.ownEndNanos > in.requestNanos;
+            in.readyNanos = Math.max(in.requestNanos, s.ownEndNanos);
+            in.idleFromNanos = in.readyNanos;
+            if (dcf) {
+                in.slotsLeft = s.backoffRandom.nextInt(CW_MIN + 1);
+                in.timeNanos = in.readyNanos + DIFS_NANOS + in.slotsLeft * SLOT_NANOS;
+            } else {
+                in.timeNanos = in.readyNanos;
+            }
+            s.intent = in;
+            intents.add(in);
+            advance(now);
+            try {
+                while (!in.committed) {
+                    ensureOpen(s);
+                    clock.awaitUntil(s.txReady, in.timeNanos);
+                    advance(clock.nanoTime());
+                }
+            } catch (InterruptedException | RadioClosedException e) {
+                if (in.committed) {
+                    if (e instanceof InterruptedException) {
+                        Thread.currentThread().interrupt(); // the frame is on air: report success, keep the flag
+                        return;
+                    }
+                } else {
+                    intents.remove(in);
+                    s.intent = null;
+                    s.txReady.signalAll();
+                }
+                throw e;
+            }
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    /** Commits, in timestamp order, every intent due at or before {@code now}; returns the medium time. */
+    private long advance(long now) {
+        if (now < lastAdvanceNanos) {
+            now = lastAdvanceNanos;
+        }
+        lastAdvanceNanos = now;
+        Intent in;
+        while ((in = intents.peek()) != null && in.timeNanos <= now) {
+            intents.poll();
+            process(in);
+        }
+        long cutoff = now - RETAIN_NANOS;
+        while (!recent.isEmpty() && recent.peekFirst().startNanos < cutoff) {
+            recent.pollFirst();
+        }
+        return now;
+    }
+
+    /** Decides, at its instant, whether an intent starts its frame or defers. */
+    private void process(Intent in) {
+        long t = in.timeNanos;
+        if (!carrierSensing) {
+            commit(in, t);
+            return;
+        }
+        Node s = in.node;
+        if (rangeLimited) {
+            positions.positionM(s.id, senderPos);
+        }
+        // A frame is sensed at t when it started strictly before t and ends after t; frames starting
+        // exactly at t are simultaneous decisions and are not sensed (they collide).
+        long from = dcf ? in.idleFromNanos : t;
+        long firstStart = Long.MAX_VALUE;
+        long busyEnd = Long.MIN_VALUE;
+        for (Iterator<Frame> it = recent.descendingIterator(); it.hasNext(); ) {
+            Frame f = it.next();
+            if (f.startNanos < from - Airtime.MAX_NANOS) {
+                break; // this and every older frame ended before 'from'
+            }
+            if (f.sender != s.id && f.startNanos < t && f.endNanos > from && senses(f)) {
+                firstStart = Math.min(firstStart, f.startNanos);
+                busyEnd = Math.max(busyEnd, f.endNanos);
+            }
+        }
+        if (busyEnd == Long.MIN_VALUE) {
+            commit(in, t);
+            return;
+        }
+        in.waitedCarrier = true;
+        if (dcf) {
+            // backoff slots counted down while the medium was idle after DIFS are kept (frozen counter)
+            long idleStart = in.idleFromNanos + DIFS_NANOS;
+            if (firstStart > idleStart) {
+                in.slotsLeft = Math.max(0, in.slotsLeft - (int) ((firstStart - idleStart) / SLOT_NANOS));
+            }
+            in.idleFromNanos = busyEnd;
+            in.timeNanos = busyEnd + DIFS_NANOS + in.slotsLeft * SLOT_NANOS;
+        } else {
+            in.timeNanos = busyEnd;
+        }
+        intents.add(in);
+    }
+
+    private boolean senses(Frame f) {
+        return !rangeLimited || distance(senderPos, f.xM, f.yM, f.zM) <= maxRangeM;
+    }
+
+    /** Starts the intent's frame at {@code t} and offers it to every receiver in range. */
+    private void commit(Intent in, long t) {
+        Node s = in.node;
+        int len = in.payload.length;
+        Frame f = new Frame(nextFrameId++, s.id, in.payload, t, t + Airtime.nanos(len));
+        if (rangeLimited) {
+            positions.positionM(s.id, senderPos);
+            f.xM = senderPos[0];
+            f.yM = senderPos[1];
+            f.zM = senderPos[2];
+        }
+        s.ownEndNanos = f.endNanos;
+        s.intent = null;
+        in.committed = true;
+        s.sent++;
+        if (in.waitedOwnFrame) {
+            s.waitedOwnFrame++;
+        }
+        if (in.waitedCarrier) {
+            s.waitedCarrier++;
+        }
+        recent.addLast(f);
+        observer.onTransmission(f.id, s.id, len, in.requestNanos, in.readyNanos, t, f.endNanos,
+                in.waitedOwnFrame, in.waitedCarrier);
+        for (Arrival a : s.pending) { // half duplex: what the sender was hearing is lost
+            if (a.frame.endNanos > t) {
+                a.lostTransmitting = true;
+            }
+        }
+        if (rangeLimited) {
+            if (t - gridBuiltNanos >= GRID_REFRESH_NANOS || gridBuiltNanos == Long.MIN_VALUE) {
+                grid.rebuild(positions);
+                gridBuiltNanos = t;
+            }
+            grid.forEachNear(f.xM, f.yM, id -> offer(f, nodes[id], t));
+        } else {
+            for (Node r : nodes) {
+                offer(f, r, t);
+            }
+        }
+        s.txReady.signalAll();
+    }
+
+    /** Frame {@code f}, starting at {@code t}, reaches receiver {@code r} if it is in range. */
+    private void offer(Frame f, Node r, long t) {
+        if (r.id == f.sender || r.closed) {
+            return;
+        }
+        double d = 0.0;
+        if (rangeLimited) {
+            positions.positionM(r.id, receiverPos);
+            d = distance(receiverPos, f.xM, f.yM, f.zM);
+            if (d > maxRangeM) {
+                return;
+            }
+        }
+        r.potentiallyReceived++;
+        boolean heard = model.delivers(d, r.channelRandom); // exactly one draw per (frame, receiver)
+        boolean overlapped = false;
+        if (collisionDetection && r.airEndNanos > t) {
+            overlapped = true;
+            for (Arrival a : r.pending) {
+                if (a.frame.endNanos > t) {
+                    a.overlapped = true;
+                }
+            }
+        }
+        if (f.endNanos > r.airEndNanos) {
+            r.airEndNanos = f.endNanos; // even an undecodable frame occupies the air at r
+        }
+        if (!heard) {
+            r.lostChannel++;
+            observer.onOutcome(f.id, r.id, ReceptionOutcome.LOST_CHANNEL, t);
+            return;
+        }
+        if (r.ownEndNanos > t) {
+            r.lostTransmitting++;
+            observer.onOutcome(f.id, r.id, ReceptionOutcome.LOST_TRANSMITTING, t);
+            return;
+        }
+        settle(r, t);
+        int len = f.payload.length;
+        long used = collisionDetection ? r.pendingBytes : r.pendingBytes + r.rxBytes;
+        long capacity = collisionDetection ? stageBytes : bufferBytes;
+        if (used + len > capacity) {
+            r.droppedBufferFull++;
+            observer.onOutcome(f.id, r.id, ReceptionOutcome.DROPPED_BUFFER_FULL, t);
+            return;
+        }
+        Arrival a = new Arrival(f);
+        a.overlapped = overlapped;
+        r.pending.add(a);
+        r.pendingBytes += len;
+        if (r.rxWaiters > 0 && !overlapped) {
+            scheduleWake(r, f.endNanos);
+        }
+    }
+
+    // ---------------------------------------------------------------- receiving
+
+    /**
+     * Decides, in end-time order, every frame pending at {@code r} that ended by {@code upTo}.
+     * Callers have advanced the medium to at least {@code upTo}, so no frame that could overlap
+     * them is still unknown.
+     */
+    private void settle(Node r, long upTo) {
+        while (!r.pending.isEmpty()) {
+            int best = -1;
+            long bestEnd = Long.MAX_VALUE;
+            for (int i = 0; i < r.pending.size(); i++) {
+                long end = r.pending.get(i).frame.endNanos;
+                if (end <= upTo && end < bestEnd) {
+                    best = i;
+                    bestEnd = end;
+                }
+            }
+            if (best < 0) {
+                return;
+            }
+            Arrival a = r.pending.remove(best);
+            int len = a.frame.payload.length;
+            r.pendingBytes -= len;
+            ReceptionOutcome outcome;
+            if (a.lostTransmitting) {
+                r.lostTransmitting++;
+                outcome = ReceptionOutcome.LOST_TRANSMITTING;
+            } else if (a.overlapped) {
+                r.collided++;
+                outcome = ReceptionOutcome.COLLIDED;
+            } else if (collisionDetection && r.rxBytes + len > bufferBytes) {
+                r.droppedBufferFull++;
+                outcome = ReceptionOutcome.DROPPED_BUFFER_FULL;
+            } else {
+                r.rx.addLast(a);
+                r.rxBytes += len;
+                outcome = ReceptionOutcome.RECEIVED;
+            }
+            observer.onOutcome(a.frame.id, r.id, outcome, bestEnd);
+        }
+    }
+
+    /** Takes the next received frame, waiting until {@code deadline} (experiment time) at most. */
+    private byte[] take(Node r, boolean wait, long timeoutNanos) throws InterruptedException {
+        lock.lockInterruptibly();
+        try {
+            long now = advance(clock.nanoTime());
+            long deadline = !wait ? now
+                    : timeoutNanos == Long.MAX_VALUE ? Long.MAX_VALUE : saturatedAdd(now, timeoutNanos);
+            while (true) {
+                ensureOpen(r);
+                settle(r, now);
+                Arrival a = r.rx.pollFirst();
+                if (a != null) {
+                    r.rxBytes -= a.frame.payload.length;
+                    r.delivered++;
+                    return a.frame.payload.clone();
+                }
+                if (now >= deadline) {
+                    return null;
+                }
+                long next = nextDeliverableEnd(r);
+                if (next < deadline) {
+                    scheduleWake(r, next);
+                }
+                r.rxWaiters++;
+                try {
+                    clock.awaitUntil(r.rxReady, deadline); // woken by the delivery thread when a frame is due
+                } finally {
+                    r.rxWaiters--;
+                }
+                now = advance(clock.nanoTime());
+            }
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    private static long nextDeliverableEnd(Node r) {
+        long next = Long.MAX_VALUE;
+        for (Arrival p : r.pending) {
+            if (!p.overlapped && !p.lostTransmitting && p.frame.endNanos < next) {
+                next = p.frame.endNanos;
+            }
+        }
+        return next;
+    }
+
+    /** Asks the delivery thread to look at sleeping receiver {@code r} at {@code atNanos}. */
+    private void scheduleWake(Node r, long atNanos) {
+        if (atNanos >= r.wakeAtNanos) {
+            return; // it will be looked at earlier anyway
+        }
+        r.wakeAtNanos = atNanos;
+        wakes.add(new Wake(atNanos, r));
+        if (atNanos < deliveryDeadlineNanos) {
+            deliveryReady.signal();
+        }
+    }
+
+    /**
+     * The delivery thread: sleeps until the earliest instant a sleeping receiver has a frame due,
+     * decides the frames that ended and wakes only the receivers that got one. Frames that collided
+     * wake nobody, and every receiver wakes once per delivered frame, not once at the start and once
+     * at the end. Stopped by {@link #close()}.
+     */
+    private void deliveryLoop() {
+        lock.lock();
+        try {
+            while (!closed) {
+                long now = advance(clock.nanoTime());
+                Wake w;
+                while ((w = wakes.peek()) != null && w.atNanos <= now) {
+                    wakes.poll();
+                    Node r = w.node;
+                    if (r.wakeAtNanos != w.atNanos) {
+                        continue; // superseded by an earlier wake that has already been served
+                    }
+                    r.wakeAtNanos = Long.MAX_VALUE;
+                    if (r.rxWaiters == 0) {
+                        continue;
+                    }
+                    settle(r, now);
+                    if (!r.rx.isEmpty()) {
+                        r.rxReady.signalAll();
+                    } else {
+                        long next = nextDeliverableEnd(r);
+                        if (next != Long.MAX_VALUE) {
+                            scheduleWake(r, next);
+                        }
+                    }
+                }
+                Wake head = wakes.peek();
+                deliveryDeadlineNanos = head == null ? Long.MAX_VALUE : head.atNanos;
+                clock.awaitUntil(deliveryReady, deliveryDeadlineNanos);
+                deliveryDeadlineNanos = Long.MIN_VALUE; // awake: nobody needs to signal
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    private RadioStats stats(Node r) {
+        lock.lock();
+        try {
+            settle(r, advance(clock.nanoTime()));
+            return r.snapshot();
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    private void closeRadio(Node n) {
+        lock.lock();
+        try {
+            n.closed = true;
+            n.txReady.signalAll();
+            n.rxReady.signalAll();
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    private void wakeEveryone() {
+        lock.lock();
+        try {
+            for (Node n : nodes) {
+                n.txReady.signalAll();
+                n.rxReady.signalAll();
+            }
+            deliveryReady.signalAll();
+        } finally {
+            lock.unlock();
+        }
+    }
+
+    private void ensureOpen(Node n) {
+        if (n.closed || closed) {
+            throw new RadioClosedException("UAV " + n.id + ": radio is closed");
+        }
+    }
+
+    private static double distance(double[] p, double x, double y, double z) {
+        double dx = p[0] - x;
+        double dy = p[1] - y;
+        double dz = p[2] - z;
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    private static long saturatedAdd(long a, long b) {
+        long r = a + b;
+        return ((a ^ r) & (b ^ r)) < 0 ? Long.MAX_VALUE : r;
+    }
+
+    /** Seed of stream {@code stream} of UAV {@code uavId}, independent of every other stream. */
+    static long streamSeed(long rootSeed, long stream, int uavId) {
+        return mix64(mix64(rootSeed ^ mix64(stream)) + 0x9E3779B97F4A7C15L * (uavId + 1L));
+    }
+
+    private static long mix64(long z) {
+        z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
+        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
+        return z ^ (z >>> 31);
+    }
+
+    // ---------------------------------------------------------------- state
+
+    private static final long CHANNEL_STREAM = 0x6368616E6E656CL; // "channel"
+    private static final long BACKOFF_STREAM = 0x6261636B6F6666L; // "backoff"
+
+    private static final class Frame {
+        final long id;
+        final int sender;
+        final byte[] payload;
+        final long startNanos;
+        final long endNanos;
+        double xM;
+        double yM;
+        double zM;
+
+        Frame(long id, int sender, byte[] payload, long startNanos, long endNanos) {
+            this.id = id;
+            this.sender = sender;
+            this.payload = payload;
+            this.startNanos = startNanos;
+            this.endNanos = endNanos;
+        }
+    }
+
+    /** A frame in one receiver's collision stage. */
+    private static final class Arrival {
+        final Frame frame;
+        boolean overlapped;
+        boolean lostTransmitting;
+
+        Arrival(Frame frame) {
+            this.frame = frame;
+        }
+    }
+
+    private static final class Wake {
+        final long atNanos;
+        final Node node;
+
+        Wake(long atNanos, Node node) {
+            this.atNanos = atNanos;
+            this.node = node;
+        }
+    }
+
+    /** A send waiting for its instant. */
+    private static final class Intent {
+        final Node node;
+        final byte[] payload;
+        long requestNanos;
+        long readyNanos;
+        long idleFromNanos;
+        long timeNanos;
+        int slotsLeft;
+        boolean waitedOwnFrame;
+        boolean waitedCarrier;
+        boolean committed;
+
+        Intent(Node node, byte[] payload) {
+            this.node = node;
+            this.payload = payload;
+        }
+    }
+
+    private final class Node {
+        final int id;
+        final Condition txReady = lock.newCondition();
+        final Condition rxReady = lock.newCondition();
+        final SplittableRandom channelRandom;
+        final SplittableRandom backoffRandom;
+        final SimRadio radio = new SimRadio(this);
+        long ownEndNanos = Long.MIN_VALUE;
+        Intent intent;
+        final ArrayList<Arrival> pending = new ArrayList<>();
+        long pendingBytes;
+        final ArrayDeque<Arrival> rx = new ArrayDeque<>();
+        long rxBytes;
+        long airEndNanos = Long.MIN_VALUE;
+        int rxWaiters;
+        long wakeAtNanos = Long.MAX_VALUE;
+        boolean closed;
+        long sent;
+        long waitedOwnFrame;
+        long waitedCarrier;
+        long potentiallyReceived;
+        long lostChannel;
+        long lostTransmitting;
+        long collided;
+        long droppedBufferFull;
+        long delivered;
+
+        Node(int id, long rootSeed) {
+            this.id = id;
+            this.channelRandom = new SplittableRandom(streamSeed(rootSeed, CHANNEL_STREAM, id));
+            this.backoffRandom = new SplittableRandom(streamSeed(rootSeed, BACKOFF_STREAM, id));
+        }
+
+        RadioStats snapshot() {
+            return new RadioStats(sent, waitedOwnFrame, waitedCarrier, potentiallyReceived, lostChannel,
+                    lostTransmitting, collided, droppedBufferFull, delivered, rx.size(), pending.size(), 0);
+        }
+    }
+
+    private final class SimRadio implements Radio {
+        private final Node node;
+
+        SimRadio(Node node) {
+            this.node = node;
+        }
+
+        @Override
+        public int uavId() {
+            return node.id;
+        }
+
+        @Override
+        public void send(byte[] payload) throws InterruptedException {
+            SimulatedMedium.this.send(node, payload, Long.MIN_VALUE);
+        }
+
+        @Override
+        public byte[] receive() throws InterruptedException {
+            return take(node, true, Long.MAX_VALUE);
+        }
+
+        @Override
+        public Optional<byte[]> receive(Duration timeout) throws InterruptedException {
+            long nanos;
+            try {
+                nanos = Math.max(0, timeout.toNanos());
+            } catch (ArithmeticException e) {
+                nanos = Long.MAX_VALUE;
+            }
+            return Optional.ofNullable(take(node, true, nanos));
+        }
+
+        @Override
+        public Optional<byte[]> poll() {
+            try {
+                return Optional.ofNullable(take(node, false, 0));
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return Optional.empty();
+            }
+        }
+
+        @Override
+        public RadioStats stats() {
+            return SimulatedMedium.this.stats(node);
+        }
+
+        @Override
+        public void close() {
+            closeRadio(node);
+        }
+
+        @Override
+        public String toString() {
+            return "simulated radio of UAV " + node.id;
+        }
+    }
 }

@@ -15,58 +15,58 @@ import java.util.function.IntConsumer;
  */
 final class SpatialGrid {
 
-  private final int uavCount;
-  private final double cellM;
-  private final Map<Long, int[]> cells = new HashMap<>();
-  private final double[] xyz = new double[3];
+    private final int uavCount;
+    private final double cellM;
+    private final Map<Long, int[]> cells = new HashMap<>();
+    private final double[] xyz = new double[3];
 
-  SpatialGrid(int uavCount, double cellM) {
-    this.uavCount = uavCount;
-    this.cellM = cellM;
-  }
+    SpatialGrid(int uavCount, double cellM) {
+        this.uavCount = uavCount;
+        this.cellM = cellM;
+    }
 
-  void rebuild(PositionSource positions) {
-    cells.clear();
-    Map<Long, int[]> counts = new HashMap<>();
-    long[] keyOf = new long[uavCount];
-    for (int i = 0; i < uavCount; i++) {
-      positions.positionM(i, xyz);
-      long key = key(cell(xyz[0]), cell(xyz[1]));
-      keyOf[i] = key;
-      counts.computeIfAbsent(key, k -> new int[1])[0]++;
-    }
-    Map<Long, int[]> fill = new HashMap<>();
-    for (Map.Entry<Long, int[]> e : counts.entrySet()) {
-      cells.put(e.getKey(), new int[e.getValue()[0]]);
-      fill.put(e.getKey(), new int[1]);
-    }
-    for (int i = 0; i < uavCount; i++) {
-      int[] at = fill.get(keyOf[i]);
-      cells.get(keyOf[i])[at[0]++] = i;
-    }
-  }
-
-  /** Calls {@code action} for every UAV in the 3 × 3 cells around (x, y). */
-  void forEachNear(double xM, double yM, IntConsumer action) {
-    long cx = cell(xM);
-    long cy = cell(yM);
-    for (long dx = -1; dx <= 1; dx++) {
-      for (long dy = -1; dy <= 1; dy++) {
-        int[] ids = cells.get(key(cx + dx, cy + dy));
-        if (ids != null) {
-          for (int id : ids) {
-            action.accept(id);
-          }
+    void rebuild(PositionSource positions) {
+        cells.clear();
+        Map<Long, int[]> counts = new HashMap<>();
+        long[] keyOf = new long[uavCount];
+        for (int i = 0; i < uavCount; i++) {
+            positions.positionM(i, xyz);
+            long key = key(cell(xyz[0]), cell(xyz[1]));
+            keyOf[i] = key;
+            counts.computeIfAbsent(key, k -> new int[1])[0]++;
         }
-      }
+        Map<Long, int[]> fill = new HashMap<>();
+        for (Map.Entry<Long, int[]> e : counts.entrySet()) {
+            cells.put(e.getKey(), new int[e.getValue()[0]]);
+            fill.put(e.getKey(), new int[1]);
+        }
+        for (int i = 0; i < uavCount; i++) {
+            int[] at = fill.get(keyOf[i]);
+            cells.get(keyOf[i])[at[0]++] = i;
+        }
     }
-  }
 
-  private long cell(double m) {
-    return (long) Math.floor(m / cellM);
-  }
+    /** Calls {@code action} for every UAV in the 3 × 3 cells around (x, y). */
+    void forEachNear(double xM, double yM, IntConsumer action) {
+        long cx = cell(xM);
+        long cy = cell(yM);
+        for (long dx = -1; dx <= 1; dx++) {
+            for (long dy = -1; dy <= 1; dy++) {
+                int[] ids = cells.get(key(cx + dx, cy + dy));
+                if (ids != null) {
+                    for (int id : ids) {
+                        action.accept(id);
+                    }
+                }
+            }
+        }
+    }
 
-  private static long key(long cx, long cy) {
-    return (cx << 32) ^ (cy & 0xffff_ffffL);
-  }
+    private long cell(double m) {
+        return (long) Math.floor(m / cellM);
+    }
+
+    private static long key(long cx, long cy) {
+        return (cx << 32) ^ (cy & 0xffff_ffffL);
+    }
 }

@@ -9,13 +9,13 @@ import org.junit.jupiter.api.Test;
 
 class RadioPackageIndependenceTest {
 
-  @Test
-  void theRadioPackageDependsOnlyOnTheJdkAndSlf4j() {
-    JavaClasses radio = new ClassFileImporter()
-        .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
-        .importPackages("org.ardusim.radio");
-    classes().that().resideInAPackage("org.ardusim.radio..")
-        .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.radio..", "java..", "org.slf4j..")
-        .check(radio);
-  }
+    @Test
+    void theRadioPackageDependsOnlyOnTheJdkAndSlf4j() {
+        JavaClasses radio = new ClassFileImporter()
+                .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
+                .importPackages("org.ardusim.radio");
+        classes().that().resideInAPackage("org.ardusim.radio..")
+                .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.radio..", "java..", "org.slf4j..")
+                .check(radio);
+    }
 }

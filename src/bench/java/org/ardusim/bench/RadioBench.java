@@ -13,7 +13,7 @@ import org.ardusim.radio.RadioClosedException;
 import org.ardusim.radio.RadioConfig;
 import org.ardusim.radio.RadioStats;
 import org.ardusim.radio.SimulatedMedium;
-import org.ardusim.radio.SystemRadioClock;
+import org.ardusim.time.ExperimentClock;
 
 /**
  * The paper's section 4.2.3 load on the simulated medium: N UAVs all in range, each sending 705 B
@@ -107,7 +107,7 @@ public final class RadioBench {
 
   private static Result run(int n, double seconds, double warmup, boolean dcf, boolean wake, double areaM)
       throws InterruptedException {
-    SystemRadioClock clock = new SystemRadioClock();
+    ExperimentClock clock = ExperimentClock.wall();
     RadioConfig config = RadioConfig.defaults().withChannel("UNRESTRICTED", 0).withDcf(dcf).withSeed(n);
     PositionSource positions = null;
     if (areaM > 0) {
@@ -190,7 +190,7 @@ public final class RadioBench {
     return new Result(minus(after, before), wall / 1e9, 100.0 * cpu / wall, 100.0 * late.get() / req);
   }
 
-  private static void sleepUntil(SystemRadioClock clock, long t) {
+  private static void sleepUntil(ExperimentClock clock, long t) {
     long wait;
     while ((wait = t - clock.nanoTime()) > 0) {
       LockSupport.parkNanos(wait);

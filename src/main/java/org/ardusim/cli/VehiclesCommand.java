@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
+import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
@@ -33,7 +34,8 @@ final class VehiclesCommand implements Callable<Integer> {
     @Option(names = "--base-port", defaultValue = "5760", description = "TCP port of vehicle 0 (default ${DEFAULT-VALUE}).")
     int basePort;
 
-    @Option(names = "--speedup", defaultValue = "1", description = "Simulation speed over wall time (default ${DEFAULT-VALUE}).")
+    @Option(names = "--speedup", defaultValue = "1",
+            description = "Simulation speed over wall time, > 0 and at most 100 (default ${DEFAULT-VALUE}).")
     double speedup;
 
     @Option(names = "--rate", defaultValue = "100", description = "Physics rate in Hz (default ${DEFAULT-VALUE}).")
@@ -50,17 +52,19 @@ final class VehiclesCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         FleetConfig cfg;
+        ExperimentClock clock;
         try {
             Home h = Home.parse(home);
             List<Home> homes = FleetConfig.line(h, count, spacingM);
-            cfg = new FleetConfig(count, "127.0.0.1", basePort, homes, rateHz, speedup, false, gpsDelayS, seed);
+            cfg = new FleetConfig(count, "127.0.0.1", basePort, homes, rateHz, false, gpsDelayS, seed);
+            clock = ExperimentClock.scaled(speedup);
         } catch (IllegalArgumentException e) {
             spec.commandLine().getErr().println("ardusim vehicles: " + e.getMessage());
             return Main.EXIT_USAGE;
         }
         Fleet fleet;
         try {
-            fleet = Fleet.start(cfg);
+            fleet = Fleet.start(cfg, clock);
         } catch (IOException e) {
             spec.commandLine().getErr().println("ardusim vehicles: " + e.getMessage());
             return 1;

@@ -104,6 +104,8 @@ public final class Controller implements Copter, AutoCloseable {
     private final MissionTransfer missions;
     private final RcOverride rc;
     private final long heartbeatPeriodNanos;
+    /** When the next watchdog tick is due (loop time); loop only. */
+    private long tickDueNanos;
 
     private volatile ControllerState state = ControllerState.CONNECTING;
     private volatile Telemetry snapshot;
@@ -201,6 +203,7 @@ public final class Controller implements Copter, AutoCloseable {
                     linkDown("link " + link.describe() + " down: " + reason);
                 }
             });
+            tickDueNanos = loop.nanoTime() + heartbeatPeriodNanos;
             tick = loop.schedule(this::onTick, heartbeatPeriodNanos);
         });
         return this;
@@ -299,10 +302,17 @@ public final class Controller implements Copter, AutoCloseable {
         if (state == ControllerState.CLOSED) {
             return;
         }
+        long now = loop.nanoTime();
+        // A tick more than a period late means this loop was held up (a stalled process, an overloaded machine: at a
+        // speed-up a short stall is seconds of experiment time), likely with the embedded vehicles: the silence of
+        // that time is not the vehicle's, so it is not judged on this tick; the next one, on time, judges it.
+        boolean held = now - tickDueNanos > heartbeatPeriodNanos;
+        tickDueNanos = now + heartbeatPeriodNanos;
         tick = loop.schedule(this::onTick, heartbeatPeriodNanos);
         sendHeartbeat();
-        long silent = loop.nanoTime() - tel.lastHeartbeatNanos();
-        if ((state == ControllerState.IDLE || state.busy()) && silent > cfg.heartbeatsToLose() * heartbeatPeriodNanos) {
+        long silent = now - tel.lastHeartbeatNanos();
+        if (!held && (state == ControllerState.IDLE || state.busy())
+                && silent > cfg.heartbeatsToLose() * heartbeatPeriodNanos) {
             linkLost(String.format(Locale.ROOT, "no heartbeat for %.1f s", silent / 1e9));
         }
     }
@@ -415,6 +425,7 @@ public final class Controller implements Copter, AutoCloseable {
 
     private void onHeartbeat(Heartbeat hb) {
         tel.heartbeat(hb, loop.nanoTime());
+        listeners.heartbeat();
         changeMode(CopterMode.of(hb.customMode()));
         if (state == ControllerState.CONNECTING || state == ControllerState.LINK_LOST) {
             setState(ControllerState.IDLE);
@@ -889,6 +900,13 @@ public final class Controller implements Copter, AutoCloseable {
             LOG.warn("{}: close did not complete on the loop", uav);
             link.close();
         }
+    }
+
+    /** Waits through the loop's experiment clock ({@link org.ardusim.time.ExperimentClock#get}). */
+    @Override
+    public <T> T waitFor(CompletableFuture<T> future, long timeoutNanos)
+            throws InterruptedException, ExecutionException, TimeoutException {
+        return loop.clock().get(future, timeoutNanos);
     }
 
     @Override

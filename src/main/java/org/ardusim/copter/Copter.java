@@ -4,6 +4,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeoutException;
 import java.util.function.Predicate;
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mission.MissionItem;
@@ -15,7 +16,8 @@ import org.ardusim.mission.MissionItem;
  * vehicle's answer arrives (or the timeout, retries, link loss decide), and {@code xxx} blocks the calling
  * thread on it. Results say why ({@link CommandResult}); {@code result.ok()} is the paper's boolean. Every
  * future completes: nothing waits forever. Requests of one UAV run one at a time, in call order.
- * Never call a blocking form from a {@link CopterListener} (it runs on the link loop).
+ * Never call a blocking form from a {@link CopterListener} (it runs on the link loop). The blocking forms wait
+ * through {@link #waitFor}, which the Controller routes through the experiment clock.
  */
 public interface Copter {
     /** ArduSim's UAV number. */
@@ -47,15 +49,36 @@ public interface Copter {
         return awaitQuietly(readyAsync(), timeout);
     }
 
-    private static boolean awaitQuietly(CompletableFuture<Void> f, Duration timeout) {
+    private boolean awaitQuietly(CompletableFuture<Void> f, Duration timeout) {
         try {
-            f.get(timeout.toNanos(), java.util.concurrent.TimeUnit.NANOSECONDS);
+            waitFor(f, timeout.toNanos());
             return true;
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return false;
-        } catch (ExecutionException | java.util.concurrent.TimeoutException e) {
+        } catch (ExecutionException | TimeoutException | java.util.concurrent.CancellationException e) {
             return false;
+        }
+    }
+
+    /**
+     * How the blocking forms wait for one of this UAV's futures: at most {@code timeoutNanos} of experiment time
+     * ({@link Long#MAX_VALUE}: until it completes). The Controller waits through its experiment clock, so that a
+     * clock that must know every waiting thread (virtual time) does; this default is {@code Future.get} in wall
+     * time, for copters outside an experiment.
+     */
+    default <T> T waitFor(CompletableFuture<T> future, long timeoutNanos)
+            throws InterruptedException, ExecutionException, TimeoutException {
+        return timeoutNanos == Long.MAX_VALUE ? future.get()
+                : future.get(timeoutNanos, java.util.concurrent.TimeUnit.NANOSECONDS);
+    }
+
+    /** {@link #waitFor(CompletableFuture, long)} without a limit. */
+    private <T> T waitFor(CompletableFuture<T> future) throws InterruptedException, ExecutionException {
+        try {
+            return waitFor(future, Long.MAX_VALUE);
+        } catch (TimeoutException e) {
+            throw new ExecutionException("a wait without a limit timed out", e);
         }
     }
 
@@ -170,13 +193,13 @@ public interface Copter {
     // ---- blocking forms ---------------------------------------------------------------------------------
 
     default CommandResult setParam(String name, double value) {
-        return await(setParamAsync(name, value));
+        return result(setParamAsync(name, value));
     }
 
     default ParamResult getParam(String name) {
         CompletableFuture<ParamResult> f = getParamAsync(name);
         try {
-            return f.get();
+            return waitFor(f);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return new ParamResult(CommandResult.of(CommandResult.Status.CANCELLED, "interrupted"), name, Double.NaN);
@@ -187,67 +210,67 @@ public interface Copter {
     }
 
     default CommandResult setMode(CopterMode mode) {
-        return await(setModeAsync(mode));
+        return result(setModeAsync(mode));
     }
 
     default CommandResult arm() {
-        return await(armAsync());
+        return result(armAsync());
     }
 
     default CommandResult disarm() {
-        return await(disarmAsync());
+        return result(disarmAsync());
     }
 
     default CommandResult takeOff(double altitudeRelM) {
-        return await(takeOffAsync(altitudeRelM));
+        return result(takeOffAsync(altitudeRelM));
     }
 
     default CommandResult setSpeed(double speedMps) {
-        return await(setSpeedAsync(speedMps));
+        return result(setSpeedAsync(speedMps));
     }
 
     default CommandResult setCurrentWaypoint(int seq) {
-        return await(setCurrentWaypointAsync(seq));
+        return result(setCurrentWaypointAsync(seq));
     }
 
     /** Guided goto, blocking until reached. */
     default CommandResult moveTo(double latitudeDeg, double longitudeDeg, double altitudeRelM) {
-        return await(moveToAsync(latitudeDeg, longitudeDeg, altitudeRelM, true));
+        return result(moveToAsync(latitudeDeg, longitudeDeg, altitudeRelM, true));
     }
 
     /** Guided goto; blocks until reached only when {@code untilReached}. */
     default CommandResult moveTo(double latitudeDeg, double longitudeDeg, double altitudeRelM, boolean untilReached) {
-        return await(moveToAsync(latitudeDeg, longitudeDeg, altitudeRelM, untilReached));
+        return result(moveToAsync(latitudeDeg, longitudeDeg, altitudeRelM, untilReached));
     }
 
     default CommandResult moveVelocity(double northMps, double eastMps, double downMps) {
-        return await(moveVelocityAsync(northMps, eastMps, downMps));
+        return result(moveVelocityAsync(northMps, eastMps, downMps));
     }
 
     default CommandResult clearMission() {
-        return await(clearMissionAsync());
+        return result(clearMissionAsync());
     }
 
     default CommandResult setThrottle(int pwm) {
-        return await(setThrottleAsync(pwm));
+        return result(setThrottleAsync(pwm));
     }
 
     default CommandResult overrideRc(int... channelsPwm) {
-        return await(overrideRcAsync(channelsPwm));
+        return result(overrideRcAsync(channelsPwm));
     }
 
     default CommandResult releaseRc() {
-        return await(releaseRcAsync());
+        return result(releaseRcAsync());
     }
 
     default CommandResult sendMission(List<MissionItem> items) {
-        return await(sendMissionAsync(items));
+        return result(sendMissionAsync(items));
     }
 
     default MissionResult getMission() {
         CompletableFuture<MissionResult> f = getMissionAsync();
         try {
-            return f.get();
+            return waitFor(f);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return new MissionResult(CommandResult.of(CommandResult.Status.CANCELLED, "interrupted"), List.of());
@@ -257,42 +280,45 @@ public interface Copter {
     }
 
     default CommandResult land() {
-        return await(landAsync());
+        return result(landAsync());
     }
 
     default CommandResult returnToLaunch() {
-        return await(returnToLaunchAsync());
+        return result(returnToLaunchAsync());
     }
 
     default CommandResult setHome(double latitudeDeg, double longitudeDeg, double altitudeAmslM) {
-        return await(setHomeAsync(latitudeDeg, longitudeDeg, altitudeAmslM));
+        return result(setHomeAsync(latitudeDeg, longitudeDeg, altitudeAmslM));
     }
 
     default CommandResult setHomeHere() {
-        return await(setHomeHereAsync());
+        return result(setHomeHereAsync());
     }
 
     default CommandResult command(int command, float... params) {
-        return await(commandAsync(command, params));
+        return result(commandAsync(command, params));
     }
 
     default CommandResult waitUntil(Predicate<Telemetry> condition, Duration timeout, String what) {
-        return await(waitUntilAsync(condition, timeout, what));
+        return result(waitUntilAsync(condition, timeout, what));
     }
 
     /** Blocks until ready to arm or {@code timeout} ({@link #readyToArmAsync(Duration)}). */
     default CommandResult readyToArm(Duration timeout) {
-        return await(readyToArmAsync(timeout));
+        return result(readyToArmAsync(timeout));
     }
 
     default CommandResult runPreArmChecks() {
-        return await(runPreArmChecksAsync());
+        return result(runPreArmChecksAsync());
     }
 
-    /** Blocks on a result future; an interruption gives CANCELLED (and keeps the interrupt flag). */
-    static CommandResult await(CompletableFuture<CommandResult> f) {
+    /**
+     * Blocks on a result future through {@link #waitFor}; an interruption gives CANCELLED (and keeps the interrupt
+     * flag).
+     */
+    private CommandResult result(CompletableFuture<CommandResult> f) {
         try {
-            return f.get();
+            return waitFor(f);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return CommandResult.of(CommandResult.Status.CANCELLED, "interrupted");

@@ -24,6 +24,13 @@ public interface CopterListener {
     default void onLinkUp(int uavId) {
     }
 
+    /**
+     * The vehicle's HEARTBEAT arrived (ArduPilot sends one per second of its own time: the pacer of a run measures
+     * from their spacing how fast the vehicles really run).
+     */
+    default void onHeartbeat(int uavId) {
+    }
+
     /** The vehicle sent a STATUSTEXT (e.g. "PreArm: ...", "EKF3 IMU0 is using GPS"). */
     default void onStatusText(int uavId, int severity, String text) {
     }

@@ -47,6 +47,10 @@ final class CopterListeners {
         each(l -> l.onWaypointReached(uavId, seq));
     }
 
+    void heartbeat() {
+        each(l -> l.onHeartbeat(uavId));
+    }
+
     void statusText(int severity, String text) {
         each(l -> l.onStatusText(uavId, severity, text));
     }

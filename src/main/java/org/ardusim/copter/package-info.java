@@ -8,7 +8,7 @@
  * work-item state machines beside the Controller ({@code Transfer} and its subclasses).
  *
  * <p>May import: {@code org.ardusim.link}, {@code org.ardusim.mavlink}, {@code org.ardusim.mission}
- * (geodesy). Never {@code vehicle}, {@code sitl}, GUI or radio code: the same Controller drives SITL, the
+ * (geodesy), {@code org.ardusim.time} (the blocking forms wait through the loop's experiment clock). Never {@code vehicle}, {@code sitl}, GUI or radio code: the same Controller drives SITL, the
  * embedded fleet and a real Pixhawk.
  */
 package org.ardusim.copter;

@@ -15,6 +15,7 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
+import java.util.concurrent.locks.ReentrantLock;
 import org.ardusim.copter.CommandResult;
 import org.ardusim.copter.Controller;
 import org.ardusim.copter.ControllerConfig;
@@ -46,6 +47,7 @@ import org.ardusim.mission.MissionPlanner;
 import org.ardusim.mission.geo.GeoPoint;
 import org.ardusim.mission.MissionFormatException;
 import org.ardusim.plot.TileFolder;
+import org.ardusim.protocol.Clock;
 import org.ardusim.protocol.ExperimentInfo;
 import org.ardusim.protocol.MapDrawing;
 import org.ardusim.protocol.Protocol;
@@ -62,6 +64,8 @@ import org.ardusim.sitl.SitlHome;
 import org.ardusim.sitl.SitlInstance;
 import org.ardusim.sitl.SitlLauncher;
 import org.ardusim.sitl.SitlOptions;
+import org.ardusim.time.ClockCondition;
+import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
@@ -83,6 +87,12 @@ import org.slf4j.LoggerFactory;
  * other UAV disarmed for {@link #LOST_GRACE_S} the test ends rather than wait for it.
  * Every controller, the fleet, the radio and every protocol thread are closed on every path.
  *
+ * <p>Time: one {@link ExperimentClock} per run ({@link ExperimentClocks#of}, made when the run starts), handed to
+ * the fleet's physics loop, the link loop (every Controller's timeouts, retries and telemetry times), the simulated
+ * medium, the protocols ({@link Clock#of}), the link-loss record, and read by the supervisor for the paths and the
+ * collision checks: one zero and one rate for all. With SITL a {@link ClockPacer} lowers its rate to the processes'
+ * own; the embedded fleet lowers it itself when it cannot keep up.
+ *
  * <p>Threads: the caller's thread is the supervisor (sampling, collisions, end condition); the fleet's physics
  * and network threads, one link loop for all Controllers, and the protocol's threads (owned by
  * {@link ProtocolThreads}) — all stopped before {@link #run()} returns.
@@ -103,6 +113,9 @@ public final class ExperimentRunner {
     private final ExperimentConfig config;
     private final ExperimentStateMachine machine = new ExperimentStateMachine();
     private final CountDownLatch stopRequested = new CountDownLatch(1);
+    /** Guards {@link #stopSignal}: the supervisor's timed wait for its next sample, woken by {@link #stop}. */
+    private final ReentrantLock stopLock = new ReentrantLock();
+    private volatile ClockCondition stopSignal;
     private final CountDownLatch finished = new CountDownLatch(1);
     private volatile String stopReason = "stopped";
     private volatile Integer basePortOverride;
@@ -241,6 +254,15 @@ public final class ExperimentRunner {
                 stopReason = reason;
                 stopRequested.countDown();
             }
+        }
+        stopLock.lock();
+        try {
+            ClockCondition c = stopSignal;
+            if (c != null) {
+                c.signalAll();
+            }
+        } finally {
+            stopLock.unlock();
         }
     }
 
@@ -381,9 +403,16 @@ public final class ExperimentRunner {
         LinkLosses losses;
         VehicleClockMeter clocks;
         ClockPacer pacer;
-        final ProtocolThreads threads = new ProtocolThreads();
+        final ExperimentClock clock;
+        final ProtocolThreads threads;
+
         /** SITL UAVs whose process has exited, already noted. */
         final java.util.Set<Integer> sitlExited = new java.util.HashSet<>();
+
+        Started(ExperimentClock clock) {
+            this.clock = clock;
+            this.threads = new ProtocolThreads(clock);
+        }
 
         @Override
         public void close() {
@@ -422,7 +451,19 @@ public final class ExperimentRunner {
         Plan plan = prepare();
         int count = plan.info().uavCount();
         var sim = config.simulation();
-        try (Started s = new Started()) {
+        ExperimentClock clock;
+        try {
+            clock = ExperimentClocks.of(sim);   // the run's one clock: its zero is now
+        } catch (IllegalArgumentException e) {
+            throw new ExperimentException(ConfigKeys.SIM_SPEEDUP.name() + ": " + e.getMessage());
+        }
+        stopLock.lock();
+        try {
+            stopSignal = clock.newCondition(stopLock);
+        } finally {
+            stopLock.unlock();
+        }
+        try (Started s = new Started(clock)) {
             machine.moveTo(ExperimentState.STARTING_UAVS);
             boolean sitl = config.uavs().backend() == Backend.SITL;
             log(count + " UAV(s), protocol " + plan.protocol().name() + ", backend " + config.uavs().backend()
@@ -434,24 +475,26 @@ public final class ExperimentRunner {
                     ports.add(s.sitl.port(i));
                 }
             } else {
-                s.fleet = startFleet(plan.homes());
+                s.fleet = startFleet(plan.homes(), clock);
                 ports.addAll(s.fleet.ports());
             }
-            s.loop = new NioLoop("ardusim-link");
+            s.loop = new NioLoop("ardusim-link", clock);
             var home = config.home();
-            PacedClock clock = new PacedClock(sim.speedup());   // follows the vehicles' time (ClockPacer)
             s.losses = new LinkLosses(clock, this::log);
             s.clocks = new VehicleClockMeter(count);
             for (int i = 0; i < count; i++) {
                 Controller c = new Controller(TcpClientLink.localhost(s.loop, ports.get(i)),
                         ControllerConfig.defaults(i).withOrigin(home.latDeg(), home.lonDeg()));
                 c.addListener(s.losses);
+                c.addListener(s.clocks);
                 s.controllers.add(c);
                 c.start();
             }
             liveControllers = List.copyOf(s.controllers);
             liveProtocol = plan.protocol();
-            s.pacer = new ClockPacer(clock, sim.speedup(), s.controllers, this::log);
+            if (sitl) {
+                s.pacer = new ClockPacer(clock, s.controllers, this::log);   // the clock follows SITL's own time
+            }
             if (!awaitAll(s.controllers.stream().map(Controller::linkUpAsync).toList(), "vehicles connected")) {
                 return notStarted(startedAt, "interrupted while starting the UAVs");
             }
@@ -552,7 +595,7 @@ public final class ExperimentRunner {
      * The embedded fleet on {@code uavs.basePort}'s block, or the next free one ({@link PortRule}); when a port of
      * the chosen block is taken before the fleet binds it, the search goes on from the next block a few times.
      */
-    private Fleet startFleet(List<Home> homes) throws ExperimentException {
+    private Fleet startFleet(List<Home> homes, ExperimentClock clock) throws ExperimentException {
         var sim = config.simulation();
         int count = homes.size();
         int base = configuredBasePort();
@@ -566,7 +609,7 @@ public final class ExperimentRunner {
             }
             try {
                 Fleet fleet = Fleet.start(new FleetConfig(count, "127.0.0.1", base, homes, sim.physicsRateHz(),
-                        sim.speedup(), false, GPS_LOCK_DELAY_S, sim.seed()));
+                        false, GPS_LOCK_DELAY_S, sim.seed()), clock);
                 if (firstBusy.isPresent()) {
                     notice(new PortBlocks.Choice(base, count, firstBusy));
                 }
@@ -640,7 +683,8 @@ public final class ExperimentRunner {
         double timeoutS = config.uavs().readyTimeoutS();
         log("waiting for " + s.controllers.size() + " UAV(s) to be ready to arm (at most " + fmt(timeoutS)
                 + " s, uavs.readyTimeoutS)");
-        ReadinessWait wait = new ReadinessWait(s.controllers, true, Duration.ofMillis((long) (timeoutS * 1000)),
+        ReadinessWait wait = new ReadinessWait(s.clock, s.controllers, true,
+                Duration.ofMillis((long) (timeoutS * 1000)),
                 stopRequested, machine::readiness);
         double waitedS;
         try {
@@ -695,7 +739,7 @@ public final class ExperimentRunner {
         return true;
     }
 
-    private RunResult test(Plan plan, Started s, PacedClock clock, ResultsWriter writer, Instant startedAt,
+    private RunResult test(Plan plan, Started s, ExperimentClock clock, ResultsWriter writer, Instant startedAt,
             RunLogCapture logCapture) {
         Protocol protocol = plan.protocol();
         int count = plan.info().uavCount();
@@ -709,9 +753,10 @@ public final class ExperimentRunner {
         try {
             protocol.initialize(plan.info());
             List<UavContext> contexts = new ArrayList<>(count);
+            Clock protocolClock = Clock.of(clock);
             for (int i = 0; i < count; i++) {
-                contexts.add(new UavContext(protocol.name(), i, count, s.controllers.get(i), s.medium.radio(i), clock,
-                        plan.info().mission(i), s.threads));
+                contexts.add(new UavContext(protocol.name(), i, count, s.controllers.get(i), s.medium.radio(i),
+                        protocolClock, plan.info().mission(i), s.threads));
             }
             boolean ready = true;
             String stage = "during the setup";
@@ -719,7 +764,7 @@ public final class ExperimentRunner {
                 ready = passGate(setupGate, "Setup");
                 if (ready) {
                     machine.moveTo(ExperimentState.SETUP_IN_PROGRESS);
-                    ready = runSetup(protocol, contexts);
+                    ready = runSetup(protocol, contexts, clock);
                 } else {
                     stage = "before the setup";
                 }
@@ -737,6 +782,7 @@ public final class ExperimentRunner {
                 testStart = clock.nanoTime();
                 testStartWall = System.nanoTime();
                 testStarted = true;
+                s.clocks.start();
                 log("test started");
                 for (UavContext c : contexts) {
                     protocol.start(c);
@@ -778,7 +824,7 @@ public final class ExperimentRunner {
         }
         log(vehicles + (Double.isNaN(experimentRate) ? ""
                 : String.format(java.util.Locale.ROOT, "; experiment clock %.2f× over the test", experimentRate)));
-        String paced = s.pacer.summary();
+        String paced = ClockPacer.summary(s.clock);
         if (paced != null) {
             log(paced);
         }
@@ -788,8 +834,8 @@ public final class ExperimentRunner {
         }
     }
 
-    private boolean runSetup(Protocol protocol, List<UavContext> contexts) {
-        ProtocolThreads setupThreads = new ProtocolThreads();
+    private boolean runSetup(Protocol protocol, List<UavContext> contexts, ExperimentClock clock) {
+        ProtocolThreads setupThreads = new ProtocolThreads(clock);
         for (UavContext c : contexts) {
             setupThreads.start("uav" + c.uavId() + "-setup", () -> {
                 try {
@@ -876,7 +922,7 @@ public final class ExperimentRunner {
     }
 
     /** The supervisor loop: samples, collisions, progress, end condition. Returns the outcome, why in why[0]. */
-    private Outcome supervise(Protocol protocol, Started s, PacedClock clock, long testStart, long testStartWall,
+    private Outcome supervise(Protocol protocol, Started s, ExperimentClock clock, long testStart, long testStartWall,
             MissionProgress missions, PathRecorder recorder, List<CollisionEvent> collisions, String[] why) {
         var collision = config.collision();
         CollisionDetector detector = new CollisionDetector(collision.distanceM(), collision.altitudeDifferenceM(),
@@ -895,7 +941,6 @@ public final class ExperimentRunner {
             for (Controller c : s.controllers) {
                 snapshot.add(c.telemetry());
             }
-            s.clocks.sample(snapshot);
             for (int i = 0; i < count; i++) {
                 recorder.sample(i, t, snapshot.get(i));
             }
@@ -939,9 +984,8 @@ public final class ExperimentRunner {
             if (next <= now) {
                 next = now + periodNanos;   // behind (a loaded machine): skip the missed samples, never bunch them
             }
-            long waitWallNanos = clock.wallNanos(next - clock.nanoTime());
             try {
-                if (stopRequested.await(Math.max(0, waitWallNanos), TimeUnit.NANOSECONDS)) {
+                if (awaitStopUntil(clock, next)) {
                     why[0] = stopReason;
                     return Outcome.INTERRUPTED;
                 }
@@ -950,6 +994,19 @@ public final class ExperimentRunner {
                 why[0] = "interrupted";
                 return Outcome.INTERRUPTED;
             }
+        }
+    }
+
+    /** Waits on the clock until experiment time {@code deadline} or a stop; true on a stop. */
+    private boolean awaitStopUntil(ExperimentClock clock, long deadline) throws InterruptedException {
+        stopLock.lockInterruptibly();
+        try {
+            while (stopRequested.getCount() > 0 && clock.nanoTime() < deadline) {
+                stopSignal.awaitUntil(deadline);
+            }
+            return stopRequested.getCount() == 0;
+        } finally {
+            stopLock.unlock();
         }
     }
 

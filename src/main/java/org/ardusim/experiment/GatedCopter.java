@@ -17,7 +17,8 @@ import org.ardusim.copter.Copter;
  * multicopter back from the companion's LAND, RTL or the pilot.
  *
  * <p>A {@link Proxy} rather than a hand-written delegate: every method of the interface, present and future, is
- * gated by one rule. Default methods (the blocking forms) run on the proxy, so they go through the gate too.
+ * gated by one rule. Default methods (the blocking forms) run on the proxy, so they go through the gate too; only
+ * {@link Copter#waitFor}, how they wait, is the delegate's (through its experiment clock).
  */
 final class GatedCopter {
     /** Methods that only read or wait: never refused. */
@@ -33,8 +34,8 @@ final class GatedCopter {
      */
     static Copter of(Copter delegate, Supplier<String> closedBecause) {
         InvocationHandler h = (proxy, method, args) -> {
-            if (method.isDefault()) {
-                return InvocationHandler.invokeDefault(proxy, method, args);
+            if (method.isDefault() && !method.getName().equals("waitFor")) {
+                return InvocationHandler.invokeDefault(proxy, method, args);   // waitFor: the Controller's clock
             }
             if (method.getDeclaringClass() == Object.class) {
                 return objectMethod(proxy, delegate, method, args);

@@ -6,7 +6,7 @@ import java.util.concurrent.ConcurrentHashMap;
 import java.util.function.Consumer;
 import org.ardusim.copter.CopterListener;
 import org.ardusim.experiment.output.UavLoss;
-import org.ardusim.protocol.Clock;
+import org.ardusim.time.ExperimentClock;
 
 /**
  * Which UAVs lost their link during a run, and when, heard from their Controllers ({@link CopterListener}: called
@@ -17,13 +17,13 @@ final class LinkLosses implements CopterListener {
     private record Loss(long atNanos, String reason, long regainedNanos) {
     }
 
-    private final Clock clock;
+    private final ExperimentClock clock;
     private final Consumer<String> log;
     private final Map<Integer, Loss> losses = new ConcurrentHashMap<>();
     private final Map<Integer, String> causes = new ConcurrentHashMap<>();
 
     /** @param log told one line per loss and per regain (fast: the runner's log) */
-    LinkLosses(Clock clock, Consumer<String> log) {
+    LinkLosses(ExperimentClock clock, Consumer<String> log) {
         this.clock = clock;
         this.log = log;
     }

@@ -9,7 +9,7 @@ import java.util.Locale;
  *
  * @param ready     UAVs ready to arm (and whose home is known)
  * @param total     UAVs in the experiment
- * @param waitedS   wall-clock seconds since the wait began
+ * @param waitedS   seconds of experiment time since the wait began
  * @param notReady  the UAVs not ready yet, each with why ({@code UAV 3: GPS fix 1: PreArm: Need Position
  *                  Estimate}), in id order; at most {@link #MAX_LISTED}
  */

@@ -7,13 +7,13 @@ import java.util.Locale;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutionException;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.function.Consumer;
 import org.ardusim.copter.CommandResult;
 import org.ardusim.copter.Copter;
 import org.ardusim.copter.ControllerState;
 import org.ardusim.copter.Telemetry;
+import org.ardusim.time.ExperimentClock;
 
 /**
  * The one rule both backends and a real UAV start by: wait until every vehicle says it is ready to arm, read from
@@ -22,10 +22,13 @@ import org.ardusim.copter.Telemetry;
  * {@link Copter#waitUntilAsync} (woken by its telemetry, no polling of the fleet); about once a second a
  * {@link ReadinessProgress} is published for the progress line. A timeout names the UAVs not ready and why
  * (their last PreArm text, {@link org.ardusim.copter.Readiness#why()}); a link lost during the wait names the UAV.
+ * The wait, its timeout and the seconds it reports are the experiment clock's (the vehicles' own time, which is
+ * what they need: SITL about 30 s of it).
  */
 final class ReadinessWait {
     private static final long PROGRESS_NANOS = 1_000_000_000L;
 
+    private final ExperimentClock clock;
     private final List<? extends Copter> copters;
     private final boolean needHome;
     private final Duration timeout;
@@ -33,14 +36,16 @@ final class ReadinessWait {
     private final Consumer<ReadinessProgress> progress;
 
     /**
+     * @param clock    the experiment clock (the copters' loop's)
      * @param copters  the vehicles, in UAV order
      * @param needHome also wait for HOME_POSITION (the simulator plans missions from it)
-     * @param timeout  longest wait (wall clock)
+     * @param timeout  longest wait (experiment time)
      * @param stop     counted down to give up (a stop, Ctrl-C)
      * @param progress told about once a second, and once at the end; fast, never throws
      */
-    ReadinessWait(List<? extends Copter> copters, boolean needHome, Duration timeout, CountDownLatch stop,
-            Consumer<ReadinessProgress> progress) {
+    ReadinessWait(ExperimentClock clock, List<? extends Copter> copters, boolean needHome, Duration timeout,
+            CountDownLatch stop, Consumer<ReadinessProgress> progress) {
+        this.clock = clock;
         this.copters = List.copyOf(copters);
         this.needHome = needHome;
         this.timeout = timeout;
@@ -67,21 +72,21 @@ final class ReadinessWait {
     /**
      * Waits.
      *
-     * @return the wall-clock seconds waited; negative when the stop latch ended the wait
+     * @return the experiment seconds waited; negative when the stop latch ended the wait
      * @throws ExperimentException on the timeout (naming the UAVs not ready and why) or a link lost meanwhile
      */
     double await() throws ExperimentException {
-        long start = System.nanoTime();
+        long start = clock.nanoTime();
         List<CompletableFuture<CommandResult>> waits = new ArrayList<>(copters.size());
         for (Copter c : copters) {
             waits.add(c.waitUntilAsync(this::ready, timeout, "ready to arm"));
         }
         CompletableFuture<Void> all = CompletableFuture.allOf(waits.toArray(CompletableFuture[]::new));
         while (true) {
-            double waitedS = (System.nanoTime() - start) / 1e9;
+            double waitedS = (clock.nanoTime() - start) / 1e9;
             progress.accept(snapshot(waitedS));
             try {
-                all.get(PROGRESS_NANOS, TimeUnit.NANOSECONDS);
+                clock.get(all, PROGRESS_NANOS);
                 break;
             } catch (TimeoutException e) {
                 if (stop.getCount() == 0) {
@@ -97,7 +102,7 @@ final class ReadinessWait {
                 throw new ExperimentException("waiting for the UAVs to be ready to arm: " + e.getCause());
             }
         }
-        double waitedS = (System.nanoTime() - start) / 1e9;
+        double waitedS = (clock.nanoTime() - start) / 1e9;
         progress.accept(snapshot(waitedS));
         for (int i = 0; i < waits.size(); i++) {
             CompletableFuture<CommandResult> w = waits.get(i);

@@ -47,6 +47,7 @@ import org.ardusim.radio.Radio;
 import org.ardusim.radio.RadioFactory;
 import org.ardusim.radio.UdpRadio;
 import org.ardusim.radio.UdpRadioConfig;
+import org.ardusim.time.ExperimentClock;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -84,7 +85,9 @@ public final class RealUavRunner {
     private final CountDownLatch stopRequested = new CountDownLatch(1);
     private final CountDownLatch finished = new CountDownLatch(1);
     private final RunLogCapture runLog = new RunLogCapture();
-    private final ProtocolThreads threads = new ProtocolThreads();
+    /** The UAV's one clock (wall time: the flight controller and the radio are real), its zero at construction. */
+    private final ExperimentClock clock = ExperimentClock.wall();
+    private final ProtocolThreads threads = new ProtocolThreads(clock);
     private final Object emergencyLock = new Object();
     private volatile String stopReason = "stopped";
     private volatile RealUavState state = RealUavState.PREPARING;
@@ -326,7 +329,7 @@ public final class RealUavRunner {
         Controller c = null;
         Radio radio = null;
         try {
-            loop = new NioLoop("ardusim-serial-link");
+            loop = new NioLoop("ardusim-serial-link", clock);
             link = new SerialLink(loop, config.serialPort(), config.baud());
             try {
                 link.openPort();
@@ -348,7 +351,8 @@ public final class RealUavRunner {
             double readyTimeoutS = experiment.uavs().readyTimeoutS();
             log("waiting for the flight controller to be ready to arm (at most " + readyTimeoutS
                     + " s, uavs.readyTimeoutS)");
-            double waitedS = new ReadinessWait(List.of(c), false, Duration.ofMillis((long) (readyTimeoutS * 1000)),
+            double waitedS = new ReadinessWait(clock, List.of(c), false,
+                    Duration.ofMillis((long) (readyTimeoutS * 1000)),
                     stopRequested, this::readiness).await();
             if (waitedS < 0) {
                 return notStarted("interrupted while waiting for the flight controller to be ready to arm");
@@ -365,7 +369,8 @@ public final class RealUavRunner {
                 }
             }
             try {
-                radio = RadioFactory.udp(UdpRadioConfig.of(id, plan.broadcast()).withPort(config.radioPort()));
+                radio = RadioFactory.udp(UdpRadioConfig.of(id, plan.broadcast()).withPort(config.radioPort()),
+                        clock);
             } catch (RuntimeException e) {
                 throw new ExperimentException("UDP radio on port " + config.radioPort() + ": " + oneLine(e));
             }
@@ -401,7 +406,7 @@ public final class RealUavRunner {
             Instant startedAt) {
         Protocol p = plan.protocol();
         int id = plan.uavId();
-        Clock clock = Clock.system(1.0);
+        Clock clock = Clock.of(this.clock);
         PathRecorder recorder = new PathRecorder(1, plan.mission().map(m -> m.home().altM())
                 .orElse(experiment.home().altM()));
         Outcome outcome;

@@ -1,45 +1,47 @@
 package org.ardusim.experiment;
 
-import java.util.List;
 import java.util.Locale;
-import org.ardusim.copter.Telemetry;
+import org.ardusim.copter.CopterListener;
 
 /**
  * How fast each vehicle's own clock runs against the wall clock, measured from its heartbeats: ArduPilot (SITL and
  * the embedded vehicle alike) sends one HEARTBEAT per second of its own time, so n heartbeats received over a wall
- * span t say the vehicle ran (n − 1)/t times faster than real time. This is how a run checks that SITL keeps up
- * with {@code --speedup} (on a loaded machine it falls behind, and the experiment clock would run ahead of it).
- * Fed by the supervisor's samples (at least 4 per simulated second, so no heartbeat is missed); one thread.
+ * span t say the vehicle ran (n − 1)/t times faster than real time. This is how a run checks that the vehicles kept
+ * up with {@code --speedup} (on a loaded machine they fall behind, and the experiment clock follows them). A
+ * {@link CopterListener} on every Controller ({@link #onHeartbeat} runs on the link loop: it only stamps the
+ * heartbeat with the wall clock); counts from {@link #start()} (the start of the test), read after the test.
  */
-final class VehicleClockMeter {
-    private final long[] lastSeen;
+final class VehicleClockMeter implements CopterListener {
+    private boolean started;
     private final long[] first;
     private final long[] last;
     private final int[] count;
 
     VehicleClockMeter(int uavs) {
-        lastSeen = new long[uavs];
         first = new long[uavs];
         last = new long[uavs];
         count = new int[uavs];
     }
 
-    /** One sample of every UAV, in id order. */
-    void sample(List<Telemetry> snapshot) {
-        for (int i = 0; i < snapshot.size() && i < count.length; i++) {
-            long hb = snapshot.get(i).lastHeartbeatNanos();
-            if (hb != 0 && hb != lastSeen[i]) {
-                lastSeen[i] = hb;
-                if (count[i]++ == 0) {
-                    first[i] = hb;
-                }
-                last[i] = hb;
-            }
+    /** Counts the heartbeats from now on. */
+    synchronized void start() {
+        started = true;
+    }
+
+    @Override
+    public synchronized void onHeartbeat(int uavId) {
+        if (!started || uavId < 0 || uavId >= count.length) {
+            return;
         }
+        long now = System.nanoTime();
+        if (count[uavId]++ == 0) {
+            first[uavId] = now;
+        }
+        last[uavId] = now;
     }
 
     /** UAV i's measured speed-up (vehicle seconds per wall second), NaN with fewer than 3 heartbeats. */
-    double speedup(int i) {
+    synchronized double speedup(int i) {
         return count[i] < 3 || last[i] == first[i] ? Double.NaN : (count[i] - 1) / ((last[i] - first[i]) / 1e9);
     }
 

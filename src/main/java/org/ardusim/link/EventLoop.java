@@ -1,6 +1,7 @@
 package org.ardusim.link;
 
 import java.util.concurrent.Executor;
+import org.ardusim.time.ExperimentClock;
 
 /**
  * A single-threaded executor with timers. Everything a link (and the Controller above it) owns is touched
@@ -15,8 +16,19 @@ public interface EventLoop extends Executor {
     /** Runs {@code task} on the loop once, {@code delayNanos} from now (by {@link #nanoTime()}). */
     Cancellable schedule(Runnable task, long delayNanos);
 
-    /** The loop's clock, monotonic nanoseconds: wall time for {@link NioLoop}, fake time for {@link ManualLoop}. */
-    long nanoTime();
+    /**
+     * The loop's time, monotonic nanoseconds: its {@link #clock()}'s experiment time, so that timers, timeouts and
+     * the telemetry's timestamps are on the experiment's one clock.
+     */
+    default long nanoTime() {
+        return clock().nanoTime();
+    }
+
+    /**
+     * The experiment clock the loop's timers run on (the one its owner hands down); threads that block on what
+     * the loop completes (a Copter future) wait through it.
+     */
+    ExperimentClock clock();
 
     /** True when called from a task of this loop. */
     boolean inLoop();

@@ -3,21 +3,30 @@ package org.ardusim.link;
 import java.util.PriorityQueue;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.TimeUnit;
+import org.ardusim.time.ExperimentClock;
+import org.ardusim.time.ManualClock;
 
 /**
  * An event loop with a fake clock, driven by its user: nothing runs until {@link #runPending()} or
  * {@link #advanceMillis(long)} is called, and time moves only when told. Makes state-machine tests exact
- * (no sockets, no sleeps). {@link #inLoop()} is true on the thread that drives it.
+ * (no sockets, no sleeps). {@link #inLoop()} is true on the thread that drives it. Its time is a
+ * {@link ManualClock}, moved by {@link #advanceNanos}.
  */
 public final class ManualLoop implements EventLoop {
     private final ConcurrentLinkedQueue<Runnable> tasks = new ConcurrentLinkedQueue<>();
     private final PriorityQueue<ScheduledTask> timers = new PriorityQueue<>();
+    private final ManualClock clock = new ManualClock();
     private long now;
     private long order;
     private Thread driver;
 
     public ManualLoop() {
         driver = Thread.currentThread();
+    }
+
+    @Override
+    public ExperimentClock clock() {
+        return clock;
     }
 
     @Override
@@ -87,10 +96,12 @@ public final class ManualLoop implements EventLoop {
                 }
                 if (next == null || next.deadlineNanos > target) {
                     now = target;
+                    clock.advanceTo(now);
                     break;
                 }
                 now = next.deadlineNanos;
             }
+            clock.advanceTo(now);
             runPending();
         }
         runPending();

@@ -13,13 +13,16 @@ import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicLong;
+import org.ardusim.time.ExperimentClock;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
  * One selector thread serving many links: reads, writes, posted tasks and timers all run on it, so a
  * thousand TCP links cost one thread. Timers live in a heap touched only by the loop; a cancelled timer is
- * simply skipped when its deadline comes.
+ * simply skipped when its deadline comes. Timers are in the experiment time of the loop's
+ * {@link ExperimentClock}: the selector sleeps the wall time the next deadline is away at the clock's rate, and
+ * at most {@link #MAX_SELECT_NANOS}, so a change of the rate (a paced clock) is followed.
  *
  * <p>Owner: whoever creates it closes it ({@link #close()} stops the thread and closes every channel still
  * registered, so no socket outlives the loop).
@@ -27,6 +30,8 @@ import org.slf4j.LoggerFactory;
 public final class NioLoop implements EventLoop, AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(NioLoop.class);
     private static final AtomicLong COUNTER = new AtomicLong();
+    /** Longest wall time the selector sleeps while a timer is pending. */
+    static final long MAX_SELECT_NANOS = 50_000_000L;
 
     /** Called on the loop when a registered channel is ready. */
     interface Ready {
@@ -34,6 +39,7 @@ public final class NioLoop implements EventLoop, AutoCloseable {
     }
 
     private final Selector selector;
+    private final ExperimentClock clock;
     private final Thread thread;
     private final ConcurrentLinkedQueue<Runnable> tasks = new ConcurrentLinkedQueue<>();
     private final PriorityQueue<ScheduledTask> timers = new PriorityQueue<>();
@@ -43,11 +49,23 @@ public final class NioLoop implements EventLoop, AutoCloseable {
     private volatile boolean running = true;
     private volatile long maxTimerLagNanos;
 
+    /** A loop on its own wall clock (tests, tools outside an experiment). */
     public NioLoop() {
         this("ardusim-link-" + COUNTER.incrementAndGet());
     }
 
+    /** A loop named {@code threadName} on its own wall clock. */
     public NioLoop(String threadName) {
+        this(threadName, ExperimentClock.wall());
+    }
+
+    /** A loop named {@code threadName} whose timers run on {@code clock} (the experiment's). */
+    public NioLoop(String threadName, ExperimentClock clock) {
+        this.clock = java.util.Objects.requireNonNull(clock, "clock");
+        if (!clock.kind().followsWall()) {
+            throw new IllegalArgumentException("a selector loop needs a clock that flows with the wall clock, not "
+                    + clock.kind());
+        }
         try {
             selector = Selector.open();
         } catch (IOException e) {
@@ -82,7 +100,12 @@ public final class NioLoop implements EventLoop, AutoCloseable {
 
     @Override
     public long nanoTime() {
-        return System.nanoTime();
+        return clock.nanoTime();
+    }
+
+    @Override
+    public ExperimentClock clock() {
+        return clock;
     }
 
     @Override
@@ -138,7 +161,10 @@ public final class NioLoop implements EventLoop, AutoCloseable {
         }
     }
 
-    /** -1 when no timer, 0 when one is due, else milliseconds (at least 1) to the next deadline. */
+    /**
+     * -1 when no timer, 0 when one is due, else the wall milliseconds (at least 1) to the next deadline at the
+     * clock's rate, at most {@link #MAX_SELECT_NANOS}.
+     */
     private long nextTimerDelayMillis() {
         ScheduledTask t;
         while ((t = timers.peek()) != null && t.cancelled) {
@@ -148,7 +174,11 @@ public final class NioLoop implements EventLoop, AutoCloseable {
             return -1;
         }
         long d = t.deadlineNanos - nanoTime();
-        return d <= 0 ? 0 : Math.max(1, TimeUnit.NANOSECONDS.toMillis(d + 999_999));
+        if (d <= 0) {
+            return 0;
+        }
+        long wall = Math.min(clock.wallNanosFor(d), MAX_SELECT_NANOS);
+        return Math.max(1, TimeUnit.NANOSECONDS.toMillis(wall + 999_999));
     }
 
     private void processKeys() {
@@ -190,7 +220,7 @@ public final class NioLoop implements EventLoop, AutoCloseable {
         }
     }
 
-    /** The longest a timer fired after its deadline so far: how far behind this loop has been (ns). */
+    /** The longest a timer fired after its deadline so far: how far behind this loop has been (experiment ns). */
     public long maxTimerLagNanos() {
         return maxTimerLagNanos;
     }

@@ -10,7 +10,8 @@
  * with jSerialComm: a reader and a writer thread of its own, bytes posted to a loop) and {@link org.ardusim.link.ManualLoop}
  * (a fake-clock loop for deterministic tests and lockstep runs).
  *
- * <p>May import: {@code org.ardusim.mavlink} only (and the JDK, slf4j, jSerialComm for the serial port). Knows nothing of MAVLink
- * semantics: it moves bytes.
+ * <p>May import: {@code org.ardusim.mavlink} and {@code org.ardusim.time} only (and the JDK, slf4j, jSerialComm for
+ * the serial port). Knows nothing of MAVLink semantics: it moves bytes. A loop's timers run on the experiment clock
+ * its owner gives it ({@link org.ardusim.link.EventLoop#clock()}).
  */
 package org.ardusim.link;

@@ -1,15 +1,21 @@
 package org.ardusim.protocol;
 
 import java.time.Duration;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import org.ardusim.time.ExperimentClock;
 
 /**
- * Experiment time for protocol code. Every sleep and every "now" of a protocol goes through its clock, so that a
- * run sped up K times sleeps K times less wall time and a fake clock can drive tests. Time starts at 0 when the
- * experiment's clock was made.
+ * Experiment time for protocol code. Every sleep, every timed wait and every "now" of a protocol goes through its
+ * clock, so that a run sped up K times sleeps K times less wall time and a fake clock can drive tests. It is the
+ * experiment's one clock ({@link ExperimentClock}, handed down by the runner): its zero is the experiment's, shared
+ * with the vehicles' telemetry times, the radio and the results.
  */
 public interface Clock {
 
-    /** Experiment time, nanoseconds since the clock's zero. */
+    /** Experiment time, nanoseconds since the experiment clock's zero. */
     long nanoTime();
 
     /** Experiment time in seconds. */
@@ -19,7 +25,7 @@ public interface Clock {
 
     /** Sleeps {@code d} of experiment time. */
     default void sleep(Duration d) throws InterruptedException {
-        sleepUntil(nanoTime() + d.toNanos());
+        sleepUntil(ExperimentClock.saturatedAdd(nanoTime(), d.toNanos()));
     }
 
     /** Sleeps {@code millis} of experiment time (the original ArduSim's {@code Tools.waiting}). */
@@ -30,8 +36,23 @@ public interface Clock {
     /** Sleeps until experiment time {@code nanos}; returns at once when it has passed. */
     void sleepUntil(long nanos) throws InterruptedException;
 
-    /** The wall clock sped up {@code speedup} times (1 = real time), its zero now. */
-    static Clock system(double speedup) {
-        return new SpedUpClock(speedup);
+    /**
+     * Waits at most {@code timeout} of experiment time for {@code future} (instead of {@code future.get(timeout)},
+     * which would count wall time); true when it completed (normally or not), false when the time ran out.
+     */
+    default boolean await(CompletableFuture<?> future, Duration timeout) throws InterruptedException {
+        try {
+            future.get(timeout.toNanos(), TimeUnit.NANOSECONDS);
+        } catch (TimeoutException e) {
+            return false;
+        } catch (ExecutionException | java.util.concurrent.CancellationException e) {
+            return true;
+        }
+        return true;
+    }
+
+    /** The protocol-facing view of the experiment clock {@code clock}: same zero, same rate, same waits. */
+    static Clock of(ExperimentClock clock) {
+        return new ExperimentTime(clock);
     }
 }

@@ -4,6 +4,7 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
+import org.ardusim.time.ExperimentClock;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -11,20 +12,32 @@ import org.slf4j.LoggerFactory;
  * The owner of every thread a protocol starts (through {@link UavContext#startThread}). The experiment calls
  * {@link #stopAll} at its end: every thread is interrupted, then joined until a common deadline; the names of
  * those still alive are returned (and logged) so a leak is visible. A thread that dies by an exception is logged
- * with its name and remembered in {@link #failures()}.
+ * with its name and remembered in {@link #failures()}. The threads are the experiment clock's
+ * ({@link ExperimentClock#newThread}), so a clock that must know every experiment thread sees them.
  */
 public final class ProtocolThreads {
     private static final Logger LOG = LoggerFactory.getLogger(ProtocolThreads.class);
+    private final ExperimentClock clock;
     private final List<Thread> threads = new CopyOnWriteArrayList<>();
     private final List<String> failures = new CopyOnWriteArrayList<>();
     private volatile boolean stopped;
+
+    /** Threads of the experiment clock {@code clock}. */
+    public ProtocolThreads(ExperimentClock clock) {
+        this.clock = java.util.Objects.requireNonNull(clock, "clock");
+    }
+
+    /** Plain daemon threads, for code outside an experiment (tests). */
+    public ProtocolThreads() {
+        this(ExperimentClock.wall());
+    }
 
     /** Starts {@code body} on a new daemon thread named {@code name}; refused after {@link #stopAll}. */
     public Thread start(String name, Runnable body) {
         if (stopped) {
             throw new IllegalStateException("the experiment is ending: no new protocol thread " + name);
         }
-        Thread t = new Thread(() -> {
+        Thread t = clock.newThread(name, () -> {
             try {
                 body.run();
             } catch (RuntimeException | Error e) {
@@ -33,7 +46,7 @@ public final class ProtocolThreads {
                     LOG.error("protocol thread {} died", name, e);
                 }
             }
-        }, name);
+        });
         t.setDaemon(true);
         threads.add(t);
         t.start();

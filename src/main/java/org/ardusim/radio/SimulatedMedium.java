@@ -9,14 +9,15 @@ import java.util.Objects;
 import java.util.Optional;
 import java.util.PriorityQueue;
 import java.util.SplittableRandom;
-import java.util.concurrent.locks.Condition;
 import java.util.concurrent.locks.ReentrantLock;
+import org.ardusim.time.ClockCondition;
+import org.ardusim.time.ExperimentClock;
 
 /**
  * The shared wireless medium of a simulation: one {@link Radio} per UAV, all on one channel.
  *
  * <h2>Exactness</h2>
- * Every frame gets a start and an end on the experiment {@link RadioClock}; every outcome is a
+ * Every frame gets a start and an end on the {@link ExperimentClock}; every outcome is a
  * function of those timestamps, the positions and the seeded streams, never of which thread ran
  * first. A send is registered as an <em>intent</em> to start at a known instant (now, the end of
  * this UAV's previous frame, the end of the busy medium, plus DIFS and backoff with DCF). Whoever
@@ -74,7 +75,7 @@ public final class SimulatedMedium implements AutoCloseable {
     private final int bufferBytes;
     private final long stageBytes;
     private final PositionSource positions;
-    private final RadioClock clock;
+    private final ExperimentClock clock;
     private final MediumObserver observer;
     private final Node[] nodes;
     private final SpatialGrid grid;
@@ -83,7 +84,7 @@ public final class SimulatedMedium implements AutoCloseable {
     private final PriorityQueue<Intent> intents = new PriorityQueue<>(INTENT_ORDER);
     /** When sleeping receivers have a frame due: served by the delivery thread. */
     private final PriorityQueue<Wake> wakes = new PriorityQueue<>(Comparator.comparingLong((Wake w) -> w.atNanos));
-    private final Condition deliveryReady = lock.newCondition();
+    private final ClockCondition deliveryReady;
     private long deliveryDeadlineNanos = Long.MAX_VALUE;
     private final Thread delivery;
     /** Frames in start order, kept while they can still matter for carrier sensing. */
@@ -99,15 +100,16 @@ public final class SimulatedMedium implements AutoCloseable {
      * @param positions where the UAVs are; may be null only for the UNRESTRICTED model
      * @param observer sees every frame and outcome ({@link MediumObserver#NONE} for none)
      */
-    public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, RadioClock clock,
+    public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, ExperimentClock clock,
             MediumObserver observer) {
         this(config, uavCount, positions, clock, observer, DEFAULT_MAX_SPEED_MPS);
     }
 
-    public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, RadioClock clock,
+    public SimulatedMedium(RadioConfig config, int uavCount, PositionSource positions, ExperimentClock clock,
             MediumObserver observer, double maxSpeedMps) {
         Objects.requireNonNull(config, "config");
         this.clock = Objects.requireNonNull(clock, "clock");
+        this.deliveryReady = clock.newCondition(lock);
         this.observer = observer == null ? MediumObserver.NONE : observer;
         if (uavCount < 1) {
             throw new IllegalArgumentException("a medium needs at least one UAV, got " + uavCount);
@@ -134,8 +136,7 @@ public final class SimulatedMedium implements AutoCloseable {
         this.grid = rangeLimited
                 ? new SpatialGrid(uavCount, maxRangeM + maxSpeedMps * GRID_REFRESH_NANOS / 1e9)
                 : null;
-        clock.onAdvance(this::wakeEveryone);
-        this.delivery = new Thread(this::deliveryLoop, "radio-medium-delivery");
+        this.delivery = clock.newThread("radio-medium-delivery", this::deliveryLoop);
         delivery.setDaemon(true);
         delivery.start();
     }
@@ -250,7 +251,7 @@ public final class SimulatedMedium implements AutoCloseable {
             long now = advance(clock.nanoTime());
             while (s.intent != null) { // another thread of the same UAV is sending: take turns
                 ensureOpen(s);
-                clock.awaitUntil(s.txReady, Long.MAX_VALUE);
+                s.txReady.awaitUntil(Long.MAX_VALUE);
                 now = advance(clock.nanoTime());
             }
             ensureOpen(s);
@@ -271,7 +272,7 @@ public final class SimulatedMedium implements AutoCloseable {
             try {
                 while (!in.committed) {
                     ensureOpen(s);
-                    clock.awaitUntil(s.txReady, in.timeNanos);
+                    s.txReady.awaitUntil(in.timeNanos);
                     advance(clock.nanoTime());
                 }
             } catch (InterruptedException | RadioClosedException e) {
@@ -525,7 +526,7 @@ public final class SimulatedMedium implements AutoCloseable {
                 }
                 r.rxWaiters++;
                 try {
-                    clock.awaitUntil(r.rxReady, deadline); // woken by the delivery thread when a frame is due
+                    r.rxReady.awaitUntil(deadline); // woken by the delivery thread when a frame is due
                 } finally {
                     r.rxWaiters--;
                 }
@@ -592,7 +593,7 @@ public final class SimulatedMedium implements AutoCloseable {
                 }
                 Wake head = wakes.peek();
                 deliveryDeadlineNanos = head == null ? Long.MAX_VALUE : head.atNanos;
-                clock.awaitUntil(deliveryReady, deliveryDeadlineNanos);
+                deliveryReady.awaitUntil(deliveryDeadlineNanos);
                 deliveryDeadlineNanos = Long.MIN_VALUE; // awake: nobody needs to signal
             }
         } catch (InterruptedException e) {
@@ -618,19 +619,6 @@ public final class SimulatedMedium implements AutoCloseable {
             n.closed = true;
             n.txReady.signalAll();
             n.rxReady.signalAll();
-        } finally {
-            lock.unlock();
-        }
-    }
-
-    private void wakeEveryone() {
-        lock.lock();
-        try {
-            for (Node n : nodes) {
-                n.txReady.signalAll();
-                n.rxReady.signalAll();
-            }
-            deliveryReady.signalAll();
         } finally {
             lock.unlock();
         }
@@ -731,8 +719,8 @@ public final class SimulatedMedium implements AutoCloseable {
 
     private final class Node {
         final int id;
-        final Condition txReady = lock.newCondition();
-        final Condition rxReady = lock.newCondition();
+        final ClockCondition txReady = clock.newCondition(lock);
+        final ClockCondition rxReady = clock.newCondition(lock);
         final SplittableRandom channelRandom;
         final SplittableRandom backoffRandom;
         final SimRadio radio = new SimRadio(this);

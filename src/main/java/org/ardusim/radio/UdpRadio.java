@@ -10,9 +10,9 @@ import java.time.Duration;
 import java.util.ArrayDeque;
 import java.util.Arrays;
 import java.util.Optional;
-import java.util.concurrent.TimeUnit;
-import java.util.concurrent.locks.Condition;
 import java.util.concurrent.locks.ReentrantLock;
+import org.ardusim.time.ClockCondition;
+import org.ardusim.time.ExperimentClock;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -22,7 +22,7 @@ import org.slf4j.LoggerFactory;
  * collisions, so only sent, potentially received (valid datagrams from other UAVs), dropped at a
  * full buffer, delivered, left in buffer and foreign datagrams are counted. The UAV's own
  * broadcasts, looped back by the network stack, are recognised by the sender id and ignored.
- * Waits are in wall time.
+ * Waits go through the UAV's experiment clock (wall time on a real UAV).
  */
 public final class UdpRadio implements Radio {
 
@@ -33,7 +33,8 @@ public final class UdpRadio implements Radio {
     private final InetSocketAddress target;
     private final Thread receiver;
     private final ReentrantLock lock = new ReentrantLock();
-    private final Condition arrived = lock.newCondition();
+    private final ExperimentClock clock;
+    private final ClockCondition arrived;
     private final ArrayDeque<byte[]> queue = new ArrayDeque<>();
     private long queuedBytes;
     private volatile boolean closed;
@@ -50,7 +51,14 @@ public final class UdpRadio implements Radio {
      * @throws UncheckedIOException when the socket cannot be opened or bound, naming address and port
      */
     public UdpRadio(UdpRadioConfig config) {
+        this(config, ExperimentClock.wall());
+    }
+
+    /** The same, its waits on {@code clock}. */
+    public UdpRadio(UdpRadioConfig config, ExperimentClock clock) {
         this.config = config;
+        this.clock = clock;
+        this.arrived = clock.newCondition(lock);
         this.target = new InetSocketAddress(config.broadcastAddress(), config.port());
         InetSocketAddress local = config.bindAddress() == null
                 ? new InetSocketAddress(config.port())
@@ -168,7 +176,8 @@ public final class UdpRadio implements Radio {
     private byte[] take(long timeoutNanos) throws InterruptedException {
         lock.lockInterruptibly();
         try {
-            long deadline = timeoutNanos == Long.MAX_VALUE ? Long.MAX_VALUE : System.nanoTime() + timeoutNanos;
+            long deadline = timeoutNanos == Long.MAX_VALUE ? Long.MAX_VALUE
+                    : ExperimentClock.saturatedAdd(clock.nanoTime(), timeoutNanos);
             while (true) {
                 byte[] p = dequeue();
                 if (p != null) {
@@ -177,15 +186,10 @@ public final class UdpRadio implements Radio {
                 if (closed) {
                     throw new RadioClosedException("UAV " + config.uavId() + ": radio is closed");
                 }
-                if (deadline == Long.MAX_VALUE) {
-                    arrived.await();
-                } else {
-                    long left = deadline - System.nanoTime();
-                    if (left <= 0) {
-                        return null;
-                    }
-                    arrived.await(left, TimeUnit.NANOSECONDS);
+                if (deadline != Long.MAX_VALUE && clock.nanoTime() >= deadline) {
+                    return null;
                 }
+                arrived.awaitUntil(deadline);
             }
         } finally {
             lock.unlock();

@@ -3,23 +3,25 @@ package org.ardusim.vehicle;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.locks.LockSupport;
+import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.net.NetServer;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
 /**
- * A fleet of embedded virtual ArduCopters in this JVM: N vehicles, one shared fixed-step physics loop (a thread
- * paced by the wall clock times the speed-up, or no thread at all in lockstep, where {@link #step(int)} advances
+ * A fleet of embedded virtual ArduCopters in this JVM: N vehicles, one shared fixed-step physics loop (a thread on
+ * the experiment clock: step k is due at the clock's start time + k·dt, and when the loop cannot keep up it lowers
+ * the clock's rate, see {@link PhysicsPacer}; or no thread at all in lockstep, where {@link #step(int)} advances
  * time) and one selector thread for every TCP port. {@link #close()} stops both threads and closes every socket.
  *
  * <pre>
- *   try (Fleet f = Fleet.start(FleetConfig.of(10))) { ... f.port(3) ... }
+ *   try (Fleet f = Fleet.start(FleetConfig.of(10), ExperimentClock.scaled(5))) { ... f.port(3) ... }
  * </pre>
  */
 public final class Fleet implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Fleet.class);
     private final FleetConfig config;
+    private final ExperimentClock clock;
     private final Vehicle[] vehicles;
     private final int[] ports;
     private final NetServer net;
@@ -36,9 +38,10 @@ public final class Fleet implements AutoCloseable {
     private long startWallNanos;
     private final long startupNanos;
 
-    private Fleet(FleetConfig c) throws IOException {
+    private Fleet(FleetConfig c, ExperimentClock clock) throws IOException {
         long t0 = System.nanoTime();
         this.config = c;
+        this.clock = java.util.Objects.requireNonNull(clock, "clock");
         this.dt = 1.0 / c.rateHz();
         this.vehicles = new Vehicle[c.count()];
         this.ports = new int[c.count()];
@@ -57,16 +60,31 @@ public final class Fleet implements AutoCloseable {
     }
 
     /**
-     * Creates the vehicles, binds every port and starts the threads.
+     * Creates the vehicles, binds every port and starts the threads; the physics loop on its own wall clock (a
+     * lockstep fleet needs no clock).
      * @throws IOException with a one-line message naming the port when one is in use
      */
     public static Fleet start(FleetConfig c) throws IOException {
-        Fleet f = new Fleet(c);
+        return start(c, ExperimentClock.wall());
+    }
+
+    /**
+     * Creates the vehicles, binds every port and starts the threads; the physics loop on {@code clock}, the
+     * experiment's (its speed-up is the fleet's).
+     * @throws IOException with a one-line message naming the port when one is in use
+     */
+    public static Fleet start(FleetConfig c, ExperimentClock clock) throws IOException {
+        Fleet f = new Fleet(c, clock);
         f.net.start();
         f.startWallNanos = System.nanoTime();
         if (!c.lockstep()) {
+            if (!clock.kind().followsWall()) {
+                f.close();
+                throw new IllegalArgumentException("a physics loop on its own thread needs a clock that flows, not "
+                        + clock.kind() + " (use lockstep)");
+            }
             f.running = true;
-            f.loop = new Thread(f::run, "ardusim-physics");
+            f.loop = clock.newThread("ardusim-physics", f::run);
             f.loop.setDaemon(true);
             f.loop.start();
         }
@@ -76,34 +94,41 @@ public final class Fleet implements AutoCloseable {
     }
 
     private void run() {
-        long periodNanos = Math.round(dt * 1e9 / config.speedup());
-        long base = System.nanoTime();
+        long stepNanos = Math.round(dt * 1e9);
+        PhysicsPacer pacer = new PhysicsPacer(clock, stepNanos);
+        long base = clock.nanoTime();
         long k = 0;
-        while (running) {
-            long s0 = System.nanoTime();
-            synchronized (stepLock) {
-                stepAll();
-            }
-            long s1 = System.nanoTime();
-            stepNanosTotal += s1 - s0;
-            k++;
-            long deadline = base + k * periodNanos;
-            long late = s1 - deadline;
-            if (late > 0) {
-                lateSteps++;
-                double ms = late / 1e6;
-                if (ms > worstOverrunMs) {
-                    worstOverrunMs = ms;
+        long slept = 0;
+        try {
+            while (running) {
+                long s0 = System.nanoTime();
+                synchronized (stepLock) {
+                    stepAll();
                 }
-                if (late > 1_000_000_000L) {
-                    // more than a second behind: stop trying to catch up
-                    base = s1 - k * periodNanos;
+                long s1 = System.nanoTime();
+                stepNanosTotal += s1 - s0;
+                k++;
+                long due = base + k * stepNanos;
+                long late = clock.nanoTime() - due;
+                if (late > 0) {
+                    lateSteps++;
+                    double ms = clock.wallNanosFor(late) / 1e6;
+                    if (ms > worstOverrunMs) {
+                        worstOverrunMs = ms;
+                    }
+                    if (late > clock.rate() * 1e9) {
+                        // more than a wall second behind (a stall): stop trying to catch up
+                        base += late;
+                        due += late;
+                    }
                 }
+                pacer.stepped(s1, stepNanos, late, slept);
+                long z0 = System.nanoTime();
+                clock.sleepUntil(due);
+                slept = System.nanoTime() - z0;
             }
-            long wait;
-            while (running && (wait = deadline - System.nanoTime()) > 0) {
-                LockSupport.parkNanos(wait);
-            }
+        } catch (InterruptedException e) {
+            // close(): the loop ends
         }
     }
 
@@ -209,7 +234,7 @@ public final class Fleet implements AutoCloseable {
         closed = true;
         running = false;
         if (loop != null) {
-            LockSupport.unpark(loop);
+            loop.interrupt();
             try {
                 loop.join(5000);
             } catch (InterruptedException e) {

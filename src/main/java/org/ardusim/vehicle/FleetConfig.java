@@ -6,12 +6,13 @@ import java.util.List;
 /**
  * How to start a fleet. Vehicle i listens on {@code host:(basePort + 10·i)} (basePort 0: an ephemeral port each,
  * for tests), is MAVLink system i+1 and boots at {@code homes.get(i)} (the last home repeats). {@code rateHz} is the
- * physics rate; {@code speedup} the factor over wall time (ignored in lockstep, where only {@link Fleet#step} moves
+ * physics rate (the speed-up is the experiment clock's, given to
+ * {@link Fleet#start(FleetConfig, org.ardusim.time.ExperimentClock)}; in lockstep only {@link Fleet#step} moves
  * time); {@code gpsLockDelayS} the simulated time before the vehicle is ready to arm (its boot stages, see
  * {@link BootSequence}, end there: EKF using GPS, pre-arm checks passing), as SITL after about 42 s.
  */
-public record FleetConfig(int count, String host, int basePort, List<Home> homes, double rateHz, double speedup,
-                          boolean lockstep, double gpsLockDelayS, long seed) {
+public record FleetConfig(int count, String host, int basePort, List<Home> homes, double rateHz, boolean lockstep,
+                          double gpsLockDelayS, long seed) {
     public FleetConfig {
         if (count < 1 || count > 10_000) {
             throw new IllegalArgumentException("count must be 1..10000: " + count);
@@ -23,9 +24,6 @@ public record FleetConfig(int count, String host, int basePort, List<Home> homes
         if (!(rateHz >= 10 && rateHz <= 1000)) {
             throw new IllegalArgumentException("physics rate must be 10..1000 Hz: " + rateHz);
         }
-        if (!(speedup > 0 && speedup <= 1000)) {
-            throw new IllegalArgumentException("speed-up must be > 0 and at most 1000: " + speedup);
-        }
         if (homes == null || homes.isEmpty()) {
             homes = List.of(Home.DEFAULT);
         }
@@ -33,35 +31,31 @@ public record FleetConfig(int count, String host, int basePort, List<Home> homes
     }
 
     public static FleetConfig of(int count) {
-        return new FleetConfig(count, "127.0.0.1", 5760, List.of(Home.DEFAULT), 100, 1, false, 2.0, 1);
+        return new FleetConfig(count, "127.0.0.1", 5760, List.of(Home.DEFAULT), 100, false, 2.0, 1);
     }
 
     public FleetConfig withBasePort(int p) {
-        return new FleetConfig(count, host, p, homes, rateHz, speedup, lockstep, gpsLockDelayS, seed);
-    }
-
-    public FleetConfig withSpeedup(double s) {
-        return new FleetConfig(count, host, basePort, homes, rateHz, s, lockstep, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, p, homes, rateHz, lockstep, gpsLockDelayS, seed);
     }
 
     public FleetConfig withLockstep(boolean l) {
-        return new FleetConfig(count, host, basePort, homes, rateHz, speedup, l, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, basePort, homes, rateHz, l, gpsLockDelayS, seed);
     }
 
     public FleetConfig withHomes(List<Home> h) {
-        return new FleetConfig(count, host, basePort, h, rateHz, speedup, lockstep, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, basePort, h, rateHz, lockstep, gpsLockDelayS, seed);
     }
 
     public FleetConfig withRateHz(double r) {
-        return new FleetConfig(count, host, basePort, homes, r, speedup, lockstep, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, basePort, homes, r, lockstep, gpsLockDelayS, seed);
     }
 
     public FleetConfig withGpsLockDelayS(double d) {
-        return new FleetConfig(count, host, basePort, homes, rateHz, speedup, lockstep, d, seed);
+        return new FleetConfig(count, host, basePort, homes, rateHz, lockstep, d, seed);
     }
 
     public FleetConfig withSeed(long s) {
-        return new FleetConfig(count, host, basePort, homes, rateHz, speedup, lockstep, gpsLockDelayS, s);
+        return new FleetConfig(count, host, basePort, homes, rateHz, lockstep, gpsLockDelayS, s);
     }
 
     /** Homes on a line eastward, {@code spacingM} apart, starting at {@code first}. */

@@ -1,5 +1,6 @@
 package org.ardusim.arch;
 
+import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.classes;
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
 
 import com.tngtech.archunit.core.domain.JavaClasses;
@@ -9,15 +10,16 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * Dependencies point one way (DESIGN.md): gui/cli on top, mavlink at the bottom, nothing imports gui.
+ * Dependencies point one way (DESIGN.md): gui/cli on top, mavlink and the experiment clock ({@code time}) at the
+ * bottom, nothing imports gui.
  * The mission package has its own, stricter rule in {@code MissionDependenciesTest}.
  */
 class LayeringTest {
-    private static JavaClasses classes;
+    private static JavaClasses production;
 
     @BeforeAll
     static void importProductionClasses() {
-        classes = new ClassFileImporter()
+        production = new ClassFileImporter()
                 .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
                 .importPackages("org.ardusim");
     }
@@ -26,7 +28,15 @@ class LayeringTest {
         noClasses().that().resideInAPackage(pkg + "..")
                 .should().dependOnClassesThat().resideInAnyPackage(forbidden)
                 .allowEmptyShould(true)
-                .check(classes);
+                .check(production);
+    }
+
+    /** The experiment clock is the bottom of the graph: every layer may use it, it uses only the JDK. */
+    @Test
+    void timeKnowsNothingElseOfArduSim() {
+        classes().that().resideInAPackage("org.ardusim.time..")
+                .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.time..", "java..")
+                .check(production);
     }
 
     @Test
@@ -80,7 +90,7 @@ class LayeringTest {
                 .and().haveNameNotMatching("org\\.ardusim\\.cli\\.GuiCommand(\\$.*)?")
                 .should().dependOnClassesThat().resideInAPackage("org.ardusim.gui..")
                 .allowEmptyShould(true)
-                .check(classes);
+                .check(production);
     }
 
     @Test
@@ -96,6 +106,6 @@ class LayeringTest {
         noClasses().that().resideOutsideOfPackages("org.ardusim.gui..", "org.ardusim.cli..")
                 .should().dependOnClassesThat().resideInAPackage("org.ardusim.gui..")
                 .allowEmptyShould(true)
-                .check(classes);
+                .check(production);
     }
 }

@@ -636,6 +636,29 @@ class ControllerTest {
     }
 
     @Test
+    void blockingWaitsCountTheLoopsExperimentTimeNotTheWallClocks() throws Exception {
+        org.ardusim.time.ManualClock clock = (org.ardusim.time.ManualClock) loop.clock();
+        CompletableFuture<Boolean> ready = new CompletableFuture<>();
+        Thread protocol = new Thread(() -> ready.complete(c.awaitReady(Duration.ofSeconds(2))));
+        protocol.start();
+        assertThat(clock.awaitWaiters(1, Duration.ofSeconds(5))).as("the protocol thread waits on the clock").isTrue();
+        loop.advanceMillis(1999);
+        assertThat(clock.awaitWaiters(1, Duration.ofSeconds(5))).isTrue();
+        assertThat(ready).as("2 s of experiment time have not passed").isNotDone();
+        loop.advanceMillis(1);
+        assertThat(ready.get(5, java.util.concurrent.TimeUnit.SECONDS)).as("timed out in experiment time").isFalse();
+        protocol.join(5000);
+
+        CompletableFuture<Boolean> later = new CompletableFuture<>();
+        Thread second = new Thread(() -> later.complete(c.awaitReady(Duration.ofHours(1))));
+        second.start();
+        assertThat(clock.awaitWaiters(1, Duration.ofSeconds(5))).isTrue();
+        connect();   // heartbeat and position: the future completes on the loop and wakes the waiter
+        assertThat(later.get(5, java.util.concurrent.TimeUnit.SECONDS)).isTrue();
+        second.join(5000);
+    }
+
+    @Test
     void missedHeartbeatsMarkTheLinkLostAndFailEverythingPending() {
         connect();
         CompletableFuture<CommandResult> a = c.setSpeedAsync(5);

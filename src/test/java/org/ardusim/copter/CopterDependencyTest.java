@@ -8,19 +8,22 @@ import com.tngtech.archunit.junit.AnalyzeClasses;
 import com.tngtech.archunit.junit.ArchTest;
 import com.tngtech.archunit.lang.ArchRule;
 
-/** copter → link → mavlink (copter may use mission geodesy); sitl → link/mavlink; nobody here sees vehicle. */
+/**
+ * copter → link → mavlink (copter may use mission geodesy; both the experiment clock); sitl → link/mavlink; nobody
+ * here sees vehicle.
+ */
 @AnalyzeClasses(packages = {"org.ardusim.copter", "org.ardusim.link", "org.ardusim.sitl"},
         importOptions = ImportOption.DoNotIncludeTests.class)
 class CopterDependencyTest {
     @ArchTest
-    static final ArchRule linkUsesOnlyMavlink = classes().that().resideInAPackage("org.ardusim.link..")
+    static final ArchRule linkUsesOnlyMavlinkAndTheClock = classes().that().resideInAPackage("org.ardusim.link..")
             .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.link..", "org.ardusim.mavlink..",
-                    "java..", "org.slf4j..", "com.fazecast.jSerialComm..");   // SerialLink (DESIGN: link/ owns serial)
+                    "org.ardusim.time..", "java..", "org.slf4j..", "com.fazecast.jSerialComm..");   // SerialLink (DESIGN: link/ owns serial)
 
     @ArchTest
     static final ArchRule copterUsesLinkMavlinkAndGeodesy = classes().that().resideInAPackage("org.ardusim.copter..")
             .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.copter..", "org.ardusim.link..",
-                    "org.ardusim.mavlink..", "org.ardusim.mission..", "java..", "org.slf4j..");
+                    "org.ardusim.mavlink..", "org.ardusim.mission..", "org.ardusim.time..", "java..", "org.slf4j..");
 
     @ArchTest
     static final ArchRule sitlUsesLinkAndMavlink = classes().that().resideInAPackage("org.ardusim.sitl..")

@@ -14,6 +14,7 @@ import org.ardusim.mavlink.CopterMode;
 import org.ardusim.mission.MissionItem;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
+import org.ardusim.time.ExperimentClock;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -30,7 +31,7 @@ class FleetIntegrationTest {
 
     @BeforeAll
     void startFleet() throws Exception {
-        fleet = Fleet.start(FleetConfig.of(4).withBasePort(0).withSpeedup(10).withGpsLockDelayS(0));
+        fleet = Fleet.start(FleetConfig.of(4).withBasePort(0).withGpsLockDelayS(0), ExperimentClock.scaled(10));
         loop = new NioLoop("test-link-loop");
     }
 
@@ -196,7 +197,8 @@ class FleetIntegrationTest {
 
     @Test
     void readinessWaitsForTheEmbeddedVehicleGpsLockThenArmingWorks() throws Exception {
-        try (Fleet late = Fleet.start(FleetConfig.of(1).withBasePort(0).withSpeedup(10).withGpsLockDelayS(20));
+        try (Fleet late = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(20),
+                ExperimentClock.scaled(10));
              Controller c = new Controller(TcpClientLink.localhost(loop, late.port(0)),
                      ControllerConfig.defaults(0)).start()) {
             assertThat(c.awaitLinkUp(READY)).isTrue();
@@ -232,7 +234,7 @@ class FleetIntegrationTest {
 
     @Test
     void vehicleStoppedMidCommandFailsWithLinkLostThenReconnects() throws Exception {
-        Fleet one = Fleet.start(FleetConfig.of(1).withBasePort(0).withSpeedup(5).withGpsLockDelayS(0));
+        Fleet one = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0), ExperimentClock.scaled(5));
         int port = one.port(0);
         try (Controller c = connect(one, 0)) {
             List<String> lost = new CopyOnWriteArrayList<>();

@@ -17,6 +17,7 @@ import org.ardusim.mavlink.CopterMode;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
+import org.ardusim.time.ExperimentClock;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 
@@ -39,8 +40,8 @@ class SwarmTest {
         List<Controller> controllers = new ArrayList<>();
         List<CompletableFuture<CommandResult>> flights = new ArrayList<>();
         List<String> failures = new ArrayList<>();
-        try (Fleet fleet = Fleet.start(FleetConfig.of(N).withBasePort(0).withSpeedup(SPEEDUP).withGpsLockDelayS(0)
-                .withHomes(FleetConfig.line(Home.DEFAULT, N, 8)));
+        try (Fleet fleet = Fleet.start(FleetConfig.of(N).withBasePort(0).withGpsLockDelayS(0)
+                .withHomes(FleetConfig.line(Home.DEFAULT, N, 8)), ExperimentClock.scaled(SPEEDUP));
              NioLoop loop = new NioLoop("swarm-link-loop")) {
             for (int i = 0; i < N; i++) {
                 Controller c = new Controller(TcpClientLink.localhost(loop, fleet.port(i)),

@@ -27,10 +27,10 @@ class ExperimentDependenciesTest {
     }
 
     @Test
-    void theConfigurationUsesOnlyMissionsGsonAndTheJdk() {
+    void theConfigurationUsesOnlyMissionsTheClockGsonAndTheJdk() {
         classes().that().resideInAPackage("org.ardusim.experiment.config..")
                 .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.experiment.config..",
-                        "org.ardusim.mission..", "com.google.gson..", "java..")
+                        "org.ardusim.mission..", "org.ardusim.time..", "com.google.gson..", "java..")
                 .check(EXPERIMENT);
     }
 

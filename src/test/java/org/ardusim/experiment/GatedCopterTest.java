@@ -13,13 +13,15 @@ import org.ardusim.link.TcpClientLink;
 import org.ardusim.mavlink.CopterMode;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
+import org.ardusim.time.ExperimentClock;
 import org.junit.jupiter.api.Test;
 
 /** The real UAV's protocol-facing copter over a real Controller and embedded vehicle: open, then closed. */
 class GatedCopterTest {
     @Test
     void onceClosedItRefusesFlightCommandsButStillReads() throws Exception {
-        try (Fleet fleet = Fleet.start(FleetConfig.of(1).withBasePort(0).withSpeedup(5).withGpsLockDelayS(0));
+        try (Fleet fleet = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0),
+                ExperimentClock.scaled(5));
              NioLoop loop = new NioLoop("test-link-loop");
              Controller c = new Controller(TcpClientLink.localhost(loop, fleet.port(0)), ControllerConfig.defaults(0))
                      .start()) {

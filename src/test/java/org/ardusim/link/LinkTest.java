@@ -1,6 +1,7 @@
 package org.ardusim.link;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.io.InputStream;
 import java.io.OutputStream;
@@ -14,6 +15,8 @@ import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
+import org.ardusim.time.ExperimentClock;
+import org.ardusim.time.ManualClock;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 
@@ -101,6 +104,31 @@ class LinkTest {
             assertThat(timer.get(5, TimeUnit.SECONDS)).isEqualTo("test-nio");
             assertThat(loop.inLoop()).isFalse();
         }
+    }
+
+    @Test
+    void nioLoopTimersRunOnTheExperimentClockItIsGiven() throws Exception {
+        ExperimentClock clock = ExperimentClock.scaled(10);
+        try (NioLoop loop = new NioLoop("test-nio-clock", clock)) {
+            assertThat(loop.clock()).isSameAs(clock);
+            long wall0 = System.nanoTime();
+            long due = loop.nanoTime() + 1_000_000_000L;
+            CompletableFuture<Long> firedAt = new CompletableFuture<>();
+            loop.schedule(() -> firedAt.complete(clock.nanoTime()), 1_000_000_000L);
+            assertThat(firedAt.get(10, TimeUnit.SECONDS)).as("1 s of experiment time later")
+                    .isGreaterThanOrEqualTo(due);
+            assertThat(System.nanoTime() - wall0).as("1 s at ×10: at least 0.1 s of wall time")
+                    .isGreaterThanOrEqualTo(100_000_000L);
+        }
+        assertThatThrownBy(() -> new NioLoop("test-nio-manual", new ManualClock()))
+                .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("MANUAL");
+    }
+
+    @Test
+    void manualLoopTimeIsItsManualClocks() {
+        ManualLoop loop = new ManualLoop();
+        loop.advanceMillis(250);
+        assertThat(loop.clock().nanoTime()).isEqualTo(250_000_000L).isEqualTo(loop.nanoTime());
     }
 
     @Test

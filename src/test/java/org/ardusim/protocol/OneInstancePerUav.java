@@ -15,7 +15,7 @@ import org.ardusim.radio.Radio;
 import org.ardusim.radio.RadioConfig;
 import org.ardusim.radio.RadioFactory;
 import org.ardusim.radio.SimulatedMedium;
-import org.ardusim.radio.SystemRadioClock;
+import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
@@ -23,7 +23,8 @@ import org.ardusim.vehicle.Home;
 /**
  * What a protocol test needs to run one protocol instance per UAV, as on real multicopters: embedded vehicles at
  * the given homes, a ready and GPS-locked Controller on each (local metres from a common origin, as the real
- * runner sets at setup), a simulated medium for the radios, and the experiment clock. Close stops all of it.
+ * runner sets at setup), a simulated medium for the radios, and one experiment clock for all of them, as the runner
+ * hands down. Close stops all of it.
  */
 public final class OneInstancePerUav implements AutoCloseable {
     private final Fleet fleet;
@@ -35,11 +36,11 @@ public final class OneInstancePerUav implements AutoCloseable {
     private OneInstancePerUav(List<Home> homes, double originLat, double originLon, double speedup)
             throws IOException {
         int n = homes.size();
-        fleet = Fleet.start(FleetConfig.of(n).withBasePort(0).withSpeedup(speedup).withGpsLockDelayS(0)
-                .withHomes(homes));
-        loop = new NioLoop("test-instances-link");
-        medium = RadioFactory.simulated(RadioConfig.defaults(), n, (u, out) -> { }, new SystemRadioClock(speedup));
-        clock = Clock.system(speedup);
+        ExperimentClock experiment = ExperimentClock.scaled(speedup);
+        fleet = Fleet.start(FleetConfig.of(n).withBasePort(0).withGpsLockDelayS(0).withHomes(homes), experiment);
+        loop = new NioLoop("test-instances-link", experiment);
+        medium = RadioFactory.simulated(RadioConfig.defaults(), n, (u, out) -> { }, experiment);
+        clock = Clock.of(experiment);
         for (int i = 0; i < n; i++) {
             Controller c = new Controller(TcpClientLink.localhost(loop, fleet.port(i)),
                     ControllerConfig.defaults(i).withOrigin(originLat, originLon)).start();

@@ -10,12 +10,13 @@ import org.junit.jupiter.api.Test;
 class RadioPackageIndependenceTest {
 
     @Test
-    void theRadioPackageDependsOnlyOnTheJdkAndSlf4j() {
+    void theRadioPackageDependsOnlyOnTheJdkSlf4jAndTheExperimentClock() {
         JavaClasses radio = new ClassFileImporter()
                 .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
                 .importPackages("org.ardusim.radio");
         classes().that().resideInAPackage("org.ardusim.radio..")
-                .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.radio..", "java..", "org.slf4j..")
+                .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.radio..", "java..", "org.slf4j..",
+                        "org.ardusim.time..")
                 .check(radio);
     }
 }

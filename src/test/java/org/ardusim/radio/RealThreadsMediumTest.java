@@ -11,6 +11,7 @@ import java.util.Set;
 import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.locks.LockSupport;
+import org.ardusim.time.ExperimentClock;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 
@@ -30,7 +31,7 @@ class RealThreadsMediumTest {
 
     @Test
     void fiftyUavsReportCarrierSenseAndCollisionRatesEqualToAnOfflineRecomputation() throws Exception {
-        SystemRadioClock clock = new SystemRadioClock();
+        ExperimentClock clock = ExperimentClock.wall();
         Recorder log = new Recorder();
         // buffers large enough that even a receiver thread starved for minutes drops nothing, so that
         // every outcome is decided by timing alone and can be recomputed from the intervals

@@ -7,6 +7,7 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
+import org.ardusim.time.ManualClock;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -19,7 +20,7 @@ class SimulatedMediumTest {
     private static final long US = 1_000;
     private static final long AIR_705 = 1_052 * US;
 
-    private final ManualRadioClock clock = new ManualRadioClock();
+    private final ManualClock clock = new ManualClock();
     private final Recorder log = new Recorder();
     private final List<SimulatedMedium> media = new ArrayList<>();
 
@@ -438,7 +439,7 @@ class SimulatedMediumTest {
     void theSameSeedAndTimesReplayTheSameOutcomes() throws Exception {
         List<List<Recorder.Rx>> runs = new ArrayList<>();
         for (int run = 0; run < 2; run++) {
-            ManualRadioClock c = new ManualRadioClock();
+            ManualClock c = new ManualClock();
             Recorder rec = new Recorder();
             double[][] where = onXAxis(0, 400, 800, 1200);
             try (SimulatedMedium m = new SimulatedMedium(RadioConfig.defaults().withChannel("WIFI_80211A", 0)
@@ -459,7 +460,7 @@ class SimulatedMediumTest {
         // Receiver 2's outcomes must not depend on whether receiver 1 is in range (and so draws).
         List<List<ReceptionOutcome>> atTwo = new ArrayList<>();
         for (double x1 : new double[] {5000, 300}) {
-            ManualRadioClock c = new ManualRadioClock();
+            ManualClock c = new ManualClock();
             Recorder rec = new Recorder();
             double[][] where = onXAxis(0, x1, 1000);
             try (SimulatedMedium m = new SimulatedMedium(
@@ -507,12 +508,6 @@ class SimulatedMediumTest {
             assertThatThrownBy(() -> m.radio(4)).isInstanceOf(IllegalArgumentException.class)
                     .hasMessageContaining("UAV 4");
         }
-    }
-
-    @Test
-    void aSpedUpSystemClockNeedsAPositiveFactor() {
-        assertThatThrownBy(() -> new SystemRadioClock(0)).isInstanceOf(IllegalArgumentException.class);
-        assertThat(new SystemRadioClock(10).speedUp()).isEqualTo(10.0);
     }
 
     @Test

@@ -11,6 +11,7 @@ import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import org.ardusim.time.ExperimentClock;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -57,8 +58,8 @@ class ConformanceTest {
         try (FleetHarness h = new FleetHarness()) {
             // the harness waits for the port; the vehicle boots once the harness is up, so it meets it booting
             awaitLine(out.toPath(), "embedded vehicle on port", p);
-            h.fleet = Fleet.start(FleetConfig.of(1).withBasePort(port).withSpeedup(SPEEDUP)
-                    .withGpsLockDelayS(READY_DELAY_S));
+            h.fleet = Fleet.start(FleetConfig.of(1).withBasePort(port)
+                    .withGpsLockDelayS(READY_DELAY_S), ExperimentClock.scaled(SPEEDUP));
             boolean done = p.waitFor(sitl != null ? 900 : 300, TimeUnit.SECONDS);
             if (!done) {
                 p.destroyForcibly().waitFor(10, TimeUnit.SECONDS);

@@ -15,6 +15,7 @@ import org.ardusim.mavlink.MavModeFlag;
 import org.ardusim.mavlink.MavResult;
 import org.ardusim.mavlink.messages.GlobalPositionInt;
 import org.ardusim.mavlink.messages.RequestDataStream;
+import org.ardusim.time.ExperimentClock;
 
 /** Starts fleets on ephemeral ports, opens test GCS links, and checks that nothing is left running afterwards. */
 final class FleetHarness implements AutoCloseable {
@@ -26,6 +27,8 @@ final class FleetHarness implements AutoCloseable {
     private final Set<String> threadsBefore = threadNames();
     private final List<AutoCloseable> open = new ArrayList<>();
     Fleet fleet;
+    /** The clock of the last fleet started. */
+    ExperimentClock clock;
 
     Fleet start(int count, double speedup) throws IOException {
         return start(count, speedup, 0.5);
@@ -33,7 +36,8 @@ final class FleetHarness implements AutoCloseable {
 
     /** A fleet whose vehicles become ready to arm {@code readyDelayS} (vehicle time) after boot. */
     Fleet start(int count, double speedup, double readyDelayS) throws IOException {
-        fleet = Fleet.start(FleetConfig.of(count).withBasePort(0).withSpeedup(speedup).withGpsLockDelayS(readyDelayS));
+        clock = ExperimentClock.scaled(speedup);
+        fleet = Fleet.start(FleetConfig.of(count).withBasePort(0).withGpsLockDelayS(readyDelayS), clock);
         open.add(fleet);
         return fleet;
     }

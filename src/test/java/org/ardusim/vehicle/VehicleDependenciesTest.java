@@ -7,7 +7,7 @@ import com.tngtech.archunit.core.importer.ClassFileImporter;
 import com.tngtech.archunit.core.importer.ImportOption;
 import org.junit.jupiter.api.Test;
 
-/** The vehicle package may use only org.ardusim.mavlink, the JDK and SLF4J. */
+/** The vehicle package may use only org.ardusim.mavlink, the experiment clock (org.ardusim.time), the JDK and SLF4J. */
 class VehicleDependenciesTest {
     @Test
     void vehicleDependsOnlyOnMavlinkJdkAndSlf4j() {
@@ -15,7 +15,7 @@ class VehicleDependenciesTest {
                 .importPackages("org.ardusim.vehicle");
         classes().that().resideInAPackage("org.ardusim.vehicle..")
                 .should().onlyDependOnClassesThat().resideInAnyPackage("org.ardusim.vehicle..", "org.ardusim.mavlink..",
-                        "java..", "javax..", "org.slf4j..", "jdk.internal..", "")
+                        "org.ardusim.time..", "java..", "javax..", "org.slf4j..", "jdk.internal..", "")
                 .check(main);
     }
 }

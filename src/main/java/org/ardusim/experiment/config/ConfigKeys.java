@@ -16,6 +16,7 @@ import java.util.Optional;
 import org.ardusim.mission.MissionEnd;
 import org.ardusim.mission.MissionOptions;
 import org.ardusim.mission.YawBehavior;
+import org.ardusim.time.ExperimentClock;
 
 /**
  * Every configuration key, declared once, in file order: the single source of the defaults, ranges, units and
@@ -38,8 +39,9 @@ public final class ConfigKeys {
     public static final ConfigKey UAVS_FLIGHT_SPEED = number("uavs.flightSpeedMps", 10, 0, false, 50, true, "m/s",
             "horizontal cruise speed of every vehicle (its WPNAV_SPEED) and the speed protocols fly at");
     public static final ConfigKey UAVS_READY_TIMEOUT = number("uavs.readyTimeoutS", 120, 0, false, 3600, true, "s",
-            "longest wall-clock wait, after the UAVs connect, until every one says it is ready to arm (pre-arm "
-                    + "checks passing, EKF using GPS, 3-D fix); ArduCopter SITL needs about 30 s of its own time");
+            "longest wait in experiment time (the vehicles' own: wall time × speed-up), after the UAVs connect, "
+                    + "until every one says it is ready to arm (pre-arm checks passing, EKF using GPS, 3-D fix); "
+                    + "ArduCopter SITL needs about 30 s of its own time");
 
     public static final ConfigKey UAVS_BASE_PORT = integer("uavs.basePort", 5760, 0, 65535, "",
             "TCP port of UAV 0's flight controller (UAV i on basePort + 10·i, as SITL instance i); when a port of "
@@ -115,9 +117,11 @@ public final class ConfigKeys {
     public static final ConfigKey WIND_DIRECTION = number("wind.directionDeg", 0, 0, true, 360, false, "deg",
             "direction the wind blows from, clockwise from north (ArduPilot SIM_WIND_DIR)");
 
-    public static final ConfigKey SIM_SPEEDUP = number("simulation.speedup", 1, 0, false, 100, true, "×",
-            "simulated seconds per wall-clock second: the embedded vehicles' physics, SITL's --speedup, and the "
-                    + "experiment clock protocols read (which slows with the vehicles when the machine cannot keep up)");
+    public static final ConfigKey SIM_SPEEDUP = number("simulation.speedup", 1, 0, false,
+            ExperimentClock.MAX_SPEEDUP, true, "×",
+            "simulated seconds per wall-clock second of the run's one experiment clock: the embedded vehicles' "
+                    + "physics, SITL's --speedup, the Controllers' timeouts, the radio and the protocols (it slows "
+                    + "with the vehicles when the machine cannot keep up)");
     public static final ConfigKey SIM_PHYSICS_RATE = integer("simulation.physicsRateHz", 100, 10, 1000, "Hz",
             "steps per simulated second of the embedded vehicles' shared physics loop");
     public static final ConfigKey SIM_SEED = longKey("simulation.seed", 1,

@@ -5,6 +5,7 @@
  * {@link org.ardusim.experiment.config.ConfigDocs}. Problems are one-line messages naming the key
  * ({@link org.ardusim.experiment.config.ConfigException}).
  *
- * <p>May import: {@code org.ardusim.mission} (mission options and geodesy types), Gson and the JDK.
+ * <p>May import: {@code org.ardusim.mission} (mission options and geodesy types), {@code org.ardusim.time} (the one
+ * speed-up limit), Gson and the JDK.
  */
 package org.ardusim.experiment.config;

@@ -58,7 +58,12 @@ public final class LoadTestProtocol implements Protocol {
     private static final Logger LOG = LoggerFactory.getLogger("protocol.loadtest");
     private static final Set<String> KNOWN = Set.of("packetsPerS", "packetBytes", "altitudeM", "speedMps",
             "lengthM", "headingDeg", "markM", "reference", "receive");
-    private static final long OBSERVE_WALL_NANOS = 10_000_000;   // 100 Hz observer: < 10 ms timestamp error
+    /**
+     * Experiment time between two looks of the observer: a quarter of the 200 ms position interval, so it sees
+     * every sample; a crossing's time comes from the samples' own timestamps, not from when they were looked at.
+     */
+    private static final Duration OBSERVE_PERIOD = Duration.ofMillis(50);
+    private static final long WALL_SECOND_NANOS = 1_000_000_000L;
 
     /** Where one UAV is. */
     public enum Phase { WAITING, REFERENCE, TAKING_OFF, STRAIGHT, LANDING, DONE, FAILED }
@@ -74,7 +79,6 @@ public final class LoadTestProtocol implements Protocol {
     private boolean receive = true;
 
     private double[] marksM;
-    private double speedup = 1;
     private int uavCount;
     private GeoPoint[] origin;
     private GeoPoint[] destination;
@@ -134,7 +138,6 @@ public final class LoadTestProtocol implements Protocol {
     @Override
     public void initialize(ExperimentInfo info) {
         uavCount = info.uavCount();
-        speedup = info.speedup();
         origin = new GeoPoint[uavCount];
         destination = new GeoPoint[uavCount];
         frame = new LocalFrame[uavCount];
@@ -243,7 +246,7 @@ public final class LoadTestProtocol implements Protocol {
         copters.set(uav.uavId(), uav.copter());
         startObserver(uav);
         if (sampling.compareAndSet(false, true)) {
-            uav.startThread("resources", () -> sampleResources(uav.clock()));
+            uav.startThread("resources", this::sampleResources);
         }
         AtomicBoolean talking = new AtomicBoolean(true);
         startTraffic(uav, talking);
@@ -301,8 +304,7 @@ public final class LoadTestProtocol implements Protocol {
             return null;
         }
         double expectedS = marksM[marksM.length - 1] / speedMps;
-        long wallMs = (long) ((3 * expectedS + 120) * 1000 / speedup);
-        if (!awaitMarks(t, wallMs)) {
+        if (!t.awaitAll(uav.clock(), Duration.ofMillis((long) ((3 * expectedS + 120) * 1000)))) {
             fail(uav, "did not pass every mark within " + Math.round(3 * expectedS + 120) + " s");
             return null;
         }
@@ -327,18 +329,6 @@ public final class LoadTestProtocol implements Protocol {
         }
     }
 
-    private static boolean awaitMarks(MarkTracker t, long wallMs) throws InterruptedException {
-        long end = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(wallMs);
-        while (!t.passedAll()) {
-            long left = end - System.nanoTime();
-            if (left <= 0) {
-                return false;
-            }
-            t.awaitAll(left);
-        }
-        return true;
-    }
-
     private void fail(UavContext uav, String why) {
         if (Thread.currentThread().isInterrupted()) {
             return;
@@ -354,30 +344,31 @@ public final class LoadTestProtocol implements Protocol {
         }
     }
 
-    /** One thread for all UAVs: new position samples → mark crossings. */
+    /**
+     * One thread for all UAVs: new position samples → mark crossings, each sample at the experiment time its
+     * Controller received it ({@link Telemetry#positionNanos()}, the same clock).
+     */
     private void observe(Clock clock) {
-        Duration period = Duration.ofNanos(Math.max(1, (long) (OBSERVE_WALL_NANOS * speedup)));
         try {
             while (!Thread.currentThread().isInterrupted()) {
-                long now = clock.nanoTime();
                 MarkTracker ref = referenceTracker;
                 if (ref != null && !ref.passedAll()) {
-                    feed(ref, 0, now);
+                    feed(ref, 0);
                 }
                 for (int i = 0; i < uavCount; i++) {
                     MarkTracker t = trackers.get(i);
                     if (t != null && !t.passedAll()) {
-                        feed(t, i, now);
+                        feed(t, i);
                     }
                 }
-                clock.sleep(period);
+                clock.sleep(OBSERVE_PERIOD);
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
     }
 
-    private void feed(MarkTracker t, int id, long now) {
+    private void feed(MarkTracker t, int id) {
         Copter c = copters.get(id);
         if (c == null) {
             return;
@@ -386,7 +377,7 @@ public final class LoadTestProtocol implements Protocol {
         if (!tm.hasPosition()) {
             return;
         }
-        t.sample(tm.positionNanos(), alongM(id, tm.latitudeDeg(), tm.longitudeDeg()), now);
+        t.sample(tm.positionNanos(), alongM(id, tm.latitudeDeg(), tm.longitudeDeg()), tm.positionNanos());
     }
 
     /** Distance of a position along UAV {@code id}'s path (projection on the path direction). */
@@ -447,16 +438,21 @@ public final class LoadTestProtocol implements Protocol {
         }
     }
 
-    /** Once a second of wall time, from the start of the test to its end. */
-    private void sampleResources(Clock clock) {
-        long startNanos = clock.nanoTime();
-        Duration second = Duration.ofNanos((long) (1e9 * speedup));
+    /**
+     * Once a second of wall time, from the start of the test to its end: the process's CPU and memory are a wall-time
+     * measurement, so this thread alone paces itself on the wall clock, not the experiment's (it decides nothing).
+     */
+    private void sampleResources() {
+        long startNanos = System.nanoTime();
         long next = startNanos;
         try {
             while (!Thread.currentThread().isInterrupted()) {
-                resources.sample((clock.nanoTime() - startNanos) / 1e9 / speedup);
-                next += second.toNanos();
-                clock.sleepUntil(next);
+                resources.sample((System.nanoTime() - startNanos) / 1e9);
+                next += WALL_SECOND_NANOS;
+                long left;
+                while ((left = next - System.nanoTime()) > 0) {
+                    TimeUnit.NANOSECONDS.sleep(left);
+                }
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();

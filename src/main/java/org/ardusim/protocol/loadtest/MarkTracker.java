@@ -1,7 +1,9 @@
 package org.ardusim.protocol.loadtest;
 
+import java.time.Duration;
 import java.util.Arrays;
-import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.CompletableFuture;
+import org.ardusim.protocol.Clock;
 
 /**
  * The marks one UAV has passed: fed with (distance along the path, experiment time) samples, it interpolates the
@@ -12,7 +14,7 @@ final class MarkTracker {
     private final double[] marksM;
     private final double[] timesS;
     private final long startNanos;
-    private final CountDownLatch done = new CountDownLatch(1);
+    private final CompletableFuture<Void> done = new CompletableFuture<>();
     private int next;
     private double lastAlongM = Double.NaN;
     private long lastNanos;
@@ -51,17 +53,17 @@ final class MarkTracker {
         lastAlongM = alongM;
         lastNanos = nowNanos;
         if (next == marksM.length) {
-            done.countDown();
+            done.complete(null);
         }
     }
 
     boolean passedAll() {
-        return done.getCount() == 0;
+        return done.isDone();
     }
 
-    /** Waits at most {@code wallNanos} of wall time for every mark. */
-    void awaitAll(long wallNanos) throws InterruptedException {
-        done.await(wallNanos, java.util.concurrent.TimeUnit.NANOSECONDS);
+    /** Waits at most {@code timeout} of experiment time for every mark; whether every one was passed. */
+    boolean awaitAll(Clock clock, Duration timeout) throws InterruptedException {
+        return clock.await(done, timeout) && passedAll();
     }
 
     /** Seconds from the start to each mark, NaN for marks not passed (a copy). */

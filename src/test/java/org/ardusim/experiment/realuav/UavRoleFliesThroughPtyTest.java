@@ -16,6 +16,7 @@ import java.util.Set;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Collectors;
 import org.ardusim.cli.Main;
+import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
@@ -56,9 +57,9 @@ class UavRoleFliesThroughPtyTest {
         int code;
         String stdout;
         String stderr;
-        FleetConfig fc = FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0).withSpeedup(5)
+        FleetConfig fc = FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0)
                 .withHomes(List.of(new Home(39.482, -0.346, 0, 0)));
-        try (Fleet fleet = Fleet.start(fc);
+        try (Fleet fleet = Fleet.start(fc, ExperimentClock.scaled(5));
              PtyBridge pty = PtyBridge.toTcp(dir, "ttyV0", fleet.port(0))) {
             PrintStream oldOut = System.out;
             PrintStream oldErr = System.err;

@@ -34,6 +34,7 @@ import org.ardusim.protocol.ProtocolThreads;
 import org.ardusim.protocol.UavContext;
 import org.ardusim.radio.UdpRadio;
 import org.ardusim.radio.UdpRadioConfig;
+import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
@@ -95,12 +96,13 @@ class FollowMeDistributedTest {
         // on a line eastward 10 m apart; the matrix slots are right of, behind and right-behind the master
         List<Home> homes = FleetConfig.line(Home.DEFAULT, N, 10);
         List<GeoPoint> ground = homes.stream().map(h -> GeoPoint.of(h.latDeg(), h.lonDeg())).toList();
-        Fleet fleet = opened(Fleet.start(FleetConfig.of(N).withBasePort(0).withSpeedup(SPEEDUP)
-                .withGpsLockDelayS(0.5).withHomes(homes)));
-        NioLoop loop = opened(new NioLoop("test-followme-link"));
+        ExperimentClock experiment = ExperimentClock.scaled(SPEEDUP);   // the vehicles', the loop's, the protocols'
+        Fleet fleet = opened(Fleet.start(FleetConfig.of(N).withBasePort(0).withGpsLockDelayS(0.5).withHomes(homes),
+                experiment));
+        NioLoop loop = opened(new NioLoop("test-followme-link", experiment));
         ExperimentInfo info = new ExperimentInfo(N, Home.DEFAULT.latDeg(), Home.DEFAULT.lonDeg(), List.of(),
                 MissionOptions.defaults(), 1, SPEEDUP, ground);
-        Clock clock = Clock.system(SPEEDUP);   // shared here only to compare the instances' times
+        Clock clock = Clock.of(experiment);
         List<FollowMeProtocol> protocols = new ArrayList<>();
         List<ProtocolThreads> threads = new ArrayList<>();
         List<Controller> controllers = new ArrayList<>();
@@ -251,8 +253,8 @@ class FollowMeDistributedTest {
                 });
         ProtocolThreads t = new ProtocolThreads();
         UdpRadio fake = radio(7);
-        UavContext ctx = new UavContext(FollowMeProtocol.NAME, 1, 2, untouched, radio(8), Clock.system(SPEEDUP),
-                Optional.empty(), t);
+        UavContext ctx = new UavContext(FollowMeProtocol.NAME, 1, 2, untouched, radio(8),
+                Clock.of(ExperimentClock.scaled(SPEEDUP)), Optional.empty(), t);
         ExecutorService setup = Executors.newSingleThreadExecutor();
         try {
             Future<?> f = setup.submit(() -> {

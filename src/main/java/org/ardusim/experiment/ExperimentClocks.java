@@ -1,0 +1,25 @@
+package org.ardusim.experiment;
+
+import org.ardusim.experiment.config.ExperimentConfig;
+import org.ardusim.time.ExperimentClock;
+
+/**
+ * The one place where a simulated run's kind of time is chosen from its configuration: wall time at
+ * {@code simulation.speedup} 1, wall time sped up otherwise ({@link ExperimentClock#scaled}). The runner makes the
+ * clock once, at the start of the run (its zero), and hands the same object to everything that needs time. (A
+ * virtual clock, events in order as fast as the CPU allows, is the next kind to choose here.)
+ */
+public final class ExperimentClocks {
+
+    private ExperimentClocks() {
+    }
+
+    /**
+     * The clock of a run with these simulation settings, its zero now.
+     *
+     * @throws IllegalArgumentException when the speed-up is out of range ({@link ExperimentClock#checkSpeedup})
+     */
+    public static ExperimentClock of(ExperimentConfig.Simulation simulation) {
+        return ExperimentClock.scaled(simulation.speedup());
+    }
+}

@@ -121,7 +121,9 @@ public final class ConfigKeys {
             ExperimentClock.MAX_SPEEDUP, true, "×",
             "simulated seconds per wall-clock second of the run's one experiment clock: the embedded vehicles' "
                     + "physics, SITL's --speedup, the Controllers' timeouts, the radio and the protocols (it slows "
-                    + "with the vehicles when the machine cannot keep up)");
+                    + "with the vehicles when the machine cannot keep up). At most 100: beyond, a 100 Hz physics "
+                    + "loop needs over 10 000 steps per wall second and a 1 s command timeout is under 10 ms of "
+                    + "wall time");
     public static final ConfigKey SIM_PHYSICS_RATE = integer("simulation.physicsRateHz", 100, 10, 1000, "Hz",
             "steps per simulated second of the embedded vehicles' shared physics loop");
     public static final ConfigKey SIM_SEED = longKey("simulation.seed", 1,

@@ -405,6 +405,8 @@ public final class ExperimentRunner {
         ClockPacer pacer;
         final ExperimentClock clock;
         final ProtocolThreads threads;
+        /** The clock's held time when the test started ({@link ExperimentClock#heldNanos}). */
+        long heldAtTestStart;
 
         /** SITL UAVs whose process has exited, already noted. */
         final java.util.Set<Integer> sitlExited = new java.util.HashSet<>();
@@ -783,6 +785,7 @@ public final class ExperimentRunner {
                 testStartWall = System.nanoTime();
                 testStarted = true;
                 s.clocks.start();
+                s.heldAtTestStart = clock.heldNanos();
                 log("test started");
                 for (UavContext c : contexts) {
                     protocol.start(c);
@@ -802,7 +805,8 @@ public final class ExperimentRunner {
         }
         double testDurationS = testStarted ? (clock.nanoTime() - testStart) / 1e9 : 0;
         log("test ended: " + outcome + " — " + reason);
-        logClocks(s, testStarted ? testDurationS / ((System.nanoTime() - testStartWall) / 1e9) : Double.NaN);
+        logClocks(s, testStarted ? testDurationS / ((System.nanoTime() - testStartWall) / 1e9) : Double.NaN,
+                testStarted ? (clock.heldNanos() - s.heldAtTestStart) / 1e9 : 0, testDurationS);
         machine.shutDown();
         List<String> alive = s.threads.stopAll(THREAD_STOP_DEADLINE);
         if (!alive.isEmpty()) {
@@ -816,7 +820,7 @@ public final class ExperimentRunner {
      * How fast the vehicles' clocks ran (from their heartbeats) and the experiment clock over the test; a warning
      * when the vehicles could not keep up with the asked speed-up (the experiment clock then followed them).
      */
-    private void logClocks(Started s, double experimentRate) {
+    private void logClocks(Started s, double experimentRate, double heldS, double testDurationS) {
         double asked = config.simulation().speedup();
         String vehicles = s.clocks.summary(asked);
         if (vehicles == null) {
@@ -827,6 +831,11 @@ public final class ExperimentRunner {
         String paced = ClockPacer.summary(s.clock);
         if (paced != null) {
             log(paced);
+        }
+        if (heldS > 0.01 * testDurationS) {
+            log(String.format(java.util.Locale.ROOT, "experiment clock held back %.1f s during the %.1f s test: "
+                    + "the vehicles' physics loop fell behind (the clock never runs more than 0.1 s ahead of it)",
+                    heldS, testDurationS));
         }
         if (s.clocks.slowest() < 0.9 * asked) {
             LOG.warn("the vehicles could not keep up with simulation.speedup {} ({}): the experiment clock followed "

@@ -78,6 +78,23 @@ public interface ExperimentClock {
     double lowestRate();
 
     /**
+     * Holds the clock at {@code horizonNanos} at most: experiment time does not run past it, and the time it would
+     * have gone beyond is lost (the clock continues from the horizon when it moves on, with no jump). The embedded
+     * fleet's physics loop moves its horizon after each step, so that experiment time never runs ahead of the
+     * vehicles; {@link Long#MAX_VALUE} releases the clock. For one holder at a time.
+     *
+     * @throws UnsupportedOperationException when the clock does not follow the wall ({@link ClockKind#followsWall})
+     */
+    default void holdAt(long horizonNanos) {
+        throw new UnsupportedOperationException(kind() + " clock cannot be held");
+    }
+
+    /** Experiment time lost so far while the clock was held at a horizon ({@link #holdAt}). */
+    default long heldNanos() {
+        return 0;
+    }
+
+    /**
      * Wall nanoseconds that {@code experimentNanos} take at the current rate: the bound of a wait that cannot go
      * through the clock (a selector); {@link Long#MAX_VALUE} for a clock that does not flow by itself.
      */

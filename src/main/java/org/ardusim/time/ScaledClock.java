@@ -14,7 +14,9 @@ import java.util.function.LongSupplier;
  * {@link ExperimentClock#scaled}: the wall clock times a rate, which starts at the asked speed-up and may be lowered
  * (and raised back) by a pacer. A rate change re-anchors the clock at the current time, so it is continuous and
  * monotonic, and wakes every thread sleeping or waiting with a deadline on it, which recomputes its wall wait: no
- * wait polls.
+ * wait polls. A holder (the embedded physics loop) may cap it at a horizon ({@link #holdAt}): the time it would have
+ * run beyond is lost, so the clock only ever runs slower than its rate, and a wait's wall time at the rate is never
+ * too long.
  */
 final class ScaledClock implements ExperimentClock {
 
@@ -25,6 +27,9 @@ final class ScaledClock implements ExperimentClock {
     private final double asked;
     private final ClockKind kind;
     private final AtomicLong latest = new AtomicLong();
+    /** Raw (anchored) time lost at the horizon: experiment time = raw − lost. */
+    private final AtomicLong lost = new AtomicLong();
+    private volatile long horizon = Long.MAX_VALUE;
     private final Set<Thread> sleepers = ConcurrentHashMap.newKeySet();
     private final Set<Timed> timedWaits = ConcurrentHashMap.newKeySet();
     private volatile Anchor anchor;
@@ -48,8 +53,24 @@ final class ScaledClock implements ExperimentClock {
     @Override
     public long nanoTime() {
         Anchor a = anchor;
-        long t = a.simNanos + scale(wall.getAsLong() - a.wallNanos, a.rate);
-        return latest.accumulateAndGet(t, Math::max);   // monotonic across a concurrent rate change
+        long raw = a.simNanos + scale(wall.getAsLong() - a.wallNanos, a.rate);
+        long t = raw - lost.get();
+        long h = horizon;
+        if (t > h) {
+            lost.accumulateAndGet(raw - h, Math::max);   // held: the time beyond the horizon is lost
+            t = h;
+        }
+        return latest.accumulateAndGet(t, Math::max);   // monotonic across a concurrent rate change or hold
+    }
+
+    @Override
+    public void holdAt(long horizonNanos) {
+        horizon = horizonNanos;
+    }
+
+    @Override
+    public long heldNanos() {
+        return lost.get();
     }
 
     private static long scale(long wallNanos, double rate) {
@@ -83,9 +104,8 @@ final class ScaledClock implements ExperimentClock {
             if (rate == a.rate) {
                 return;
             }
-            long now = a.simNanos + scale(w - a.wallNanos, a.rate);
-            latest.accumulateAndGet(now, Math::max);
-            anchor = new Anchor(w, now, rate);
+            long raw = a.simNanos + scale(w - a.wallNanos, a.rate);
+            anchor = new Anchor(w, raw, rate);   // raw time continues; what was lost stays lost
             if (rate < lowest) {
                 lowest = rate;
             }

@@ -10,9 +10,10 @@ import org.slf4j.LoggerFactory;
 
 /**
  * A fleet of embedded virtual ArduCopters in this JVM: N vehicles, one shared fixed-step physics loop (a thread on
- * the experiment clock: step k is due at the clock's start time + k·dt, and when the loop cannot keep up it lowers
- * the clock's rate, see {@link PhysicsPacer}; or no thread at all in lockstep, where {@link #step(int)} advances
- * time) and one selector thread for every TCP port. {@link #close()} stops both threads and closes every socket.
+ * the experiment clock: step k is due at the clock's start time + k·dt; the loop holds the clock at most
+ * {@link #HOLD_NANOS} ahead of the vehicles, so experiment time never runs away from them, and lowers the
+ * clock's rate to what it achieves when it cannot keep up, see {@link PhysicsPacer}; or no thread at all in
+ * lockstep, where {@link #step(int)} advances time) and one selector thread for every TCP port. {@link #close()} stops both threads and closes every socket.
  *
  * <pre>
  *   try (Fleet f = Fleet.start(FleetConfig.of(10), ExperimentClock.scaled(5))) { ... f.port(3) ... }
@@ -20,6 +21,12 @@ import org.slf4j.LoggerFactory;
  */
 public final class Fleet implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Fleet.class);
+    /**
+     * How far experiment time may run ahead of the vehicles before the clock is held: 100 ms, half a position report
+     * period (at least two physics steps), so that a thread's usual wake-up latency does not hold the clock at
+     * moderate speed-ups (10 ms of wall time at 10×) while no Controller timeout (1 s and more) can see the lag.
+     */
+    static final long HOLD_NANOS = 100_000_000L;
     private final FleetConfig config;
     private final ExperimentClock clock;
     private final Vehicle[] vehicles;
@@ -95,8 +102,10 @@ public final class Fleet implements AutoCloseable {
 
     private void run() {
         long stepNanos = Math.round(dt * 1e9);
-        PhysicsPacer pacer = new PhysicsPacer(clock, stepNanos);
+        long ahead = Math.max(HOLD_NANOS, 2 * stepNanos);
+        PhysicsPacer pacer = new PhysicsPacer(clock);
         long base = clock.nanoTime();
+        clock.holdAt(base + ahead);
         long k = 0;
         long slept = 0;
         try {
@@ -109,6 +118,7 @@ public final class Fleet implements AutoCloseable {
                 stepNanosTotal += s1 - s0;
                 k++;
                 long due = base + k * stepNanos;
+                clock.holdAt(due + ahead);   // the vehicles are at `due`: time may not run much beyond
                 long late = clock.nanoTime() - due;
                 if (late > 0) {
                     lateSteps++;
@@ -116,19 +126,16 @@ public final class Fleet implements AutoCloseable {
                     if (ms > worstOverrunMs) {
                         worstOverrunMs = ms;
                     }
-                    if (late > clock.rate() * 1e9) {
-                        // more than a wall second behind (a stall): stop trying to catch up
-                        base += late;
-                        due += late;
-                    }
                 }
-                pacer.stepped(s1, stepNanos, late, slept);
+                pacer.stepped(s1, stepNanos, slept);
                 long z0 = System.nanoTime();
                 clock.sleepUntil(due);
                 slept = System.nanoTime() - z0;
             }
         } catch (InterruptedException e) {
             // close(): the loop ends
+        } finally {
+            clock.holdAt(Long.MAX_VALUE);   // the experiment's time goes on without the vehicles
         }
     }
 

@@ -3,46 +3,56 @@ package org.ardusim.vehicle;
 import org.ardusim.time.ExperimentClock;
 
 /**
- * Keeps the experiment clock at a rate the physics loop can hold: the embedded fleet's side of the paced clock.
- * Every step is due at an experiment instant; when the loop cannot keep up with the asked speed-up (too many
- * vehicles, a loaded machine) it falls behind the clock, and then the clock — the one of the whole experiment — is
- * lowered to what the loop achieves, with some headroom so that it catches up; when the loop has time to spare
- * again the clock is raised back, never above the asked speed-up. So vehicles, Controllers, radio and protocols
- * stay on one time instead of the vehicles lagging behind the others.
+ * Keeps the experiment clock's rate at what the physics loop achieves: the embedded fleet's side of the paced clock.
+ * The loop holds the clock at most a couple of steps ahead of the vehicles ({@link ExperimentClock#holdAt}), so
+ * when it cannot keep up with the asked speed-up (too many vehicles, a loaded machine) the clock waits for it and
+ * loses time. This pacer turns that into the clock's rate, so that sleeps and waits are computed at the speed the
+ * experiment really runs and the run log can say how fast that was: about every {@link #PERIOD_WALL_NANOS} of wall
+ * time, when the clock was held for more than {@link #DEADBAND} of the window while the loop was busy (it could not
+ * keep up, rather than wake up late), the rate is lowered to the experiment time the loop advanced per wall second;
+ * when it was not held and the loop had time to spare, the rate
+ * is raised again (at most {@link #MAX_RAISE} times per window, up to the asked speed-up) towards
+ * {@link #HEADROOM} of the loop's capacity (experiment time advanced per wall second not spent sleeping).
  *
- * <p>About every {@link #PERIOD_WALL_NANOS} of wall time the loop's capacity is measured: experiment time advanced
- * per wall second spent not sleeping (stepping, and waiting to be scheduled). Pacing measures the wall clock, which
- * is its purpose; nothing of the experiment's outcome depends on it. Physics thread only.
+ * <p>Pacing measures the wall clock, which is its purpose; nothing of the experiment's outcome depends on it (the
+ * hold alone keeps vehicles and experiment on one time). Physics thread only.
  */
 final class PhysicsPacer {
     /** Wall time between two decisions. */
-    static final long PERIOD_WALL_NANOS = 250_000_000L;
-    /** The rate is set to this share of the measured capacity, so that a loop behind catches up. */
+    static final long PERIOD_WALL_NANOS = 500_000_000L;
+    /** A raise aims at this share of the measured capacity. */
     static final double HEADROOM = 0.9;
-    /** A change smaller than this share of the current rate is not applied (measurement noise). */
+    /** The largest raise per decision (a probe: too far, and the next decision lowers it again). */
+    static final double MAX_RAISE = 1.25;
+    /** Held time, or a change, smaller than this share is measurement noise. */
     static final double DEADBAND = 0.02;
+    /**
+     * The share of the window the loop must have been busy (stepping, or waiting for a processor) for a hold to
+     * lower the rate: a loop that mostly slept was held by threads' wake-up latency on a loaded machine, which a
+     * lower rate would not cure, only slow down.
+     */
+    static final double BUSY = 0.8;
     /** The lowest rate, as a share of the asked one. */
     static final double FLOOR = 0.01;
 
     private final ExperimentClock clock;
-    private final long behindNanos;
     private long windowStartWall = Long.MIN_VALUE;
+    private long heldAtStart;
     private long sleptWall;
     private long advancedNanos;
 
-    /** {@code stepNanos}: experiment time per physics step; behind = more than 5 steps late. */
-    PhysicsPacer(ExperimentClock clock, long stepNanos) {
+    PhysicsPacer(ExperimentClock clock) {
         this.clock = clock;
-        this.behindNanos = 5 * stepNanos;
     }
 
     /**
-     * One step done, {@code stepNanos} of experiment time advanced, {@code lateNanos} behind its due instant (≤ 0:
-     * on time), {@code sleptWallNanos} slept before it, at wall time {@code nowWall}.
+     * One step done at wall time {@code nowWall}, {@code stepNanos} of experiment time advanced,
+     * {@code sleptWallNanos} slept before it.
      */
-    void stepped(long nowWall, long stepNanos, long lateNanos, long sleptWallNanos) {
+    void stepped(long nowWall, long stepNanos, long sleptWallNanos) {
         if (windowStartWall == Long.MIN_VALUE) {
             windowStartWall = nowWall;
+            heldAtStart = clock.heldNanos();
             return;
         }
         advancedNanos += stepNanos;
@@ -51,32 +61,37 @@ final class PhysicsPacer {
         if (elapsed < PERIOD_WALL_NANOS) {
             return;
         }
-        double next = target(clock.rate(), clock.askedRate(), advancedNanos, elapsed - sleptWall,
-                lateNanos > behindNanos);
+        long held = clock.heldNanos();
+        double next = target(clock.rate(), clock.askedRate(), advancedNanos, elapsed, elapsed - sleptWall,
+                held - heldAtStart);
         if (!Double.isNaN(next)) {
             clock.setRate(next);
         }
         windowStartWall = nowWall;
+        heldAtStart = held;
         sleptWall = 0;
         advancedNanos = 0;
     }
 
     /**
-     * The rate to set, NaN for none: lowered to {@link #HEADROOM} of the capacity (experiment nanoseconds advanced
-     * per wall nanosecond not slept) when the loop is behind and cannot hold the current rate; raised towards it, up
-     * to the asked rate, when the loop is on time with room to spare.
+     * The rate to set, NaN for none, from one window: {@code advancedNanos} of experiment time stepped in
+     * {@code elapsedWallNanos} of wall time, {@code busyWallNanos} of it not sleeping, the clock held for
+     * {@code heldNanos} of experiment time.
      */
-    static double target(double rate, double asked, long advancedNanos, long busyWallNanos, boolean behind) {
-        if (busyWallNanos <= 0 || advancedNanos <= 0) {
+    static double target(double rate, double asked, long advancedNanos, long elapsedWallNanos, long busyWallNanos,
+            long heldNanos) {
+        if (elapsedWallNanos <= 0 || advancedNanos <= 0) {
             return Double.NaN;
         }
-        double capacity = (double) advancedNanos / busyWallNanos;
-        double want = Math.max(asked * FLOOR, Math.min(asked, HEADROOM * capacity));
-        if (behind && want < rate * (1 - DEADBAND)) {
-            return want;
+        if (heldNanos > DEADBAND * rate * elapsedWallNanos && busyWallNanos >= BUSY * elapsedWallNanos) {
+            double achieved = (double) advancedNanos / elapsedWallNanos;
+            double want = Math.max(asked * FLOOR, Math.min(asked, achieved));
+            return want < rate * (1 - DEADBAND) ? want : Double.NaN;
         }
-        if (!behind && rate < asked && want > rate * (1 + DEADBAND)) {
-            return want;
+        if (rate < asked && busyWallNanos > 0) {
+            double capacity = (double) advancedNanos / busyWallNanos;
+            double want = Math.min(asked, Math.min(rate * MAX_RAISE, HEADROOM * capacity));
+            return want > rate * (1 + DEADBAND) ? want : Double.NaN;
         }
         return Double.NaN;
     }

@@ -42,6 +42,24 @@ class ScaledClockTest {
     }
 
     @Test
+    void aHeldClockStopsAtItsHorizonAndGoesOnFromThereWhenReleased() {
+        ScaledClock c = new ScaledClock(2, wall::get);
+        c.holdAt(3_000_000_000L);
+        wall.addAndGet(1_000_000_000L);
+        assertThat(c.nanoTime()).as("below the horizon: runs").isEqualTo(2_000_000_000L);
+        wall.addAndGet(2_000_000_000L);
+        assertThat(c.nanoTime()).as("held at the horizon").isEqualTo(3_000_000_000L);
+        assertThat(c.heldNanos()).isEqualTo(3_000_000_000L);
+        c.holdAt(Long.MAX_VALUE);
+        assertThat(c.nanoTime()).as("no jump when released").isEqualTo(3_000_000_000L);
+        wall.addAndGet(500_000_000L);
+        assertThat(c.nanoTime()).isEqualTo(4_000_000_000L);
+        c.setRate(1);
+        wall.addAndGet(1_000_000_000L);
+        assertThat(c.nanoTime()).as("a rate change keeps what was lost lost").isEqualTo(5_000_000_000L);
+    }
+
+    @Test
     void theRateStaysWithinZeroAndTheAskedSpeedup() {
         ScaledClock c = new ScaledClock(2, wall::get);
         assertThatThrownBy(() -> c.setRate(2.5)).isInstanceOf(IllegalArgumentException.class)

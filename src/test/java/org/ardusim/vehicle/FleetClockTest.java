@@ -10,7 +10,10 @@ import org.ardusim.time.ManualClock;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 
-/** The physics loop runs on the experiment clock it is given: never ahead of it, and at its speed-up. */
+/**
+ * The physics loop runs on the experiment clock it is given: never ahead of it, at its speed-up, and the clock never
+ * runs more than a couple of steps ahead of the vehicles.
+ */
 @Timeout(60)
 class FleetClockTest {
 
@@ -33,6 +36,33 @@ class FleetClockTest {
                 clock.sleep(Duration.ofMillis(100));
             }
         }
+    }
+
+    @Test
+    void aStalledPhysicsLoopHoldsTheExperimentClock() throws Exception {
+        ExperimentClock clock = ExperimentClock.scaled(10);
+        try (Fleet fleet = Fleet.start(FleetConfig.of(1).withBasePort(0).withGpsLockDelayS(0), clock)) {
+            clock.sleep(Duration.ofMillis(200));   // the loop is running
+            long[] during = new long[3];
+            fleet.withVehicles(() -> {   // the loop cannot step while this holds its lock: a stall of 0.3 s wall
+                during[0] = clock.nanoTime();
+                during[1] = clock.heldNanos();
+                long end = System.nanoTime() + 300_000_000L;
+                while (System.nanoTime() < end) {
+                    java.util.concurrent.locks.LockSupport.parkNanos(end - System.nanoTime());
+                }
+                during[2] = clock.nanoTime();
+            });
+            long step = 10_000_000L;   // 100 Hz physics
+            assertThat(during[2] - during[0]).as("3 s at ×10 unheld; held: at most the hold and one step")
+                    .isLessThanOrEqualTo(Fleet.HOLD_NANOS + step);
+            assertThat(clock.heldNanos() - during[1]).as("the time lost while held")
+                    .isGreaterThanOrEqualTo(3_000_000_000L - Fleet.HOLD_NANOS - step);
+        }
+        long released = clock.nanoTime();
+        clock.sleep(Duration.ofMillis(100));
+        assertThat(clock.nanoTime()).as("released when the fleet closes")
+                .isGreaterThanOrEqualTo(released + 100_000_000L);
     }
 
     @Test

@@ -5,39 +5,41 @@ import static org.assertj.core.api.Assertions.within;
 
 import org.junit.jupiter.api.Test;
 
-/** When the physics loop lowers the experiment clock, and when it raises it back. */
+/** When the physics loop lowers the experiment clock's rate, and when it raises it back. */
 class PhysicsPacerTest {
     private static final long S = 1_000_000_000L;
 
     @Test
-    void aLoopBehindThatCannotHoldTheRateLowersItBelowWhatItAchieves() {
-        // asked 10×, 0.25 s of wall time flat out advanced 1.5 s: capacity 6×
-        double r = PhysicsPacer.target(10, 10, 3 * S / 2, S / 4, true);
-        assertThat(r).isCloseTo(PhysicsPacer.HEADROOM * 6, within(1e-9));
+    void aLoopThatHeldTheClockSetsItsRateToWhatTheLoopAchieved() {
+        // asked 10×, half a wall second advanced 3 s (6×) and the clock was held 2 s: the rate becomes 6×
+        assertThat(PhysicsPacer.target(10, 10, 3 * S, S / 2, S / 2, 2 * S)).isCloseTo(6, within(1e-9));
     }
 
     @Test
-    void aLoopBehindForAMomentWithCapacityToSpareKeepsTheRate() {
-        // late after a stall, but it steps 20× faster than real time: it catches up by itself
-        assertThat(PhysicsPacer.target(10, 10, 5 * S, S / 4, true)).isNaN();
+    void holdsOfALoopThatMostlySleptAreWakeUpLatencyAndKeepTheRate() {
+        // held 0.5 s of 5, but the loop was busy only 30 % of the window: a lower rate would not help
+        assertThat(PhysicsPacer.target(10, 10, 9 * S / 2, S / 2, 3 * S / 20, S / 2)).isNaN();
     }
 
     @Test
-    void aLoopOnTimeWithRoomRaisesALoweredRateUpToTheAskedOne() {
-        // at 4×, sleeping most of the time: 1 s advanced for 0.05 s busy = 20× capacity
-        assertThat(PhysicsPacer.target(4, 10, S, S / 20, false)).isEqualTo(10);
-        // capacity 8×: raised to 90 % of it
-        assertThat(PhysicsPacer.target(4, 10, S, S / 8, false)).isCloseTo(7.2, within(1e-9));
+    void aLoopThatDidNotHoldTheClockRaisesALoweredRateStepByStepUpToTheAskedOne() {
+        // at 4×, sleeping most of the time (capacity 40×): raised by at most 25 % per decision
+        assertThat(PhysicsPacer.target(4, 10, 2 * S, S / 2, S / 20, 0)).isCloseTo(5, within(1e-9));
+        // at 9×: up to the asked 10×, not beyond
+        assertThat(PhysicsPacer.target(9, 10, 9 * S / 2, S / 2, S / 20, 0)).isEqualTo(10);
+        // capacity 5.5×: raised to 90 % of it only
+        assertThat(PhysicsPacer.target(4, 10, 2 * S, S / 2, 4 * S / 11, 0)).isCloseTo(4.95, within(1e-6));
         // already at the asked rate: nothing to do
-        assertThat(PhysicsPacer.target(10, 10, S, S / 20, false)).isNaN();
+        assertThat(PhysicsPacer.target(10, 10, 5 * S, S / 2, S / 20, 0)).isNaN();
     }
 
     @Test
     void noiseAndEmptyWindowsChangeNothing() {
-        assertThat(PhysicsPacer.target(9, 10, (long) (9.05 / 0.9 * S), S, false)).as("within the dead band")
-                .isNaN();
-        assertThat(PhysicsPacer.target(10, 10, 0, S, true)).isNaN();
-        assertThat(PhysicsPacer.target(10, 10, S, 0, true)).isNaN();
-        assertThat(PhysicsPacer.target(10, 10, 1, S, true)).as("floored at 1 % of the asked").isEqualTo(0.1);
+        assertThat(PhysicsPacer.target(10, 10, 5 * S, S / 2, S / 2, S / 20)).as("held less than 2 %").isNaN();
+        assertThat(PhysicsPacer.target(4, 10, 2 * S, S / 2, (long) (2 * S / (4.05 / 0.9)), 0))
+                .as("a raise within the dead band").isNaN();
+        assertThat(PhysicsPacer.target(10, 10, 0, S / 2, S / 2, S)).isNaN();
+        assertThat(PhysicsPacer.target(10, 10, S, 0, 0, S)).isNaN();
+        assertThat(PhysicsPacer.target(10, 10, 1, S, S, S)).as("floored at 1 % of the asked").isEqualTo(0.1);
     }
 }

@@ -7,13 +7,13 @@ import java.util.Locale;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutionException;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.function.Consumer;
 import org.ardusim.copter.CommandResult;
 import org.ardusim.copter.Copter;
 import org.ardusim.copter.ControllerState;
 import org.ardusim.copter.Telemetry;
+import org.ardusim.time.ExperimentClock;
 
 /**
  * The one rule both backends and a real UAV start by: wait until every vehicle says it is ready to arm, read from
@@ -22,10 +22,13 @@ import org.ardusim.copter.Telemetry;
  * {@link Copter#waitUntilAsync} (woken by its telemetry, no polling of the fleet); about once a second a
  * {@link ReadinessProgress} is published for the progress line. A timeout names the UAVs not ready and why
  * (their last PreArm text, {@link org.ardusim.copter.Readiness#why()}); a link lost during the wait names the UAV.
+ * The wait, its timeout and the seconds it reports are the experiment clock's (the vehicles' own time, which is
+ * what they need: SITL about 30 s of it).
  */
 final class ReadinessWait {
     private static final long PROGRESS_NANOS = 1_000_000_000L;
 
+    private final ExperimentClock clock;
     private final List<? extends Copter> copters;
     private final boolean needHome;
     private final Duration timeout;
@@ -33,14 +36,16 @@ final class ReadinessWait {
     private final Consumer<ReadinessProgress> progress;
 
     /**
+     * @param clock    the experiment clock (the copters' loop's)
      * @param copters  the vehicles, in UAV order
      * @param needHome also wait for HOME_POSITION (the simulator plans missions from it)
-     * @param timeout  longest wait (wall clock)
+     * @param timeout  longest wait (experiment time)
      * @param stop     counted down to give up (a stop, Ctrl-C)
      * @param progress told about once a second, and once at the end; fast, never throws
      */
-    ReadinessWait(List<? extends Copter> copters, boolean needHome, Duration timeout, CountDownLatch stop,
-            Consumer<ReadinessProgress> progress) {
+    ReadinessWait(ExperimentClock clock, List<? extends Copter> copters, boolean needHome, Duration timeout,
+            CountDownLatch stop, Consumer<ReadinessProgress> progress) {
+        this.clock = clock;
         this.copters = List.copyOf(copters);
         this.needHome = needHome;
         this.timeout = timeout;
@@ -69,18 +74,18 @@ final class ReadinessWait {
      * answer) is waited for again once its link is back, within the same timeout: only a link still down at the
      * timeout, or another failure, ends the wait with an error.
      *
-     * @return the wall-clock seconds waited; negative when the stop latch ended the wait
+     * @return the experiment seconds waited; negative when the stop latch ended the wait
      * @throws ExperimentException on the timeout (naming the UAVs not ready and why) or a failure meanwhile
      */
     double await() throws ExperimentException {
-        long start = System.nanoTime();
+        long start = clock.nanoTime();
         long deadline = start + timeout.toNanos();
         List<CompletableFuture<CommandResult>> waits = new ArrayList<>(copters.size());
         for (Copter c : copters) {
             waits.add(c.waitUntilAsync(this::ready, timeout, "ready to arm"));
         }
         while (true) {
-            long left = deadline - System.nanoTime();
+            long left = deadline - clock.nanoTime();
             for (int i = 0; i < waits.size() && left > 0; i++) {
                 CompletableFuture<CommandResult> w = waits.get(i);
                 if (w.isDone() && !w.isCancelled() && w.join().status() == CommandResult.Status.LINK_LOST) {
@@ -93,10 +98,10 @@ final class ReadinessWait {
                     || left <= 0) {
                 break;
             }
-            progress.accept(snapshot((System.nanoTime() - start) / 1e9));
+            progress.accept(snapshot((clock.nanoTime() - start) / 1e9));
             try {
-                CompletableFuture.allOf(waits.toArray(CompletableFuture[]::new))
-                        .get(Math.min(PROGRESS_NANOS, left), TimeUnit.NANOSECONDS);
+                clock.get(CompletableFuture.allOf(waits.toArray(CompletableFuture[]::new)),
+                        Math.min(PROGRESS_NANOS, left));
             } catch (TimeoutException e) {
                 if (stop.getCount() == 0) {
                     return -1;
@@ -108,7 +113,7 @@ final class ReadinessWait {
                 throw new ExperimentException("waiting for the UAVs to be ready to arm: " + e.getCause());
             }
         }
-        double waitedS = (System.nanoTime() - start) / 1e9;
+        double waitedS = (clock.nanoTime() - start) / 1e9;
         progress.accept(snapshot(waitedS));
         for (int i = 0; i < waits.size(); i++) {
             CompletableFuture<CommandResult> w = waits.get(i);
@@ -130,13 +135,15 @@ final class ReadinessWait {
 
     /** Waits for the link of {@code c} to come back, then for it to be ready, in {@code left} at most. */
     private CompletableFuture<CommandResult> again(Copter c, Duration left) {
-        long until = System.nanoTime() + left.toNanos();
+        long until = clock.nanoTime() + left.toNanos();
         CompletableFuture<CommandResult> lost = CompletableFuture.completedFuture(
                 CommandResult.of(CommandResult.Status.LINK_LOST, "UAV " + c.telemetry().uavId() + ": link lost"));
-        return c.linkUpAsync().orTimeout(left.toNanos(), TimeUnit.NANOSECONDS)
-                .handle((ok, e) -> e == null)
+        long wall = clock.wallNanosFor(left.toNanos());   // a future's own timeout runs on the wall clock
+        CompletableFuture<Void> link = wall == Long.MAX_VALUE ? c.linkUpAsync()
+                : c.linkUpAsync().orTimeout(wall, java.util.concurrent.TimeUnit.NANOSECONDS);
+        return link.handle((ok, e) -> e == null)
                 .thenCompose(up -> {
-                    long rest = until - System.nanoTime();
+                    long rest = until - clock.nanoTime();
                     if (!up || rest <= 0) {
                         return lost;
                     }

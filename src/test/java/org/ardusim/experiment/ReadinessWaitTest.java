@@ -18,6 +18,7 @@ import org.ardusim.copter.ControllerConfig;
 import org.ardusim.copter.CopterListener;
 import org.ardusim.link.NioLoop;
 import org.ardusim.link.TcpClientLink;
+import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
 import org.ardusim.vehicle.Home;
@@ -101,10 +102,11 @@ class ReadinessWaitTest {
     @Timeout(60)
     void aLinkLostWhileBootingAndRegainedDoesNotFailTheWait() throws Exception {
         // GPS fix after 6 s: the vehicle is not ready while its heartbeats are held back for more than 3 s
-        FleetConfig fc = new FleetConfig(1, "127.0.0.1", 0, List.of(Home.DEFAULT), 100, 1, false, 6.0, 1);
-        try (Fleet fleet = Fleet.start(fc);
+        FleetConfig fc = new FleetConfig(1, "127.0.0.1", 0, List.of(Home.DEFAULT), 100, false, 6.0, 1);
+        ExperimentClock clock = ExperimentClock.wall();
+        try (Fleet fleet = Fleet.start(fc, clock);
                 StallingRelay relay = new StallingRelay(fleet.port(0));
-                NioLoop loop = new NioLoop("test-link");
+                NioLoop loop = new NioLoop("test-link", clock);
                 Controller c = new Controller(TcpClientLink.localhost(loop, relay.port()), ControllerConfig.defaults(0))) {
             CountDownLatch lost = new CountDownLatch(1);
             AtomicInteger losses = new AtomicInteger();
@@ -118,7 +120,7 @@ class ReadinessWaitTest {
             c.start();
             assertThat(c.awaitLinkUp(Duration.ofSeconds(20))).isTrue();
             relay.stall(true);
-            ReadinessWait wait = new ReadinessWait(List.of(c), true, Duration.ofSeconds(40), new CountDownLatch(1),
+            ReadinessWait wait = new ReadinessWait(clock, List.of(c), true, Duration.ofSeconds(40), new CountDownLatch(1),
                     p -> { });
             Thread releaser = new Thread(() -> {
                 try {

@@ -58,7 +58,11 @@ public final class LoadTestProtocol implements Protocol {
     private static final Logger LOG = LoggerFactory.getLogger("protocol.loadtest");
     private static final Set<String> KNOWN = Set.of("packetsPerS", "packetBytes", "altitudeM", "speedMps",
             "lengthM", "headingDeg", "markM", "reference", "receive");
-    private static final long OBSERVE_WALL_NANOS = 10_000_000;   // 100 Hz observer: < 10 ms timestamp error
+    /**
+     * Experiment time between two looks of the observer: a quarter of the 200 ms position interval, so it sees
+     * every sample; a crossing's time comes from the samples' own timestamps, not from when they were looked at.
+     */
+    private static final Duration OBSERVE_PERIOD = Duration.ofMillis(50);
 
     /** Where one UAV is. */
     public enum Phase { WAITING, REFERENCE, TAKING_OFF, STRAIGHT, LANDING, DONE, FAILED }
@@ -74,7 +78,6 @@ public final class LoadTestProtocol implements Protocol {
     private boolean receive = true;
 
     private double[] marksM;
-    private double speedup = 1;
     private int uavCount;
     private GeoPoint[] origin;
     private GeoPoint[] destination;
@@ -132,7 +135,6 @@ public final class LoadTestProtocol implements Protocol {
     @Override
     public void initialize(ExperimentInfo info) {
         uavCount = info.uavCount();
-        speedup = info.speedup();
         origin = new GeoPoint[uavCount];
         destination = new GeoPoint[uavCount];
         frame = new LocalFrame[uavCount];
@@ -296,8 +298,7 @@ public final class LoadTestProtocol implements Protocol {
             return null;
         }
         double expectedS = marksM[marksM.length - 1] / speedMps;
-        long wallMs = (long) ((3 * expectedS + 120) * 1000 / speedup);
-        if (!awaitMarks(t, wallMs)) {
+        if (!t.awaitAll(uav.clock(), Duration.ofMillis((long) ((3 * expectedS + 120) * 1000)))) {
             fail(uav, "did not pass every mark within " + Math.round(3 * expectedS + 120) + " s");
             return null;
         }
@@ -322,18 +323,6 @@ public final class LoadTestProtocol implements Protocol {
         }
     }
 
-    private static boolean awaitMarks(MarkTracker t, long wallMs) throws InterruptedException {
-        long end = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(wallMs);
-        while (!t.passedAll()) {
-            long left = end - System.nanoTime();
-            if (left <= 0) {
-                return false;
-            }
-            t.awaitAll(left);
-        }
-        return true;
-    }
-
     private void fail(UavContext uav, String why) {
         if (Thread.currentThread().isInterrupted()) {
             return;
@@ -349,30 +338,31 @@ public final class LoadTestProtocol implements Protocol {
         }
     }
 
-    /** One thread for all UAVs: new position samples → mark crossings. */
+    /**
+     * One thread for all UAVs: new position samples → mark crossings, each sample at the experiment time its
+     * Controller received it ({@link Telemetry#positionNanos()}, the same clock).
+     */
     private void observe(Clock clock) {
-        Duration period = Duration.ofNanos(Math.max(1, (long) (OBSERVE_WALL_NANOS * speedup)));
         try {
             while (!Thread.currentThread().isInterrupted()) {
-                long now = clock.nanoTime();
                 MarkTracker ref = referenceTracker;
                 if (ref != null && !ref.passedAll()) {
-                    feed(ref, 0, now);
+                    feed(ref, 0);
                 }
                 for (int i = 0; i < uavCount; i++) {
                     MarkTracker t = trackers.get(i);
                     if (t != null && !t.passedAll()) {
-                        feed(t, i, now);
+                        feed(t, i);
                     }
                 }
-                clock.sleep(period);
+                clock.sleep(OBSERVE_PERIOD);
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
     }
 
-    private void feed(MarkTracker t, int id, long now) {
+    private void feed(MarkTracker t, int id) {
         Copter c = copters.get(id);
         if (c == null) {
             return;
@@ -381,7 +371,7 @@ public final class LoadTestProtocol implements Protocol {
         if (!tm.hasPosition()) {
             return;
         }
-        t.sample(tm.positionNanos(), alongM(id, tm.latitudeDeg(), tm.longitudeDeg()), now);
+        t.sample(tm.positionNanos(), alongM(id, tm.latitudeDeg(), tm.longitudeDeg()), tm.positionNanos());
     }
 
     /** Distance of a position along UAV {@code id}'s path (projection on the path direction). */
@@ -442,7 +432,6 @@ public final class LoadTestProtocol implements Protocol {
         }
     }
 
-    /** Once a second of wall time, from the start of the test to its end. */
     /** The straight path of each UAV (overlapped: one line in practice). */
     @Override
     public java.util.Optional<org.ardusim.protocol.MapDrawing> mapDrawing() {

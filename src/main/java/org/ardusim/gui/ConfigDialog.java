@@ -109,6 +109,7 @@ public final class ConfigDialog extends JDialog {
             Map.entry("simulation.speedup", "Speed-up"), Map.entry("simulation.physicsRateHz", "Physics rate"),
             Map.entry("simulation.seed", "Random seed"), Map.entry("simulation.timeLimitS", "Time limit"),
             Map.entry("output.folder", "Results folder"), Map.entry("output.pathSampleRateHz", "Path sample rate"),
+            Map.entry("output.resources", "Record CPU and memory"),
             Map.entry("gui.renderingQuality", "Map rendering quality"));
 
     /** Built-in protocol names offered in the protocol combo (any other name may be typed). */

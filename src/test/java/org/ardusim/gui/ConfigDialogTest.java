@@ -60,6 +60,7 @@ class ConfigDialogTest {
                 Map.entry("simulation.speedup", "2"), Map.entry("simulation.physicsRateHz", "200"),
                 Map.entry("simulation.seed", "42"), Map.entry("simulation.timeLimitS", "600"),
                 Map.entry("output.folder", "/tmp/ardusim-results"), Map.entry("output.pathSampleRateHz", "10"),
+                Map.entry("output.resources", "true"),
                 Map.entry("gui.renderingQuality", "RQ4"))));
     }
 

@@ -1,12 +1,13 @@
 package org.ardusim.cli;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import org.ardusim.experiment.study.Study;
 import org.ardusim.experiment.study.StudyPlan;
+import org.ardusim.sitl.SitlBinary;
+import org.ardusim.sitl.SitlException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -41,15 +42,20 @@ final class StudyCommand implements Callable<Integer> {
                     ? "cannot read the plan " + plan + ": " + e.getMessage() : e.getMessage()));
             return Main.EXIT_USAGE;
         }
-        Optional<Path> binary = Optional.ofNullable(sitl).or(() -> Optional.ofNullable(System.getenv("ARDUSIM_SITL"))
-                .filter(s -> !s.isBlank()).map(Path::of)).or(() -> Optional.of(Path.of("sitl", "arducopter")))
-                .filter(Files::isExecutable);
-        if (sitl != null && binary.isEmpty()) {
-            spec.commandLine().getErr().println("ardusim study: --sitl " + sitl + " is not an executable file");
-            return Main.EXIT_USAGE;
+        Optional<Path> binary;
+        try {   // the launcher's own lookup: --sitl, then ARDUSIM_SITL, then sitl/arducopter
+            binary = Optional.of(SitlBinary.locate(sitl == null ? null : sitl.toString(), null, System.getenv(),
+                    Path.of("")));
+        } catch (SitlException e) {
+            String env = System.getenv(SitlBinary.ENV);
+            if (sitl != null || env != null && !env.isBlank()) {   // named but unusable: say so; else skip the part
+                spec.commandLine().getErr().println("ardusim study: " + e.getMessage().lines().findFirst().orElse(""));
+                return Main.EXIT_USAGE;
+            }
+            binary = Optional.empty();
         }
         try {
-            int failed = new Study(p, out, binary.map(Path::toAbsolutePath), line -> System.err.println(line)).run();
+            int failed = new Study(p, out, binary, line -> System.err.println(line)).run();
             return failed == 0 ? 0 : 1;
         } catch (IOException e) {
             spec.commandLine().getErr().println("ardusim study: " + e.getMessage());

@@ -109,8 +109,7 @@ public final class Study {
             int planned, long start) throws IOException, InterruptedException {
         for (boolean comms : lt.communications()) {
             double pps = comms ? lt.packetsPerS() : 0;
-            String key = String.format(Locale.ROOT, "%s-%.0f-%.1f-%.1f-%.1f-%.1f-%d", part, lt.lengthM(),
-                    lt.speedMps(), lt.altitudeM(), lt.markM(), pps, lt.packetBytes());
+            String key = referenceKey(part, lt, pps);
             Run ref = new Run(part + "-reference", part + "-ref-" + (comms ? "comms" : "quiet"), 1, comms, 0,
                     loadTestArgs(1, lt.lengthM(), lt.speedMps(), lt.altitudeM(), lt.markM(), pps, lt.packetBytes(),
                             "none", lt.speedup()));
@@ -125,9 +124,7 @@ public final class Study {
         for (int rep = 1; rep <= lt.repetitions(); rep++) {
             for (boolean comms : lt.communications()) {
                 double pps = comms ? lt.packetsPerS() : 0;
-                String key = String.format(Locale.ROOT, "%s-%.0f-%.1f-%.1f-%.1f-%.1f-%d", part, lt.lengthM(),
-                        lt.speedMps(), lt.altitudeM(), lt.markM(), pps, lt.packetBytes());
-                Path ref = references.get(key);
+                Path ref = references.get(referenceKey(part, lt, pps));
                 for (int n : lt.uavs()) {
                     List<String> args = loadTestArgs(n, lt.lengthM(), lt.speedMps(), lt.altitudeM(), lt.markM(), pps,
                             lt.packetBytes(), ref == null ? "none" : ref.toAbsolutePath().toString(), lt.speedup());
@@ -136,6 +133,12 @@ public final class Study {
                 }
             }
         }
+    }
+
+    /** Runs of one part with the same path and traffic share one reference flight. */
+    private static String referenceKey(String part, StudyPlan.LoadTest lt, double pps) {
+        return String.format(Locale.ROOT, "%s-%.0f-%.1f-%.1f-%.1f-%.1f-%d", part, lt.lengthM(), lt.speedMps(),
+                lt.altitudeM(), lt.markM(), pps, lt.packetBytes());
     }
 
     private void runSitl(StudyPlan.Sitl s, List<Done> done, int planned, long start)

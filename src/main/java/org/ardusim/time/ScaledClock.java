@@ -1,6 +1,10 @@
 package org.ardusim.time;
 
+import java.util.ArrayList;
+import java.util.IdentityHashMap;
+import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.TimeUnit;
@@ -13,8 +17,8 @@ import java.util.function.LongSupplier;
 /**
  * {@link ExperimentClock#scaled}: the wall clock times a rate, which starts at the asked speed-up and may be lowered
  * (and raised back) by a pacer. A rate change re-anchors the clock at the current time, so it is continuous and
- * monotonic, and wakes every thread sleeping or waiting with a deadline on it, which recomputes its wall wait: no
- * wait polls. A holder (the embedded physics loop) may cap it at a horizon ({@link #holdAt}): the time it would have
+ * monotonic; a faster rate wakes every thread sleeping or waiting with a deadline on it, which recomputes its wall
+ * wait (a slower one wakes nobody: those waits end early and are recomputed then): no wait polls. A holder (the embedded physics loop) may cap it at a horizon ({@link #holdAt}): the time it would have
  * run beyond is lost, so the clock only ever runs slower than its rate, and a wait's wall time at the rate is never
  * too long.
  */
@@ -98,24 +102,50 @@ final class ScaledClock implements ExperimentClock {
             throw new IllegalArgumentException("clock rate must be > 0 and at most the asked " + asked + ", got "
                     + rate);
         }
+        boolean faster;
         synchronized (this) {
             long w = wall.getAsLong();
             Anchor a = anchor;
             if (rate == a.rate) {
                 return;
             }
+            faster = rate > a.rate;
             long raw = a.simNanos + scale(w - a.wallNanos, a.rate);
             anchor = new Anchor(w, raw, rate);   // raw time continues; what was lost stays lost
             if (rate < lowest) {
                 lowest = rate;
             }
         }
+        if (faster) {
+            wakeForFasterRate();
+        }
+    }
+
+    /**
+     * The clock runs faster: every wall wait computed before is too long, so every sleeper and timed waiter is woken
+     * to recompute it. (A slower rate needs nobody woken: a wait computed at the faster rate ends early and is
+     * recomputed then.) The timed waiters are signalled one lock at a time, each lock taken once however many of its
+     * conditions wait: the radio medium's one lock guards two conditions per UAV, and taking it once per condition,
+     * against every radio thread wanting it, stalled the pacer's thread (the physics loop) for seconds at 1000 UAVs.
+     */
+    private void wakeForFasterRate() {
         for (Thread t : sleepers) {
             LockSupport.unpark(t);
         }
+        Map<Lock, List<Timed>> byLock = new IdentityHashMap<>();
         for (Timed c : timedWaits) {
-            c.wakeForRateChange();
+            byLock.computeIfAbsent(c.lock, k -> new ArrayList<>()).add(c);
         }
+        byLock.forEach((lock, conditions) -> {
+            lock.lock();
+            try {
+                for (Timed c : conditions) {
+                    c.signalTimedWaiters();
+                }
+            } finally {
+                lock.unlock();
+            }
+        });
     }
 
     @Override
@@ -200,15 +230,10 @@ final class ScaledClock implements ExperimentClock {
             condition.signalAll();
         }
 
-        /** The rate changed: every timed waiter recomputes its wall wait. */
-        void wakeForRateChange() {
-            lock.lock();
-            try {
-                if (timedWaiters > 0) {
-                    condition.signalAll();
-                }
-            } finally {
-                lock.unlock();
+        /** The rate rose: every timed waiter recomputes its wall wait. Called with {@link #lock} held. */
+        void signalTimedWaiters() {
+            if (timedWaiters > 0) {
+                condition.signalAll();
             }
         }
     }

@@ -9,8 +9,8 @@ import org.ardusim.time.ExperimentClock;
  * loses time. This pacer turns that into the clock's rate, so that sleeps and waits are computed at the speed the
  * experiment really runs and the run log can say how fast that was: about every {@link #PERIOD_WALL_NANOS} of wall
  * time, when the clock was held for more than {@link #DEADBAND} of the window while the loop was busy (it could not
- * keep up, rather than wake up late), the rate is lowered to the experiment time the loop advanced per wall second;
- * when it was not held and the loop had time to spare, the rate
+ * keep up, rather than wake up late), the rate is lowered to the experiment time the loop advanced per wall second,
+ * by at most {@link #MAX_LOWER} per decision; when it was not held and the loop had time to spare, the rate
  * is raised again (at most {@link #MAX_RAISE} times per window, up to the asked speed-up) towards
  * {@link #HEADROOM} of the loop's capacity (experiment time advanced per wall second not spent sleeping).
  *
@@ -24,6 +24,12 @@ final class PhysicsPacer {
     static final double HEADROOM = 0.9;
     /** The largest raise per decision (a probe: too far, and the next decision lowers it again). */
     static final double MAX_RAISE = 1.25;
+    /**
+     * The deepest cut per decision, as a share of the current rate: one window is no proof of capacity (a single
+     * step stalled for seconds, by a collector pause or the machine, would otherwise drop the rate to the floor and
+     * take tens of windows to climb back); a loop that really is that slow is cut again in the next window.
+     */
+    static final double MAX_LOWER = 0.5;
     /** Held time, or a change, smaller than this share is measurement noise. */
     static final double DEADBAND = 0.02;
     /**
@@ -66,6 +72,7 @@ final class PhysicsPacer {
                 held - heldAtStart);
         if (!Double.isNaN(next)) {
             clock.setRate(next);
+            nowWall = System.nanoTime();   // what the change itself took is no part of the next window
         }
         windowStartWall = nowWall;
         heldAtStart = held;
@@ -85,7 +92,7 @@ final class PhysicsPacer {
         }
         if (heldNanos > DEADBAND * rate * elapsedWallNanos && busyWallNanos >= BUSY * elapsedWallNanos) {
             double achieved = (double) advancedNanos / elapsedWallNanos;
-            double want = Math.max(asked * FLOOR, Math.min(asked, achieved));
+            double want = Math.max(Math.max(asked * FLOOR, rate * MAX_LOWER), Math.min(asked, achieved));
             return want < rate * (1 - DEADBAND) ? want : Double.NaN;
         }
         if (rate < asked && busyWallNanos > 0) {

@@ -4,9 +4,12 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.locks.ReentrantLock;
 import org.junit.jupiter.api.Test;
@@ -178,6 +181,85 @@ class ScaledClockTest {
         waiter.start();
         c.setRate(10);
         done.get(5, TimeUnit.SECONDS);
+        waiter.join(10_000);
+    }
+
+    @Test
+    void aRaiseWakesEveryTimedWaiterOfASharedLockTakingTheLockOnce() throws Exception {
+        ExperimentClock c = ExperimentClock.scaled(10);
+        c.setRate(0.1);   // each waiter's second of experiment time is 10 s of wall time
+        AtomicInteger takenBySetRate = new AtomicInteger();
+        Thread[] pacer = new Thread[1];
+        ReentrantLock lock = new ReentrantLock() {
+            @Override
+            public void lock() {
+                if (Thread.currentThread() == pacer[0]) {
+                    takenBySetRate.incrementAndGet();
+                }
+                super.lock();
+            }
+        };
+        int n = 50;
+        CountDownLatch waiting = new CountDownLatch(n);
+        CountDownLatch done = new CountDownLatch(n);
+        List<Thread> waiters = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            ClockCondition cond = c.newCondition(lock);   // one condition each, one lock for all: the radio medium
+            Thread w = new Thread(() -> {
+                lock.lock();
+                try {
+                    long deadline = c.nanoTime() + 1_000_000_000L;
+                    waiting.countDown();
+                    while (c.nanoTime() < deadline) {
+                        cond.awaitUntil(deadline);
+                    }
+                    done.countDown();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                } finally {
+                    lock.unlock();
+                }
+            });
+            waiters.add(w);
+            w.start();
+        }
+        assertThat(waiting.await(10, TimeUnit.SECONDS)).isTrue();
+        lock.lock();   // every waiter counted down holding the lock: once it is free, all of them wait
+        lock.unlock();
+        pacer[0] = Thread.currentThread();
+        c.setRate(10);   // now 0.1 s each: all woken and recomputed, not left parked for 10 s
+        pacer[0] = null;
+        assertThat(done.await(5, TimeUnit.SECONDS)).as("every waiter followed the raise").isTrue();
+        assertThat(takenBySetRate.get()).as("the shared lock taken once, not once per condition").isEqualTo(1);
+        for (Thread w : waiters) {
+            w.join(10_000);
+        }
+    }
+
+    @Test
+    void aSlowerRateWakesNobodyAndAWaitStillEndsOnTime() throws Exception {
+        ExperimentClock c = ExperimentClock.scaled(10);
+        ReentrantLock lock = new ReentrantLock();
+        ClockCondition cond = c.newCondition(lock);
+        CompletableFuture<Long> endedAt = new CompletableFuture<>();
+        long deadline = c.nanoTime() + 2_000_000_000L;   // 0.2 s of wall time at 10×
+        Thread waiter = new Thread(() -> {
+            lock.lock();
+            try {
+                while (c.nanoTime() < deadline) {
+                    cond.awaitUntil(deadline);
+                }
+                endedAt.complete(c.nanoTime());
+            } catch (InterruptedException e) {
+                endedAt.completeExceptionally(e);
+            } finally {
+                lock.unlock();
+            }
+        });
+        waiter.start();
+        c.setRate(5);   // its wall wait, computed at 10×, ends early: it recomputes and waits on
+        assertThat(endedAt.get(10, TimeUnit.SECONDS)).as("never before its experiment-time deadline")
+                .isGreaterThanOrEqualTo(deadline);
         waiter.join(10_000);
     }
 

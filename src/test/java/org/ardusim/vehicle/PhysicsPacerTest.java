@@ -40,6 +40,14 @@ class PhysicsPacerTest {
                 .as("a raise within the dead band").isNaN();
         assertThat(PhysicsPacer.target(10, 10, 0, S / 2, S / 2, S)).isNaN();
         assertThat(PhysicsPacer.target(10, 10, S, 0, 0, S)).isNaN();
-        assertThat(PhysicsPacer.target(10, 10, 1, S, S, S)).as("floored at 1 % of the asked").isEqualTo(0.1);
+        assertThat(PhysicsPacer.target(0.15, 10, 1, S, S, S)).as("floored at 1 % of the asked").isEqualTo(0.1);
+    }
+
+    @Test
+    void oneStalledStepHalvesTheRateAtMostInsteadOfDroppingItToTheFloor() {
+        // one 10 ms step that took 2.5 s of wall time (a collector pause, a stalled machine): achieved 0.004×
+        assertThat(PhysicsPacer.target(1, 1, S / 100, 5 * S / 2, 5 * S / 2, S / 10)).isEqualTo(0.5);
+        // and the next window, the loop back to its pace, raises it again
+        assertThat(PhysicsPacer.target(0.5, 1, S / 4, S / 2, S / 10, 0)).isCloseTo(0.625, within(1e-9));
     }
 }

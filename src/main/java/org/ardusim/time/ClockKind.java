@@ -7,7 +7,12 @@ public enum ClockKind {
     /** Wall time times a speed-up other than 1 (the simulator's {@code simulation.speedup}). */
     SPED_UP(true),
     /** Moves only when its owner moves it ({@link ManualClock}: tests and lockstep hosts). */
-    MANUAL(false);
+    MANUAL(false),
+    /**
+     * Jumps from one event to the next as soon as every experiment thread waits ({@code simulation.clock =
+     * virtual}): as fast as the machine computes, and the same run twice gives the same results.
+     */
+    VIRTUAL(false);
 
     private final boolean followsWall;
 

@@ -17,7 +17,7 @@ import java.util.concurrent.locks.ReentrantLock;
  * {@link #sleepUntil}, a condition made by {@link #newCondition} or {@link #get(CompletableFuture, long)} — never
  * {@code Thread.sleep}, {@code Object.wait}, {@code Condition.await} or a {@code poll(timeout)} computed from wall
  * time — and start threads with {@link #newThread}. That is what lets a clock that jumps from one event to the
- * next (virtual time) know when every experiment thread is waiting.
+ * next ({@link #virtual()}) know when every experiment thread is waiting.
  *
  * <p>The kind is chosen once ({@link ClockKind}): {@link #scaled(double)} gives wall time (speed-up 1) or wall
  * time sped up; {@link ManualClock} moves when told. A wall-bound clock's rate can be lowered, and raised back up
@@ -103,6 +103,20 @@ public interface ExperimentClock {
     /** A condition of {@code lock} whose timed waits are in experiment time. */
     ClockCondition newCondition(Lock lock);
 
+    /**
+     * Makes the calling thread an experiment thread until {@link #detach()}: with virtual time it then runs only in
+     * its turn and time moves only while it waits through the clock (the runner attaches while it supervises an
+     * experiment); nothing for clocks that flow by themselves.
+     *
+     * @throws IllegalStateException when the thread already is one
+     */
+    default void attach() {
+    }
+
+    /** The calling thread is no longer an experiment thread ({@link #attach()}); nothing when it was not one. */
+    default void detach() {
+    }
+
     /** An experiment thread (daemon, not started) named {@code name} running {@code body}. */
     default Thread newThread(String name, Runnable body) {
         Thread t = new Thread(body, name);
@@ -165,6 +179,14 @@ public interface ExperimentClock {
     static ExperimentClock scaled(double speedup) {
         checkSpeedup(speedup);
         return new ScaledClock(speedup, System::nanoTime);
+    }
+
+    /**
+     * Virtual time ({@link ClockKind#VIRTUAL}) at 0: jumps to the next deadline as soon as every experiment thread
+     * (made by {@link #newThread}, or {@link #attach attached}) waits on it, and lets them run one at a time.
+     */
+    static ExperimentClock virtual() {
+        return new VirtualClock();
     }
 
     /** Real time ({@link ClockKind#WALL}), its zero now: a real UAV, the companion, tests. */

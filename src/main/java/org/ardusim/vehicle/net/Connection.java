@@ -3,6 +3,7 @@ package org.ardusim.vehicle.net;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.channels.SocketChannel;
+import java.nio.channels.WritableByteChannel;
 import org.ardusim.mavlink.MavlinkEncoder;
 import org.ardusim.mavlink.MavlinkFrame;
 import org.ardusim.mavlink.MavlinkMessage;
@@ -13,12 +14,16 @@ import org.ardusim.mavlink.MavlinkParser;
  * owns the encoder and the bounded outgoing buffer, which it writes with non-blocking writes at the end of each
  * step (a frame that does not fit in the buffer is dropped and counted: a slow client loses its newest telemetry,
  * never stalls the loop). The peer's MAVLink version is followed: a MAVLink 1 peer is answered in MAVLink 1.
+ *
+ * <p>The bytes go to a {@link WritableByteChannel}: a non-blocking {@link SocketChannel} for a TCP client
+ * ({@link NetServer}), or the vehicle's end of an in-process connection ({@link LocalServer}), which accepts at most
+ * what fits in its bounded in-flight window, as a socket's send buffer does.
  */
 public final class Connection {
     /** Outgoing buffer per connection: about 2 s of full-rate telemetry. */
     public static final int OUT_CAPACITY = 64 * 1024;
 
-    private final SocketChannel channel;
+    private final WritableByteChannel channel;
     private final Object owner;
     final MavlinkParser parser;
     private final ByteBuffer out = ByteBuffer.allocate(OUT_CAPACITY);
@@ -31,7 +36,7 @@ public final class Connection {
     /** Next parameter index of a PARAM_REQUEST_LIST in progress on this link, or -1 (physics thread). */
     public int paramCursor = -1;
 
-    Connection(SocketChannel channel, Object owner, int sysId, int compId, MavlinkParser parserOrNull,
+    Connection(WritableByteChannel channel, Object owner, int sysId, int compId, MavlinkParser parserOrNull,
                java.util.function.Function<Connection, MavlinkParser> parserFactory) {
         this.channel = channel;
         this.owner = owner;
@@ -126,17 +131,36 @@ public final class Connection {
         return sentFrames;
     }
 
-    SocketChannel channel() {
+    WritableByteChannel channel() {
         return channel;
+    }
+
+    /**
+     * A connection of {@code listener}'s vehicle writing to {@code channel}, with the parser every GCS link uses:
+     * it follows the peer's MAVLink version and ids and hands the messages the vehicle wants to
+     * {@link LinkListener#received}, on the thread that feeds it.
+     */
+    static Connection of(WritableByteChannel channel, LinkListener listener) {
+        return new Connection(channel, listener, listener.sysId(), 1, null, conn -> new MavlinkParser(frame -> {
+            conn.markPeerVersion(frame.version());
+            conn.markPeer(frame.sysId(), frame.compId());
+            if (listener.wants(frame.msgId())) {
+                listener.received(conn, frame.decode());
+            }
+        }));
     }
 
     @Override
     public String toString() {
         String peer;
-        try {
-            peer = String.valueOf(channel.getRemoteAddress());
-        } catch (IOException | RuntimeException e) {
-            peer = "?";
+        if (channel instanceof SocketChannel socket) {
+            try {
+                peer = String.valueOf(socket.getRemoteAddress());
+            } catch (IOException | RuntimeException e) {
+                peer = "?";
+            }
+        } else {
+            peer = String.valueOf(channel);
         }
         return "link " + peer;
     }

@@ -12,7 +12,6 @@ import java.nio.channels.ServerSocketChannel;
 import java.nio.channels.SocketChannel;
 import java.util.ArrayList;
 import java.util.List;
-import org.ardusim.mavlink.MavlinkParser;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -107,13 +106,7 @@ public final class NetServer implements AutoCloseable {
         }
         ch.configureBlocking(false);
         ch.setOption(StandardSocketOptions.TCP_NODELAY, true);
-        Connection c = new Connection(ch, l, l.sysId(), 1, null, conn -> new MavlinkParser(frame -> {
-            conn.markPeerVersion(frame.version());
-            conn.markPeer(frame.sysId(), frame.compId());
-            if (l.wants(frame.msgId())) {
-                l.received(conn, frame.decode());
-            }
-        }));
+        Connection c = Connection.of(ch, l);
         ch.register(selector, SelectionKey.OP_READ, c);
         synchronized (connections) {
             connections.add(c);

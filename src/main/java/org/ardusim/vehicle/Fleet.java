@@ -1,9 +1,15 @@
 package org.ardusim.vehicle;
 
 import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.channels.WritableByteChannel;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.Executor;
+import java.util.function.Consumer;
+import org.ardusim.time.ClockKind;
 import org.ardusim.time.ExperimentClock;
+import org.ardusim.vehicle.net.LocalServer;
 import org.ardusim.vehicle.net.NetServer;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -13,7 +19,13 @@ import org.slf4j.LoggerFactory;
  * the experiment clock: step k is due at the clock's start time + k·dt; the loop holds the clock at most
  * {@link #HOLD_NANOS} ahead of the vehicles, so experiment time never runs away from them, and lowers the
  * clock's rate to what it achieves when it cannot keep up, see {@link PhysicsPacer}; or no thread at all in
- * lockstep, where {@link #step(int)} advances time) and one selector thread for every TCP port. {@link #close()} stops both threads and closes every socket.
+ * lockstep, where {@link #step(int)} advances time) and one selector thread for every TCP port. {@link #close()} stops
+ * both threads and closes every socket.
+ *
+ * <p>In process ({@link FleetConfig#inProcess()}) there is no port and no network thread: ground stations in this JVM
+ * connect with {@link #connect}, which any fleet also accepts. Such a fleet can run on a clock that does not follow
+ * the wall, {@link ClockKind#VIRTUAL} (the physics loop an experiment thread that sleeps on the clock, never held
+ * nor paced: those are wall-time pacing), or in lockstep.
  *
  * <pre>
  *   try (Fleet f = Fleet.start(FleetConfig.of(10), ExperimentClock.scaled(5))) { ... f.port(3) ... }
@@ -31,7 +43,9 @@ public final class Fleet implements AutoCloseable {
     private final ExperimentClock clock;
     private final Vehicle[] vehicles;
     private final int[] ports;
+    /** The TCP side; null in process. */
     private final NetServer net;
+    private final LocalServer local = new LocalServer();
     private final double dt;
     private final Object stepLock = new Object();
     private Thread loop;
@@ -52,23 +66,29 @@ public final class Fleet implements AutoCloseable {
         this.dt = 1.0 / c.rateHz();
         this.vehicles = new Vehicle[c.count()];
         this.ports = new int[c.count()];
-        this.net = new NetServer();
+        this.net = c.inProcess() ? null : new NetServer();
         try {
             for (int i = 0; i < c.count(); i++) {
                 vehicles[i] = new Vehicle(i, sysIdOf(i), c.home(i), dt, c.gpsLockDelayS(), c.seed() * 1_000_003L + i);
-                int want = c.basePort() == 0 ? 0 : c.basePort() + 10 * i;
-                ports[i] = net.listen(c.host(), want, vehicles[i]);
+                if (net == null) {
+                    ports[i] = -1;
+                } else {
+                    int want = c.basePort() == 0 ? 0 : c.basePort() + 10 * i;
+                    ports[i] = net.listen(c.host(), want, vehicles[i]);
+                }
             }
         } catch (IOException | RuntimeException e) {
-            net.close();
+            if (net != null) {
+                net.close();
+            }
             throw e;
         }
         startupNanos = System.nanoTime() - t0;
     }
 
     /**
-     * Creates the vehicles, binds every port and starts the threads; the physics loop on its own wall clock (a
-     * lockstep fleet needs no clock).
+     * Creates the vehicles, binds every port (none in process) and starts the threads; the physics loop on its own
+     * wall clock (a lockstep fleet needs no clock).
      * @throws IOException with a one-line message naming the port when one is in use
      */
     public static Fleet start(FleetConfig c) throws IOException {
@@ -76,16 +96,20 @@ public final class Fleet implements AutoCloseable {
     }
 
     /**
-     * Creates the vehicles, binds every port and starts the threads; the physics loop on {@code clock}, the
-     * experiment's (its speed-up is the fleet's).
+     * Creates the vehicles, binds every port (none in process) and starts the threads; the physics loop on
+     * {@code clock}, the experiment's (its speed-up is the fleet's): a clock that follows the wall, or a
+     * {@link ClockKind#VIRTUAL} one; a {@link ClockKind#MANUAL} clock needs a lockstep fleet.
      * @throws IOException with a one-line message naming the port when one is in use
+     * @throws IllegalArgumentException for a manual clock without lockstep
      */
     public static Fleet start(FleetConfig c, ExperimentClock clock) throws IOException {
         Fleet f = new Fleet(c, clock);
-        f.net.start();
+        if (f.net != null) {
+            f.net.start();
+        }
         f.startWallNanos = System.nanoTime();
         if (!c.lockstep()) {
-            if (!clock.kind().followsWall()) {
+            if (!clock.kind().followsWall() && clock.kind() != ClockKind.VIRTUAL) {
                 f.close();
                 throw new IllegalArgumentException("a physics loop on its own thread needs a clock that flows, not "
                         + clock.kind() + " (use lockstep)");
@@ -95,17 +119,24 @@ public final class Fleet implements AutoCloseable {
             f.loop.setDaemon(true);
             f.loop.start();
         }
-        LOG.info("{} vehicle(s) on {}:{}{}", c.count(), c.host(), f.ports[0],
-                c.count() > 1 ? ".." + f.ports[c.count() - 1] : "");
+        if (f.net == null) {
+            LOG.info("{} vehicle(s) in process", c.count());
+        } else {
+            LOG.info("{} vehicle(s) on {}:{}{}", c.count(), c.host(), f.ports[0],
+                    c.count() > 1 ? ".." + f.ports[c.count() - 1] : "");
+        }
         return f;
     }
 
     private void run() {
         long stepNanos = Math.round(dt * 1e9);
         long ahead = Math.max(HOLD_NANOS, 2 * stepNanos);
-        PhysicsPacer pacer = new PhysicsPacer(clock);
+        boolean wall = clock.kind().followsWall();   // else (virtual time) the clock waits for us: no hold, no pacer
+        PhysicsPacer pacer = wall ? new PhysicsPacer(clock) : null;
         long base = clock.nanoTime();
-        clock.holdAt(base + ahead);
+        if (wall) {
+            clock.holdAt(base + ahead);
+        }
         long k = 0;
         long slept = 0;
         try {
@@ -118,16 +149,20 @@ public final class Fleet implements AutoCloseable {
                 stepNanosTotal += s1 - s0;
                 k++;
                 long due = base + k * stepNanos;
-                clock.holdAt(due + ahead);   // the vehicles are at `due`: time may not run much beyond
+                if (wall) {
+                    clock.holdAt(due + ahead);   // the vehicles are at `due`: time may not run much beyond
+                }
                 long late = clock.nanoTime() - due;
                 if (late > 0) {
                     lateSteps++;
-                    double ms = clock.wallNanosFor(late) / 1e6;
+                    double ms = (wall ? clock.wallNanosFor(late) : late) / 1e6;
                     if (ms > worstOverrunMs) {
                         worstOverrunMs = ms;
                     }
                 }
-                pacer.stepped(s1, stepNanos, slept);
+                if (pacer != null) {
+                    pacer.stepped(s1, stepNanos, slept);
+                }
                 long z0 = System.nanoTime();
                 clock.sleepUntil(due);
                 slept = System.nanoTime() - z0;
@@ -135,7 +170,9 @@ public final class Fleet implements AutoCloseable {
         } catch (InterruptedException e) {
             // close(): the loop ends
         } finally {
-            clock.holdAt(Long.MAX_VALUE);   // the experiment's time goes on without the vehicles
+            if (wall) {
+                clock.holdAt(Long.MAX_VALUE);   // the experiment's time goes on without the vehicles
+            }
         }
     }
 
@@ -178,9 +215,28 @@ public final class Fleet implements AutoCloseable {
         return vehicles.length;
     }
 
-    /** The TCP port of vehicle i. */
+    /** The TCP port of vehicle i; -1 in process (no port is bound). */
     public int port(int i) {
         return ports[i];
+    }
+
+    /**
+     * Connects a ground station in this JVM to vehicle i, with no socket: what a TCP client of its port is to the
+     * vehicle (the same parser; it sees the connection open and close). The vehicle's bytes are copied and handed
+     * to {@code toGcs} as tasks of {@code executor} (the GCS's link loop), within a bounded window: beyond it the
+     * vehicle drops its newest frames and counts them, the physics thread never blocks. When the fleet closes,
+     * {@code closedByVehicle} gets the reason, also on {@code executor}. Returns the GCS's end: its writes go to
+     * the vehicle (parsed on the writer's thread, any thread), closing it closes the connection.
+     * Glue for {@code org.ardusim.link.InProcessLink}, which this package may not see.
+     *
+     * @throws IllegalStateException when the fleet is closed
+     */
+    public WritableByteChannel connect(int i, Executor executor, Consumer<ByteBuffer> toGcs,
+                                       Consumer<String> closedByVehicle) {
+        if (closed) {
+            throw new IllegalStateException("the fleet is closed");
+        }
+        return local.connect(vehicles[i], executor, toGcs, closedByVehicle);
     }
 
     public VehicleSnapshot snapshot(int i) {
@@ -196,8 +252,9 @@ public final class Fleet implements AutoCloseable {
         return startupNanos / 1e6;
     }
 
+    /** GCS connections open now, TCP and in process. */
     public int connections() {
-        return net.connectionCount();
+        return (net == null ? 0 : net.connectionCount()) + local.connectionCount();
     }
 
     public LoopStats stats() {
@@ -248,10 +305,13 @@ public final class Fleet implements AutoCloseable {
                 Thread.currentThread().interrupt();
             }
         }
-        net.close();
+        if (net != null) {
+            net.close();
+        }
+        local.close();
     }
 
-    /** Ports of every vehicle, for printing. */
+    /** Ports of every vehicle, for printing (-1 each in process). */
     public List<Integer> ports() {
         List<Integer> l = new ArrayList<>(ports.length);
         for (int p : ports) {

@@ -10,9 +10,13 @@ import java.util.List;
  * {@link Fleet#start(FleetConfig, org.ardusim.time.ExperimentClock)}; in lockstep only {@link Fleet#step} moves
  * time); {@code gpsLockDelayS} the simulated time before the vehicle is ready to arm (its boot stages, see
  * {@link BootSequence}, end there: EKF using GPS, pre-arm checks passing), as SITL after about 42 s.
+ *
+ * <p>{@code inProcess}: the fleet binds no port and starts no network thread; ground stations in this JVM connect
+ * through {@link Fleet#connect} instead (host and basePort are then unused), which needs no socket and no wall-clock
+ * wait, so the fleet can run on any experiment clock (virtual time).
  */
 public record FleetConfig(int count, String host, int basePort, List<Home> homes, double rateHz, boolean lockstep,
-                          double gpsLockDelayS, long seed) {
+                          double gpsLockDelayS, long seed, boolean inProcess) {
     public FleetConfig {
         if (count < 1 || count > 10_000) {
             throw new IllegalArgumentException("count must be 1..10000: " + count);
@@ -30,32 +34,43 @@ public record FleetConfig(int count, String host, int basePort, List<Home> homes
         homes = List.copyOf(homes);
     }
 
+    /** A fleet on TCP ports ({@code inProcess} false): the form before in-process links existed. */
+    public FleetConfig(int count, String host, int basePort, List<Home> homes, double rateHz, boolean lockstep,
+                       double gpsLockDelayS, long seed) {
+        this(count, host, basePort, homes, rateHz, lockstep, gpsLockDelayS, seed, false);
+    }
+
     public static FleetConfig of(int count) {
         return new FleetConfig(count, "127.0.0.1", 5760, List.of(Home.DEFAULT), 100, false, 2.0, 1);
     }
 
     public FleetConfig withBasePort(int p) {
-        return new FleetConfig(count, host, p, homes, rateHz, lockstep, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, p, homes, rateHz, lockstep, gpsLockDelayS, seed, inProcess);
     }
 
     public FleetConfig withLockstep(boolean l) {
-        return new FleetConfig(count, host, basePort, homes, rateHz, l, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, basePort, homes, rateHz, l, gpsLockDelayS, seed, inProcess);
     }
 
     public FleetConfig withHomes(List<Home> h) {
-        return new FleetConfig(count, host, basePort, h, rateHz, lockstep, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, basePort, h, rateHz, lockstep, gpsLockDelayS, seed, inProcess);
     }
 
     public FleetConfig withRateHz(double r) {
-        return new FleetConfig(count, host, basePort, homes, r, lockstep, gpsLockDelayS, seed);
+        return new FleetConfig(count, host, basePort, homes, r, lockstep, gpsLockDelayS, seed, inProcess);
     }
 
     public FleetConfig withGpsLockDelayS(double d) {
-        return new FleetConfig(count, host, basePort, homes, rateHz, lockstep, d, seed);
+        return new FleetConfig(count, host, basePort, homes, rateHz, lockstep, d, seed, inProcess);
     }
 
     public FleetConfig withSeed(long s) {
-        return new FleetConfig(count, host, basePort, homes, rateHz, lockstep, gpsLockDelayS, s);
+        return new FleetConfig(count, host, basePort, homes, rateHz, lockstep, gpsLockDelayS, s, inProcess);
+    }
+
+    /** With in-process links only (no port, no network thread) or on TCP ports. */
+    public FleetConfig withInProcess(boolean on) {
+        return new FleetConfig(count, host, basePort, homes, rateHz, lockstep, gpsLockDelayS, seed, on);
     }
 
     /** Homes on a line eastward, {@code spacingM} apart, starting at {@code first}. */

@@ -15,6 +15,9 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.locks.Lock;
 import java.util.function.BooleanSupplier;
 import java.util.function.Predicate;
+import org.ardusim.copter.CommandResult;
+import org.ardusim.copter.Controller;
+import org.ardusim.copter.ControllerConfig;
 import org.ardusim.link.ClockLoop;
 import org.ardusim.link.InProcessLink;
 import org.ardusim.link.Link;
@@ -219,6 +222,24 @@ class InProcessFleetTest {
                     .isPositive().isLessThanOrEqualTo(LocalServer.IN_FLIGHT_LIMIT);
             awaitState(clock, () -> fleet.snapshot(0).timeS() > t, "the physics loop goes on");
         }
+    }
+
+    @Test
+    void aControllerOnAClockLoopFliesAnInProcessVehicle() throws Exception {
+        Set<String> before = FleetHarness.threadNames();
+        ExperimentClock clock = ExperimentClock.scaled(10);
+        try (Fleet fleet = Fleet.start(FleetConfig.of(1).withGpsLockDelayS(0.5).withInProcess(true), clock);
+             ClockLoop loop = new ClockLoop("ardusim-test-controller-loop", clock);
+             Controller c = new Controller(link(fleet, 0, loop), ControllerConfig.defaults(0)).start()) {
+            assertThat(c.awaitReady(T)).as("ready over the in-process link").isTrue();
+            assertThat(c.setMode(CopterMode.GUIDED).ok()).isTrue();
+            CommandResult armed = c.arm();
+            assertThat(armed.ok()).as("%s", armed).isTrue();
+            CommandResult up = c.takeOff(10);
+            assertThat(up.ok()).as("%s", up).isTrue();
+            assertThat(c.telemetry().altitudeRelM()).isGreaterThanOrEqualTo(9.0);   // as over TCP (FleetIntegrationTest)
+        }
+        assertThat(FleetHarness.threadNames()).as("no thread left").isSubsetOf(before);
     }
 
     /** A sped-up clock that says it is virtual: it cannot be held nor paced, as a clock that jumps. */

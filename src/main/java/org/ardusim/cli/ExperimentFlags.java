@@ -41,6 +41,12 @@ final class ExperimentFlags {
             description = "Simulated seconds per wall second (simulation.speedup).")
     String speedup;
 
+    @Option(names = "--virtual-time",
+            description = "Virtual time: jump to the next event as soon as every experiment thread waits, as fast as "
+                    + "the machine computes; the same configuration and seed give the same results "
+                    + "(simulation.clock=VIRTUAL; embedded backend only).")
+    boolean virtualTime;
+
     @Option(names = "--seed", paramLabel = "S", description = "Root random seed (simulation.seed).")
     String seed;
 
@@ -73,6 +79,9 @@ final class ExperimentFlags {
         put(m, ConfigKeys.SIM_SPEEDUP.name(), speedup);
         put(m, ConfigKeys.SIM_SEED.name(), seed);
         put(m, ConfigKeys.SIM_TIME_LIMIT.name(), timeLimit);
+        if (virtualTime) {
+            m.put(ConfigKeys.SIM_CLOCK.name(), "VIRTUAL");
+        }
         if (basePort != null) {
             if (basePort < 0 || basePort > 65535) {
                 throw new ConfigException("--base-port must be 0..65535, got " + basePort);

@@ -5,9 +5,9 @@ import org.ardusim.time.ExperimentClock;
 
 /**
  * The one place where a simulated run's kind of time is chosen from its configuration: wall time at
- * {@code simulation.speedup} 1, wall time sped up otherwise ({@link ExperimentClock#scaled}). The runner makes the
- * clock once, at the start of the run (its zero), and hands the same object to everything that needs time. (A
- * virtual clock, events in order as fast as the CPU allows, is the next kind to choose here.)
+ * {@code simulation.speedup} 1, wall time sped up otherwise ({@link ExperimentClock#scaled}), virtual time with
+ * {@code simulation.clock = VIRTUAL} ({@link ExperimentClock#virtual}). The runner makes the clock once, at the
+ * start of the run (its zero), and hands the same object to everything that needs time.
  */
 public final class ExperimentClocks {
 
@@ -20,6 +20,6 @@ public final class ExperimentClocks {
      * @throws IllegalArgumentException when the speed-up is out of range ({@link ExperimentClock#checkSpeedup})
      */
     public static ExperimentClock of(ExperimentConfig.Simulation simulation) {
-        return ExperimentClock.scaled(simulation.speedup());
+        return simulation.virtual() ? ExperimentClock.virtual() : ExperimentClock.scaled(simulation.speedup());
     }
 }

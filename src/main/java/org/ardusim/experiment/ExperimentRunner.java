@@ -37,6 +37,10 @@ import org.ardusim.experiment.output.RunPlots;
 import org.ardusim.experiment.output.RunSummary;
 import org.ardusim.experiment.output.UavLoss;
 import org.ardusim.experiment.output.UavResult;
+import org.ardusim.link.ClockLoop;
+import org.ardusim.link.EventLoop;
+import org.ardusim.link.InProcessLink;
+import org.ardusim.link.Link;
 import org.ardusim.link.NioLoop;
 import org.ardusim.link.TcpClientLink;
 import org.ardusim.mavlink.CopterMode;
@@ -65,6 +69,7 @@ import org.ardusim.sitl.SitlInstance;
 import org.ardusim.sitl.SitlLauncher;
 import org.ardusim.sitl.SitlOptions;
 import org.ardusim.time.ClockCondition;
+import org.ardusim.time.ClockKind;
 import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
@@ -123,6 +128,8 @@ public final class ExperimentRunner {
     /** Guards {@link #stopSignal}: the supervisor's timed wait for its next sample, woken by {@link #stop}. */
     private final ReentrantLock stopLock = new ReentrantLock();
     private volatile ClockCondition stopSignal;
+    /** The clock of the run in progress (null before one starts). */
+    private volatile ExperimentClock runClock;
     private final CountDownLatch finished = new CountDownLatch(1);
     private volatile String stopReason = "stopped";
     private volatile Integer basePortOverride;
@@ -349,6 +356,10 @@ public final class ExperimentRunner {
         } catch (ConfigException e) {
             throw new ExperimentException(String.join("; ", e.problems()));
         }
+        if (config.uavs().backend() == Backend.SITL && config.simulation().virtual()) {
+            throw new ExperimentException(ConfigKeys.SIM_CLOCK.name() + " VIRTUAL: SITL runs on its own wall clock; "
+                    + "use uavs.backend EMBEDDED for virtual time, or simulation.clock WALL with SITL");
+        }
         if (config.uavs().backend() == Backend.SITL && count > 255) {
             throw new ExperimentException("uavs.count " + count + ": SITL runs at most 255 copters (one system id each)");
         }
@@ -410,7 +421,9 @@ public final class ExperimentRunner {
     private static final class Started implements AutoCloseable {
         Fleet fleet;
         SitlLauncher sitl;
-        NioLoop loop;
+        EventLoop loop;
+        /** Closes {@link #loop} (a selector loop, or with virtual time an experiment thread's loop). */
+        Runnable closeLoop;
         final List<Controller> controllers = new ArrayList<>();
         SimulatedMedium medium;
         LinkLosses losses;
@@ -431,6 +444,7 @@ public final class ExperimentRunner {
 
         @Override
         public void close() {
+            clock.detach();   // virtual time: the rest winds down without the runner's turn
             threads.stopAll(THREAD_STOP_DEADLINE);
             if (pacer != null) {
                 pacer.close();
@@ -441,8 +455,8 @@ public final class ExperimentRunner {
             for (Controller c : controllers) {
                 quietly(c::close, "controller " + c.uavId());
             }
-            if (loop != null) {
-                quietly(loop::close, "link loop");
+            if (closeLoop != null) {
+                quietly(closeLoop, "link loop");
             }
             if (fleet != null) {
                 quietly(fleet::close, "fleet");
@@ -489,27 +503,48 @@ public final class ExperimentRunner {
         } finally {
             stopLock.unlock();
         }
+        runClock = clock;
+        boolean virtual = clock.kind() == ClockKind.VIRTUAL;
+        if (virtual) {
+            logCapture.stampWith(clock);
+        }
+        clock.attach();   // virtual time: the runner is an experiment thread until Started.close() detaches it
         try (Started s = new Started(clock)) {
             machine.moveTo(ExperimentState.STARTING_UAVS);
             boolean sitl = config.uavs().backend() == Backend.SITL;
             log(count + " UAV(s), protocol " + plan.protocol().name() + ", backend " + config.uavs().backend()
-                    + ", speed-up " + sim.speedup() + ", seed " + sim.seed());
+                    + (virtual ? ", virtual time" : ", speed-up " + sim.speedup()) + ", seed " + sim.seed());
             List<Integer> ports = new ArrayList<>(count);
             if (sitl) {
                 startSitl(s, plan.homes());
                 for (int i = 0; i < count; i++) {
                     ports.add(s.sitl.port(i));
                 }
+            } else if (virtual) {
+                s.fleet = startInProcessFleet(plan.homes(), clock);
             } else {
                 s.fleet = startFleet(plan.homes(), clock);
                 ports.addAll(s.fleet.ports());
             }
-            s.loop = new NioLoop("ardusim-link", clock);
+            if (virtual) {
+                ClockLoop loop = new ClockLoop("ardusim-link", clock);
+                s.loop = loop;
+                s.closeLoop = loop::close;
+            } else {
+                NioLoop loop = new NioLoop("ardusim-link", clock);
+                s.loop = loop;
+                s.closeLoop = loop::close;
+            }
             var home = config.home();
             s.losses = new LinkLosses(clock, this::log);
             s.clocks = new VehicleClockMeter(count);
             for (int i = 0; i < count; i++) {
-                Controller c = new Controller(TcpClientLink.localhost(s.loop, ports.get(i)),
+                int uav = i;
+                Fleet fleet = s.fleet;
+                Link link = virtual ? new InProcessLink(s.loop, "vehicle-" + i,
+                        (executor, toGcs, closed) -> fleet.connect(uav, executor, toGcs, closed))
+                        : TcpClientLink.localhost((NioLoop) s.loop, ports.get(i));
+                Controller c = new Controller(link,
                         ControllerConfig.defaults(i).withOrigin(home.latDeg(), home.lonDeg()));
                 c.addListener(s.losses);
                 c.addListener(s.clocks);
@@ -597,16 +632,24 @@ public final class ExperimentRunner {
     private boolean awaitAll(List<? extends CompletableFuture<?>> futures, String what, Duration timeout)
             throws ExperimentException {
         CompletableFuture<Void> all = CompletableFuture.allOf(futures.toArray(CompletableFuture[]::new));
-        long deadline = System.nanoTime() + timeout.toNanos();
+        // virtual time: the futures are completed by experiment threads, so the wait goes through the clock, in
+        // experiment time; a clock that flows keeps the wall-time safety net (each future has its own timeouts)
+        ExperimentClock clock = runClock;
+        boolean virtual = clock != null && clock.kind() == ClockKind.VIRTUAL;
+        long deadline = (virtual ? clock.nanoTime() : System.nanoTime()) + timeout.toNanos();
         while (true) {
             if (stopRequested.getCount() == 0) {
                 return false;
             }
             try {
-                all.get(100, TimeUnit.MILLISECONDS);
+                if (virtual) {
+                    clock.get(all, POLL_NANOS);
+                } else {
+                    all.get(100, TimeUnit.MILLISECONDS);
+                }
                 return true;
             } catch (TimeoutException e) {
-                if (System.nanoTime() > deadline) {
+                if ((virtual ? clock.nanoTime() : System.nanoTime()) > deadline) {
                     long done = futures.stream().filter(CompletableFuture::isDone).count();
                     throw new ExperimentException(what + ": only " + done + " of " + futures.size()
                             + " UAVs answered within " + timeout.toSeconds() + " s");
@@ -624,6 +667,17 @@ public final class ExperimentRunner {
      * The embedded fleet on {@code uavs.basePort}'s block, or the next free one ({@link PortRule}); when a port of
      * the chosen block is taken before the fleet binds it, the search goes on from the next block a few times.
      */
+    /** Virtual time: the embedded fleet without sockets, its vehicles reached in-process ({@link Fleet#link}). */
+    private Fleet startInProcessFleet(List<Home> homes, ExperimentClock clock) throws ExperimentException {
+        var sim = config.simulation();
+        try {
+            return Fleet.start(new FleetConfig(homes.size(), "127.0.0.1", 0, homes, sim.physicsRateHz(), false,
+                    GPS_LOCK_DELAY_S, sim.seed()).withInProcess(true), clock);
+        } catch (IOException | IllegalArgumentException e) {
+            throw new ExperimentException("cannot start the vehicles: " + e.getMessage());
+        }
+    }
+
     private Fleet startFleet(List<Home> homes, ExperimentClock clock) throws ExperimentException {
         var sim = config.simulation();
         int count = homes.size();
@@ -904,6 +958,12 @@ public final class ExperimentRunner {
      * when the vehicles could not keep up with the asked speed-up (the experiment clock then followed them).
      */
     private void logClocks(Started s, double experimentRate, double heldS, double testDurationS) {
+        if (s.clock.kind() == ClockKind.VIRTUAL) {
+            // to the console only: a wall-clock figure has no place in results that repeat byte for byte
+            machine.notice(String.format(java.util.Locale.ROOT, "virtual time: the %.1f s test took %.1f s of wall "
+                    + "time (%.1f× real time)", testDurationS, testDurationS / experimentRate, experimentRate));
+            return;
+        }
         double asked = config.simulation().speedup();
         String vehicles = s.clocks.summary(asked);
         if (vehicles == null) {
@@ -926,6 +986,9 @@ public final class ExperimentRunner {
         }
     }
 
+    /** How often the runner looks again at what it waits for that has no signal of its own (experiment time). */
+    private static final long POLL_NANOS = 100_000_000L;
+
     private boolean runSetup(Protocol protocol, List<UavContext> contexts, ExperimentClock clock) {
         ProtocolThreads setupThreads = new ProtocolThreads(clock);
         for (UavContext c : contexts) {
@@ -939,7 +1002,7 @@ public final class ExperimentRunner {
         }
         try {
             while (!setupThreads.allEnded()) {
-                if (stopRequested.await(100, TimeUnit.MILLISECONDS)) {
+                if (awaitStopUntil(clock, clock.nanoTime() + POLL_NANOS)) {
                     setupThreads.stopAll(THREAD_STOP_DEADLINE);
                     return false;
                 }

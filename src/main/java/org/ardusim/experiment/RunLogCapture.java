@@ -32,6 +32,22 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
     private Logger root;
     private Thread ownerThread;
     private RunLogCapture previousOwner;
+    /** With virtual time, lines are stamped with the experiment's seconds instead of the wall clock's time. */
+    private volatile org.ardusim.time.ExperimentClock experimentTime;
+
+    /**
+     * From now on, stamps lines with {@code clock}'s experiment time ({@code t=12.345}) instead of the time of day:
+     * with virtual time, so that the same run gives the same run.log.
+     */
+    void stampWith(org.ardusim.time.ExperimentClock clock) {
+        experimentTime = clock;
+    }
+
+    private String stamp(long wallMillis) {
+        org.ardusim.time.ExperimentClock c = experimentTime;
+        return c == null ? TIME.format(Instant.ofEpochMilli(wallMillis))
+                : String.format(java.util.Locale.ROOT, "t=%.3f", c.nanoTime() / 1e9);
+    }
 
     /** Starts collecting; the calling thread, and every thread it starts from now on, are this run's. */
     void attach() {
@@ -73,7 +89,7 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
         if (owner != null && owner != this) {
             return;
         }
-        String line = TIME.format(Instant.ofEpochMilli(e.getTimeStamp())) + " " + e.getLevel() + " "
+        String line = stamp(e.getTimeStamp()) + " " + e.getLevel() + " "
                 + e.getLoggerName() + " - " + e.getFormattedMessage();
         if (e.getThrowableProxy() != null) {
             line = line + System.lineSeparator()   // the console shows one line; run.log keeps the whole trace
@@ -92,7 +108,7 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
     void add(String line) {
         synchronized (lines) {
             if (lines.size() < MAX_LINES) {
-                lines.add(TIME.format(Instant.now()) + " INFO " + ExperimentRunner.class.getName() + " - " + line);
+                lines.add(stamp(System.currentTimeMillis()) + " INFO " + ExperimentRunner.class.getName() + " - " + line);
             } else {
                 dropped++;
             }

@@ -51,6 +51,19 @@ public interface Clock {
         return true;
     }
 
+    /**
+     * Where in a period of {@code periodNanos} UAV {@code uavId}'s periodic sends should fall: the ids spread evenly
+     * and deterministically over the period (steps of the golden ratio), in [0, period). Start a periodic sender
+     * with one sleep of its phase: in virtual time threads wake exactly at their deadlines, so UAVs that begin
+     * sending at the same instant with the same period stay in phase and every one of their frames collides — real
+     * radios drift apart, and a phase spreads them as a real start would.
+     */
+    static long phaseNanos(int uavId, long periodNanos) {
+        double golden = 0.6180339887498949;
+        double f = (uavId * golden) % 1.0;
+        return (long) (f * periodNanos);
+    }
+
     /** The protocol-facing view of the experiment clock {@code clock}: same zero, same rate, same waits. */
     static Clock of(ExperimentClock clock) {
         return new ExperimentTime(clock);

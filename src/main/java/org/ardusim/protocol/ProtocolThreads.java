@@ -2,8 +2,13 @@ package org.ardusim.protocol;
 
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Set;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.locks.ReentrantLock;
+import org.ardusim.time.ClockCondition;
+import org.ardusim.time.ClockKind;
 import org.ardusim.time.ExperimentClock;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -21,10 +26,15 @@ public final class ProtocolThreads {
     private final List<Thread> threads = new CopyOnWriteArrayList<>();
     private final List<String> failures = new CopyOnWriteArrayList<>();
     private volatile boolean stopped;
+    /** Guards {@link #running}; {@link #ended} is signalled as each thread's body ends. */
+    private final ReentrantLock lock = new ReentrantLock();
+    private final ClockCondition ended;
+    private final Set<Thread> running = new LinkedHashSet<>();
 
     /** Threads of the experiment clock {@code clock}. */
     public ProtocolThreads(ExperimentClock clock) {
         this.clock = java.util.Objects.requireNonNull(clock, "clock");
+        this.ended = clock.newCondition(lock);
     }
 
     /** Plain daemon threads, for code outside an experiment (tests). */
@@ -45,10 +55,24 @@ public final class ProtocolThreads {
                     failures.add(name + ": " + e);
                     LOG.error("protocol thread {} died", name, e);
                 }
+            } finally {
+                lock.lock();
+                try {
+                    running.remove(Thread.currentThread());
+                    ended.signalAll();
+                } finally {
+                    lock.unlock();
+                }
             }
         });
         t.setDaemon(true);
         threads.add(t);
+        lock.lock();
+        try {
+            running.add(t);
+        } finally {
+            lock.unlock();
+        }
         t.start();
         return t;
     }
@@ -91,11 +115,18 @@ public final class ProtocolThreads {
         }
     }
 
-    /** Interrupts every thread, joins them until {@code deadline} in all; returns the names still alive. */
+    /**
+     * Interrupts every thread, joins them until {@code deadline} in all; returns the names still alive. With virtual
+     * time the wait goes through the clock ({@code deadline} in experiment time): the interrupted threads need their
+     * turns to end.
+     */
     public List<String> stopAll(Duration deadline) {
         stopped = true;
         for (Thread t : threads) {
             t.interrupt();
+        }
+        if (clock.kind() == ClockKind.VIRTUAL) {
+            return awaitEnded(deadline);
         }
         long end = System.nanoTime() + deadline.toNanos();
         List<String> alive = new ArrayList<>();
@@ -118,6 +149,32 @@ public final class ProtocolThreads {
         }
         if (!alive.isEmpty()) {
             LOG.warn("protocol threads still alive {} ms after being interrupted: {}", deadline.toMillis(), alive);
+        }
+        return alive;
+    }
+
+    private List<String> awaitEnded(Duration deadline) {
+        long end = ExperimentClock.saturatedAdd(clock.nanoTime(), deadline.toNanos());
+        List<String> alive = new ArrayList<>();
+        lock.lock();
+        try {
+            while (!running.isEmpty() && clock.nanoTime() < end) {
+                ended.awaitUntil(end);
+            }
+            for (Thread t : running) {
+                alive.add(t.getName());
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            for (Thread t : running) {
+                alive.add(t.getName());
+            }
+        } finally {
+            lock.unlock();
+        }
+        if (!alive.isEmpty()) {
+            LOG.warn("protocol threads still running {} s of experiment time after being interrupted: {}",
+                    deadline.toSeconds(), alive);
         }
         return alive;
     }

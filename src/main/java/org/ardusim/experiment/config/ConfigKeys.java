@@ -124,6 +124,10 @@ public final class ConfigKeys {
                     + "with the vehicles when the machine cannot keep up). At most 100: beyond, a 100 Hz physics "
                     + "loop needs over 10 000 steps per wall second and a 1 s command timeout is under 10 ms of "
                     + "wall time");
+    public static final ConfigKey SIM_CLOCK = enumKey("simulation.clock", ClockChoice.WALL,
+            "WALL: the experiment runs on the wall clock times simulation.speedup; VIRTUAL: time jumps to the next "
+                    + "event as soon as every experiment thread waits, as fast as the machine computes, and the same "
+                    + "configuration and seed give the same results (embedded backend only; flag --virtual-time)");
     public static final ConfigKey SIM_PHYSICS_RATE = integer("simulation.physicsRateHz", 100, 10, 1000, "Hz",
             "steps per simulated second of the embedded vehicles' shared physics loop");
     public static final ConfigKey SIM_SEED = longKey("simulation.seed", 1,
@@ -152,7 +156,7 @@ public final class ConfigKeys {
             COLLISION_ENABLED, COLLISION_PERIOD, COLLISION_DISTANCE, COLLISION_ALT_DIFF, COLLISION_LAND_ALL,
             COLLISION_ONCE,
             WIND_SPEED, WIND_DIRECTION,
-            SIM_SPEEDUP, SIM_PHYSICS_RATE, SIM_SEED, SIM_TIME_LIMIT,
+            SIM_SPEEDUP, SIM_CLOCK, SIM_PHYSICS_RATE, SIM_SEED, SIM_TIME_LIMIT,
             OUTPUT_FOLDER, OUTPUT_SAMPLE_RATE, OUTPUT_RESOURCES,
             GUI_QUALITY);
 

@@ -329,7 +329,11 @@ public final class ExperimentConfig {
     }
 
     /** Key group {@code simulation}; {@code timeLimitS} 0 means none. */
-    public record Simulation(double speedup, int physicsRateHz, long seed, double timeLimitS) {
+    public record Simulation(double speedup, int physicsRateHz, long seed, double timeLimitS, ClockChoice clock) {
+        /** True for {@code simulation.clock = VIRTUAL}. */
+        public boolean virtual() {
+            return clock == ClockChoice.VIRTUAL;
+        }
     }
 
     /** Key group {@code output}; {@code resources}: write the process's resource samples too. */
@@ -393,7 +397,8 @@ public final class ExperimentConfig {
 
     public Simulation simulation() {
         return new Simulation(d(ConfigKeys.SIM_SPEEDUP), i(ConfigKeys.SIM_PHYSICS_RATE),
-                (Long) values.get(ConfigKeys.SIM_SEED.name()), d(ConfigKeys.SIM_TIME_LIMIT));
+                (Long) values.get(ConfigKeys.SIM_SEED.name()), d(ConfigKeys.SIM_TIME_LIMIT),
+                (ClockChoice) values.get(ConfigKeys.SIM_CLOCK.name()));
     }
 
     public Output output() {

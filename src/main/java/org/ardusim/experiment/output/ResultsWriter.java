@@ -112,7 +112,6 @@ public final class ResultsWriter {
      * fonts in a stripped-down JVM, out of memory) is logged and reported, not fatal: the other files still count.
      */
     public List<DrawnPlot> writePlots(RunPlots.Inputs in, Consumer<String> log) throws IOException {
-        long t0 = System.nanoTime();
         Path dir = Files.createDirectories(folder.dir().resolve(RunPlots.FOLDER));
         List<DrawnPlot> out = new ArrayList<>();
         for (RunPlots.Plot p : RunPlots.of(in)) {
@@ -129,8 +128,8 @@ public final class ResultsWriter {
             out.add(new DrawnPlot(p, failure));
         }
         long drawn = out.stream().filter(DrawnPlot::written).count();
-        log.accept(String.format(Locale.ROOT, "plots: %d of %d pictures in %s/ (%.1f s)", drawn, out.size(),
-                RunPlots.FOLDER, (System.nanoTime() - t0) / 1e9));
+        // no wall time in run.log: with virtual time the same run writes the same log
+        log.accept(String.format(Locale.ROOT, "plots: %d of %d pictures in %s/", drawn, out.size(), RunPlots.FOLDER));
         return out;
     }
 

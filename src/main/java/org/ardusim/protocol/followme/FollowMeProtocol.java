@@ -456,8 +456,9 @@ public final class FollowMeProtocol implements Protocol {
         Clock clock = uav.clock();
         long periodNanos = (long) (1e9 / SETUP_HZ);
         uav.startThread("setup-talker", () -> {
-            long next = clock.nanoTime();
+            long next = clock.nanoTime() + Clock.phaseNanos(uav.uavId(), periodNanos);
             try {
+                clock.sleepUntil(next);   // the UAVs' status messages spread over the period, not all at one instant
                 while (!me.testStarted && !Thread.currentThread().isInterrupted()) {
                     uav.radio().send(setupMessage(uav.uavId(), me).encode());
                     next += periodNanos;

@@ -390,9 +390,10 @@ public final class LoadTestProtocol implements Protocol {
         long periodNanos = (long) (1e9 / packetsPerS);
         uav.startThread("talker", () -> {
             byte[] payload = new byte[packetBytes];
-            long next = clock.nanoTime();
+            long next = clock.nanoTime() + Clock.phaseNanos(uav.uavId(), periodNanos);
             int seq = 0;
             try {
+                clock.sleepUntil(next);   // the UAVs' packets spread over the period, not all at one instant
                 while (talking.get()) {
                     payload[0] = (byte) (uav.uavId() >>> 8);
                     if (payload.length > 1) {

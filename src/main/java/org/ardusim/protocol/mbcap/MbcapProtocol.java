@@ -300,7 +300,8 @@ public final class MbcapProtocol implements Protocol {
                     return;
                 }
                 boolean seenArmed = false;
-                long next = clock.nanoTime();
+                long next = clock.nanoTime() + Clock.phaseNanos(id, beaconPeriodMs * 1_000_000L);
+                clock.sleepUntil(next);   // the UAVs' beacons spread over the period, not all at one instant
                 stateSince = next;
                 while (!Thread.currentThread().isInterrupted()) {
                     Telemetry t = c.telemetry();

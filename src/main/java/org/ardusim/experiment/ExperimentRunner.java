@@ -961,7 +961,8 @@ public final class ExperimentRunner {
         if (s.clock.kind() == ClockKind.VIRTUAL) {
             // to the console only: a wall-clock figure has no place in results that repeat byte for byte
             machine.notice(String.format(java.util.Locale.ROOT, "virtual time: the %.1f s test took %.1f s of wall "
-                    + "time (%.1f× real time)", testDurationS, testDurationS / experimentRate, experimentRate));
+                    + "time (%.1f× real time; %s)", testDurationS, testDurationS / experimentRate, experimentRate,
+                    s.clock.schedulerSummary()));
             return;
         }
         double asked = config.simulation().speedup();

@@ -5,10 +5,12 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.Iterator;
+import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.PriorityQueue;
 import java.util.SplittableRandom;
+import java.util.TreeMap;
 import java.util.concurrent.locks.ReentrantLock;
 import org.ardusim.time.ClockCondition;
 import org.ardusim.time.ExperimentClock;
@@ -83,7 +85,11 @@ public final class SimulatedMedium implements AutoCloseable {
     private final ReentrantLock lock = new ReentrantLock();
     private final PriorityQueue<Intent> intents = new PriorityQueue<>(INTENT_ORDER);
     /** When sleeping receivers have a frame due: served by the delivery thread. */
-    private final PriorityQueue<Wake> wakes = new PriorityQueue<>(Comparator.comparingLong((Wake w) -> w.atNanos));
+    /**
+     * When sleeping receivers have a frame due, served by the delivery thread: receivers by instant, each instant's in
+     * the order they were asked for. Frames on air at once mostly end together, so there are few instants.
+     */
+    private final TreeMap<Long, ArrayList<Node>> wakes = new TreeMap<>();
     private final ClockCondition deliveryReady;
     private long deliveryDeadlineNanos = Long.MAX_VALUE;
     private final Thread delivery;
@@ -384,8 +390,9 @@ public final class SimulatedMedium implements AutoCloseable {
         recent.addLast(f);
         observer.onTransmission(f.id, s.id, len, in.requestNanos, in.readyNanos, t, f.endNanos,
                 in.waitedOwnFrame, in.waitedCarrier);
-        for (Arrival a : s.pending) { // half duplex: what the sender was hearing is lost
-            if (a.frame.endNanos > t) {
+        for (int i = 0; i < s.pending.size(); i++) { // half duplex: what the sender was hearing is lost
+            Arrival a = s.pending.get(i);
+            if (a.endNanos > t) {
                 a.lostTransmitting = true;
             }
         }
@@ -418,14 +425,11 @@ public final class SimulatedMedium implements AutoCloseable {
         }
         r.potentiallyReceived++;
         boolean heard = model.delivers(d, r.channelRandom); // exactly one draw per (frame, receiver)
+        settle(r, t);   // what ended by t is decided: every frame still pending is on air at t
         boolean overlapped = false;
         if (collisionDetection && r.airEndNanos > t) {
             overlapped = true;
-            for (Arrival a : r.pending) {
-                if (a.frame.endNanos > t) {
-                    a.overlapped = true;
-                }
-            }
+            r.overlappedBelow = r.arrivals;   // every pending frame is overlapped by this one (O(1), not a scan)
         }
         if (f.endNanos > r.airEndNanos) {
             r.airEndNanos = f.endNanos; // even an undecodable frame occupies the air at r
@@ -440,7 +444,6 @@ public final class SimulatedMedium implements AutoCloseable {
             observer.onOutcome(f.id, r.id, ReceptionOutcome.LOST_TRANSMITTING, t);
             return;
         }
-        settle(r, t);
         int len = f.payload.length;
         long used = collisionDetection ? r.pendingBytes : r.pendingBytes + r.rxBytes;
         long capacity = collisionDetection ? stageBytes : bufferBytes;
@@ -449,9 +452,9 @@ public final class SimulatedMedium implements AutoCloseable {
             observer.onOutcome(f.id, r.id, ReceptionOutcome.DROPPED_BUFFER_FULL, t);
             return;
         }
-        Arrival a = new Arrival(f);
+        Arrival a = new Arrival(f, r.arrivals++);
         a.overlapped = overlapped;
-        r.pending.add(a);
+        addPending(r, a);
         r.pendingBytes += len;
         if (r.rxWaiters > 0 && !overlapped) {
             scheduleWake(r, f.endNanos);
@@ -466,27 +469,24 @@ public final class SimulatedMedium implements AutoCloseable {
      * them is still unknown.
      */
     private void settle(Node r, long upTo) {
-        while (!r.pending.isEmpty()) {
-            int best = -1;
-            long bestEnd = Long.MAX_VALUE;
-            for (int i = 0; i < r.pending.size(); i++) {
-                long end = r.pending.get(i).frame.endNanos;
-                if (end <= upTo && end < bestEnd) {
-                    best = i;
-                    bestEnd = end;
-                }
-            }
-            if (best < 0) {
-                return;
-            }
-            Arrival a = r.pending.remove(best);
+        if (r.firstPendingEnd > upTo) {
+            return;   // the common case, read off the node alone (this runs once per frame and receiver)
+        }
+        Pending pending = r.pending;
+        int n = 0;
+        while (n < pending.size() && pending.get(n).endNanos <= upTo) {
+            n++;
+        }
+        for (int i = 0; i < n; i++) {
+            Arrival a = pending.get(i);
+            long bestEnd = a.endNanos;
             int len = a.frame.payload.length;
             r.pendingBytes -= len;
             ReceptionOutcome outcome;
             if (a.lostTransmitting) {
                 r.lostTransmitting++;
                 outcome = ReceptionOutcome.LOST_TRANSMITTING;
-            } else if (a.overlapped) {
+            } else if (overlapped(r, a)) {
                 r.collided++;
                 outcome = ReceptionOutcome.COLLIDED;
             } else if (collisionDetection && r.rxBytes + len > bufferBytes) {
@@ -499,6 +499,38 @@ public final class SimulatedMedium implements AutoCloseable {
             }
             observer.onOutcome(a.frame.id, r.id, outcome, bestEnd);
         }
+        pending.removeFirst(n);
+        r.firstPendingEnd = pending.isEmpty() ? Long.MAX_VALUE : pending.get(0).endNanos;
+        if (pending.isEmpty()) {
+            r.lastPendingEnd = Long.MIN_VALUE;
+        }
+    }
+
+    /**
+     * Adds an arrival to {@code r}'s pending frames, which are kept in end-time order (ties: the order they arrived),
+     * the order {@link #settle} decides them in. Frames mostly end in the order they start, so this looks at the
+     * last few only.
+     */
+    private static void addPending(Node r, Arrival a) {
+        Pending pending = r.pending;
+        if (a.endNanos >= r.lastPendingEnd) {
+            pending.insert(pending.size(), a);
+            r.lastPendingEnd = a.endNanos;
+        } else {
+            int i = pending.size();
+            while (i > 0 && pending.get(i - 1).endNanos > a.endNanos) {
+                i--;
+            }
+            pending.insert(i, a);
+        }
+        if (a.endNanos < r.firstPendingEnd) {
+            r.firstPendingEnd = a.endNanos;
+        }
+    }
+
+    /** Whether a later frame overlapped arrival {@code a} at {@code r}. */
+    private static boolean overlapped(Node r, Arrival a) {
+        return a.overlapped || a.seq < r.overlappedBelow;
     }
 
     /** Takes the next received frame, waiting until {@code deadline} (experiment time) at most. */
@@ -539,9 +571,10 @@ public final class SimulatedMedium implements AutoCloseable {
 
     private static long nextDeliverableEnd(Node r) {
         long next = Long.MAX_VALUE;
-        for (Arrival p : r.pending) {
-            if (!p.overlapped && !p.lostTransmitting && p.frame.endNanos < next) {
-                next = p.frame.endNanos;
+        for (int i = 0; i < r.pending.size(); i++) {
+            Arrival p = r.pending.get(i);
+            if (!overlapped(r, p) && !p.lostTransmitting) {
+                return p.endNanos;   // in end order: the first one that can be delivered
             }
         }
         return next;
@@ -553,7 +586,7 @@ public final class SimulatedMedium implements AutoCloseable {
             return; // it will be looked at earlier anyway
         }
         r.wakeAtNanos = atNanos;
-        wakes.add(new Wake(atNanos, r));
+        wakes.computeIfAbsent(atNanos, k -> new ArrayList<>()).add(r);
         if (atNanos < deliveryDeadlineNanos) {
             deliveryReady.signal();
         }
@@ -570,29 +603,30 @@ public final class SimulatedMedium implements AutoCloseable {
         try {
             while (!closed) {
                 long now = advance(clock.nanoTime());
-                Wake w;
-                while ((w = wakes.peek()) != null && w.atNanos <= now) {
-                    wakes.poll();
-                    Node r = w.node;
-                    if (r.wakeAtNanos != w.atNanos) {
-                        continue; // superseded by an earlier wake that has already been served
-                    }
-                    r.wakeAtNanos = Long.MAX_VALUE;
-                    if (r.rxWaiters == 0) {
-                        continue;
-                    }
-                    settle(r, now);
-                    if (!r.rx.isEmpty()) {
-                        r.rxReady.signalAll();
-                    } else {
-                        long next = nextDeliverableEnd(r);
-                        if (next != Long.MAX_VALUE) {
-                            scheduleWake(r, next);
+                Map.Entry<Long, ArrayList<Node>> due;
+                while ((due = wakes.firstEntry()) != null && due.getKey() <= now) {
+                    wakes.pollFirstEntry();
+                    long at = due.getKey();
+                    for (Node r : due.getValue()) {
+                        if (r.wakeAtNanos != at) {
+                            continue; // superseded by an earlier wake that has already been served
+                        }
+                        r.wakeAtNanos = Long.MAX_VALUE;
+                        if (r.rxWaiters == 0) {
+                            continue;
+                        }
+                        settle(r, now);
+                        if (!r.rx.isEmpty()) {
+                            r.rxReady.signalAll();
+                        } else {
+                            long next = nextDeliverableEnd(r);   // after settle: later than now, another instant
+                            if (next != Long.MAX_VALUE) {
+                                scheduleWake(r, next);
+                            }
                         }
                     }
                 }
-                Wake head = wakes.peek();
-                deliveryDeadlineNanos = head == null ? Long.MAX_VALUE : head.atNanos;
+                deliveryDeadlineNanos = wakes.isEmpty() ? Long.MAX_VALUE : wakes.firstKey();
                 deliveryReady.awaitUntil(deliveryDeadlineNanos);
                 deliveryDeadlineNanos = Long.MIN_VALUE; // awake: nobody needs to signal
             }
@@ -680,21 +714,66 @@ public final class SimulatedMedium implements AutoCloseable {
     /** A frame in one receiver's collision stage. */
     private static final class Arrival {
         final Frame frame;
+        /** {@code frame.endNanos}, kept here so that ordering arrivals touches no frame. */
+        final long endNanos;
+        /** Its place among the arrivals at its receiver (see {@code Node.overlappedBelow}). */
+        final long seq;
+        /** Overlapped by a frame already on air when it started. */
         boolean overlapped;
         boolean lostTransmitting;
 
-        Arrival(Frame frame) {
+        Arrival(Frame frame, long seq) {
             this.frame = frame;
+            this.endNanos = frame.endNanos;
+            this.seq = seq;
         }
     }
 
-    private static final class Wake {
-        final long atNanos;
-        final Node node;
+    /**
+     * A receiver's pending arrivals in end-time order: a ring, so that deciding the oldest ones moves nothing (this
+     * runs for every frame and receiver).
+     */
+    private static final class Pending {
+        private Arrival[] items = new Arrival[4];
+        private int head;
+        private int size;
 
-        Wake(long atNanos, Node node) {
-            this.atNanos = atNanos;
-            this.node = node;
+        int size() {
+            return size;
+        }
+
+        boolean isEmpty() {
+            return size == 0;
+        }
+
+        Arrival get(int i) {
+            return items[(head + i) & (items.length - 1)];
+        }
+
+        void insert(int i, Arrival a) {
+            if (size == items.length) {
+                Arrival[] bigger = new Arrival[items.length * 2];
+                for (int k = 0; k < size; k++) {
+                    bigger[k] = get(k);
+                }
+                items = bigger;
+                head = 0;
+            }
+            int mask = items.length - 1;
+            for (int k = size; k > i; k--) {
+                items[(head + k) & mask] = items[(head + k - 1) & mask];
+            }
+            items[(head + i) & mask] = a;
+            size++;
+        }
+
+        void removeFirst(int n) {
+            int mask = items.length - 1;
+            for (int k = 0; k < n; k++) {
+                items[(head + k) & mask] = null;
+            }
+            head = (head + n) & mask;
+            size -= n;
         }
     }
 
@@ -726,8 +805,15 @@ public final class SimulatedMedium implements AutoCloseable {
         final SimRadio radio = new SimRadio(this);
         long ownEndNanos = Long.MIN_VALUE;
         Intent intent;
-        final ArrayList<Arrival> pending = new ArrayList<>();
+        /** Frames on air here, not decided yet, in end-time order. */
+        final Pending pending = new Pending();
         long pendingBytes;
+        /** The earliest and latest end among {@code pending} (MAX / MIN when empty): settle's and add's fast paths. */
+        long firstPendingEnd = Long.MAX_VALUE;
+        long lastPendingEnd = Long.MIN_VALUE;
+        /** Arrivals offered so far; every one numbered below {@code overlappedBelow} was overlapped by a later one. */
+        long arrivals;
+        long overlappedBelow;
         final ArrayDeque<Arrival> rx = new ArrayDeque<>();
         long rxBytes;
         long airEndNanos = Long.MIN_VALUE;

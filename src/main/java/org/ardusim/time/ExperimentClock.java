@@ -117,6 +117,14 @@ public interface ExperimentClock {
     default void detach() {
     }
 
+    /**
+     * What the clock's scheduler did so far, for a person tuning a run ("1 204 311 hand-overs, 51 022 jumps, at
+     * 51.4 s" for virtual time); null for clocks that flow by themselves.
+     */
+    default String schedulerSummary() {
+        return null;
+    }
+
     /** An experiment thread (daemon, not started) named {@code name} running {@code body}. */
     default Thread newThread(String name, Runnable body) {
         Thread t = new Thread(body, name);

@@ -211,7 +211,8 @@ final class VirtualClock implements ExperimentClock {
     }
 
     /** How many times the turn passed from one participant to another, and how many times time jumped. */
-    String stats() {
+    @Override
+    public String schedulerSummary() {
         lock.lock();
         try {
             return String.format(Locale.ROOT, "%d hand-overs, %d jumps, at %.3f s", handoffs, jumps, now / 1e9);

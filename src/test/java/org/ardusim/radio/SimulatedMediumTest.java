@@ -93,6 +93,42 @@ class SimulatedMediumTest {
         assertThat(m.radio(1).stats().collided()).isZero();
     }
 
+
+    @Test
+    void aShortFrameThatStartsLaterButEndsFirstIsDeliveredFirst() throws Exception {
+        SimulatedMedium m = medium(unrestricted().withCarrierSensing(false).withCollisionDetection(false), atOrigin(4));
+        m.radio(0).send(new byte[1400]);   // on air ~2 ms
+        clock.advanceTo(100 * US);
+        m.radio(2).send(new byte[] {2});   // starts later, ends well before the long one
+        clock.advanceTo(150 * US);
+        m.radio(3).send(new byte[] {3, 3});
+        clock.advanceTo(5_000 * US);
+
+        assertThat(m.radio(1).poll()).hasValueSatisfying(p -> assertThat(p).containsExactly(2));
+        assertThat(m.radio(1).poll()).hasValueSatisfying(p -> assertThat(p).containsExactly(3, 3));
+        assertThat(m.radio(1).poll()).hasValueSatisfying(p -> assertThat(p).hasSize(1400));
+    }
+
+    @Test
+    void aLongFrameOverlappedByTwoShortOnesCollidesWithBothAndTheNextFrameAfterItIsReceived() throws Exception {
+        SimulatedMedium m = medium(unrestricted().withCarrierSensing(false), atOrigin(4));
+        m.radio(0).send(new byte[1400]);   // A: on air from 0 to ~2 ms
+        clock.advanceTo(100 * US);
+        m.radio(2).send(new byte[] {2});   // B: inside A, over before C starts
+        clock.advanceTo(1_000 * US);
+        m.radio(3).send(new byte[] {3});   // C: inside A, after B ended
+        clock.advanceTo(5_000 * US);
+        m.radio(2).send(new byte[] {4});   // D: alone
+        clock.advanceTo(6_000 * US);
+
+        RadioStats r = m.radio(1).stats();
+        assertThat(r.collided()).isEqualTo(3);
+        assertThat(m.radio(1).poll()).hasValueSatisfying(p -> assertThat(p).containsExactly(4));
+        assertThat(m.radio(1).poll()).isEmpty();
+        for (int sender : new int[] {0, 3}) {
+            assertThat(log.outcome(log.frameOf(sender, 0).frameId(), 1)).isEqualTo(ReceptionOutcome.COLLIDED);
+        }
+    }
     @Test
     void hiddenTerminalsCollideAtTheUavBetweenThem() throws Exception {
         // A at 0 m and C at 1200 m cannot sense each other (800 m range); B at 600 m hears both.

@@ -27,9 +27,10 @@ import org.slf4j.LoggerFactory;
 
 /**
  * {@code batch --jobs} and {@code --shard}/{@code --merge} on a real 2×2×2 sweep (uavs.count 1|2 ×
- * simulation.timeLimitS 2|3 × radio.model, embedded vehicles on missions/ten, speed-up 20, seed 7): run with two
+ * simulation.timeLimitS 2|3 × radio.model, embedded vehicles on missions/ten, virtual time, seed 7): run with two
  * jobs, and as two shards merged, it gives the same index rows as run one at a time, in every column but
- * {@link IndexRows#WALL_TIMING}. The one-at-a-time run is made once for the class.
+ * {@link IndexRows#WALL_TIMING}. The one-at-a-time run is made once for the class. On wall time, two jobs put
+ * each run's vehicles on ports of their own.
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class BatchJobsTest {
@@ -47,7 +48,7 @@ class BatchJobsTest {
         batch = dir.resolve("sweep.json");
         Files.writeString(batch, """
                 {"base": {"missions": {"path": "missions/ten"}, "uavs": {"basePort": %d},
-                          "simulation": {"speedup": 20, "seed": 7}},
+                          "simulation": {"clock": "VIRTUAL", "seed": 7}},
                  "vary": {"uavs.count": [1, 2], "simulation.timeLimitS": [2, 3],
                           "radio.model": ["UNRESTRICTED", "FIXED_RANGE"]}}
                 """.formatted(BASE_PORT));
@@ -63,22 +64,17 @@ class BatchJobsTest {
         assertThat(rows.stream().map(r -> r.get("outcome_reason")).toList()).containsExactly("time limit of 2 s",
                 "time limit of 2 s", "time limit of 3 s", "time limit of 3 s", "time limit of 2 s",
                 "time limit of 2 s", "time limit of 3 s", "time limit of 3 s");
+        // virtual time: the test ends on the limit itself, not at the supervisor's first look after it
+        assertThat(rows.stream().map(r -> r.get("test_duration_s")).toList())
+                .containsExactly("2.000", "2.000", "3.000", "3.000", "2.000", "2.000", "3.000", "3.000");
     }
 
     @Test
     @Timeout(120)
-    void twoJobsGiveTheSameRowsAsOneAtATimeEachRunOnPortsOfItsOwnAndNothingLeftRunning() throws Exception {
+    void twoJobsGiveTheSameRowsAsOneAtATimeAndEachRunLogHoldsItsOwnFleet() throws Exception {
         Path out = dir.resolve("jobs");
-        // the fleet's INFO line (the tests' logback keeps WARN and above) in each run.log: whose vehicles it holds
-        Logger fleetLog = (Logger) LoggerFactory.getLogger(Fleet.class);
-        Level before = fleetLog.getLevel();
-        fleetLog.setLevel(Level.INFO);
-        Captured c;
-        try {
-            c = Captured.run("batch", batch.toString(), "--output", out.toString(), "--jobs", "2");
-        } finally {
-            fleetLog.setLevel(before);
-        }
+        Captured c = withFleetInfo(() -> Captured.run("batch", batch.toString(), "--output", out.toString(), "--jobs",
+                "2"));
         assertThat(c.code()).as(c.err()).isZero();
         Path index = out.resolve(BatchIndex.CSV);
         assertThat(IndexRows.header(index)).isEqualTo(IndexRows.header(sequential));
@@ -90,9 +86,33 @@ class BatchJobsTest {
         assertThat(lines).filteredOn(l -> l.matches("  \\[\\d] TIME_LIMIT — .*")).hasSize(8);
         assertThat(lines.get(lines.size() - 1)).isEqualTo("run 8/8 · 0 running · 0 failed");
 
-        // each run.log holds its own fleet only (two runs shared the JVM), on a block no other run had at the time
-        Set<Integer> bases = new java.util.HashSet<>();
+        // each run.log holds its own fleet only (two runs shared the JVM), in process: virtual time uses no port
         for (Map<String, String> row : IndexRows.all(index)) {
+            Path log = out.resolve(row.get("folder")).resolve("run.log");
+            List<String> fleets = Files.readAllLines(log).stream().filter(l -> l.contains("Fleet - ")).toList();
+            assertThat(fleets).as("fleet lines in %s", log).singleElement().asString()
+                    .endsWith("Fleet - " + row.get("uavs") + " vehicle(s) in process");
+        }
+        assertNoBatchThreadLeft();
+    }
+
+    @Test
+    @Timeout(120)
+    void onWallTimeTwoJobsPutEachRunOnPortsOfItsOwnAndFreeThem() throws Exception {
+        Path wall = Files.writeString(dir.resolve("wall.json"), """
+                {"base": {"missions": {"path": "missions/ten"}, "uavs": {"basePort": %d},
+                          "simulation": {"speedup": 20, "timeLimitS": 2, "seed": 7}},
+                 "vary": {"uavs.count": [1, 2]}, "repetitions": 2}
+                """.formatted(BASE_PORT));
+        Path out = dir.resolve("wall");
+        Captured c = withFleetInfo(() -> Captured.run("batch", wall.toString(), "--output", out.toString(), "--jobs",
+                "2"));
+        assertThat(c.code()).as(c.err()).isZero();
+        // each run.log holds its own fleet only, on a block no other run had at the time
+        Set<Integer> bases = new java.util.HashSet<>();
+        List<Map<String, String>> rows = IndexRows.all(out.resolve(BatchIndex.CSV));
+        assertThat(rows).hasSize(4);
+        for (Map<String, String> row : rows) {
             Path log = out.resolve(row.get("folder")).resolve("run.log");
             List<Matcher> fleets = Files.readAllLines(log).stream().map(FLEET_LINE::matcher)
                     .filter(Matcher::find).toList();
@@ -105,6 +125,22 @@ class BatchJobsTest {
             assertThat(PortBlocks.firstBusy(b, 2, PortBlocks.Layout.EMBEDDED, PortBlocks.LOOPBACK))
                     .as("the vehicles' ports at %d are free again", b).isEmpty();
         }
+        assertNoBatchThreadLeft();
+    }
+
+    /** Runs {@code batch} with the fleet's INFO line (the tests' logback keeps WARN and above) in each run.log. */
+    private static Captured withFleetInfo(java.util.function.Supplier<Captured> batch) {
+        Logger fleetLog = (Logger) LoggerFactory.getLogger(Fleet.class);
+        Level before = fleetLog.getLevel();
+        fleetLog.setLevel(Level.INFO);
+        try {
+            return batch.get();
+        } finally {
+            fleetLog.setLevel(before);
+        }
+    }
+
+    private static void assertNoBatchThreadLeft() {
         assertThat(Thread.getAllStackTraces().keySet().stream().filter(Thread::isAlive).map(Thread::getName))
                 .as("no job, fleet or link thread left")
                 .noneMatch(n -> n.startsWith("ardusim-batch") || n.startsWith("ardusim-physics")

@@ -11,23 +11,18 @@ import org.ardusim.experiment.output.BatchIndex;
 
 /**
  * A batch's index.csv as rows of column → value, for comparing two indexes of the same seeded sweep run in two
- * ways (one job or several, whole or sharded and merged). {@link #WALL_TIMING} is the one list of the columns left
- * out of such comparisons because they depend on wall-clock timing today; as runs become deterministic (virtual
- * time, issue 15) columns leave it, and every comparison then covers them.
+ * ways (one job or several, whole or sharded and merged). The sweeps compared run in virtual time, where a run is
+ * a function of its configuration and seed; {@link #WALL_TIMING} is the one list of the columns left out of such
+ * comparisons.
  */
 final class IndexRows {
     /**
-     * The columns that differ between two runs of one seeded configuration, and why:
-     * <ul>
-     *   <li>{@code folder}: the results folder is named by the run's wall-clock start time (and, in a merged
-     *       index, lies inside its shard's folder): never the same, whatever the clock;</li>
-     *   <li>{@code test_duration_s}: in wall (sped-up) time the test ends at the supervisor's first look after the
-     *       time limit (2.129 s one time, 2.036 s the next, for a 2 s limit).</li>
-     * </ul>
-     * Every other column is compared: the run's place, repetition, varied values, seed, outcome and its reason,
-     * UAVs, collisions and radio counts.
+     * The columns that differ between two runs of one seeded configuration even in virtual time, and why:
+     * {@code folder}, the results folder, is named by the run's wall-clock start time (and, in a merged index,
+     * lies inside its shard's folder). Every other column is compared: the run's place, repetition, varied values,
+     * seed, outcome and its reason, test duration, UAVs, collisions and radio counts.
      */
-    static final List<String> WALL_TIMING = List.of("folder", "test_duration_s");
+    static final List<String> WALL_TIMING = List.of("folder");
 
     private IndexRows() {
     }

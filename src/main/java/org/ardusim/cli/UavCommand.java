@@ -101,6 +101,10 @@ final class UavCommand implements Callable<Integer> {
             err.println("ardusim uav: " + e.getMessage());
             return Main.EXIT_USAGE;
         }
+        if (config.experiment().simulation().virtual()) {
+            err.println("ardusim uav: " + RealUavRunner.VIRTUAL_REFUSED);
+            return Main.EXIT_USAGE;
+        }
         try {
             config.broadcastAddress();
             config.resolvedUavId();

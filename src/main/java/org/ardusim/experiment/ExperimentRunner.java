@@ -357,8 +357,7 @@ public final class ExperimentRunner {
             throw new ExperimentException(String.join("; ", e.problems()));
         }
         if (config.uavs().backend() == Backend.SITL && config.simulation().virtual()) {
-            throw new ExperimentException(ConfigKeys.SIM_CLOCK.name() + " VIRTUAL: SITL runs on its own wall clock; "
-                    + "use uavs.backend EMBEDDED for virtual time, or simulation.clock WALL with SITL");
+            throw new ExperimentException(ExperimentChecks.SITL_VIRTUAL);
         }
         if (config.uavs().backend() == Backend.SITL && count > 255) {
             throw new ExperimentException("uavs.count " + count + ": SITL runs at most 255 copters (one system id each)");

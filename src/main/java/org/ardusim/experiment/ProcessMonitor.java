@@ -82,6 +82,12 @@ public final class ProcessMonitor implements AutoCloseable {
     }
 
     private static final Path PROC = Path.of("/proc/self");
+    /**
+     * Every how many samples the threads' CPU is read too, so that a thread that ends before the test does (a
+     * protocol's threads, whose end ends the test) keeps what it used up to the last scan. Not every sample: at
+     * 1000 UAVs a scan reads ~3000 pairs of files.
+     */
+    static final int TASK_SCAN_EVERY = 5;
     private static final long CLOCK_TICKS_PER_S = 100;   // USER_HZ: the unit of /proc/<pid>/task/<tid>/stat times
 
     private final long periodNanos;
@@ -93,6 +99,11 @@ public final class ProcessMonitor implements AutoCloseable {
     private final Map<Integer, Task> atStart;
     private Map<Integer, Task> testStart;
     private Map<Integer, Task> testEnd;
+    /** The latest figure of every thread seen so far (at the marks and every {@link #TASK_SCAN_EVERY}th sample). */
+    private final Map<Integer, Task> seen = new java.util.HashMap<>();
+    /** {@link #seen} when the test started: the "before" of threads that ended before it. */
+    private Map<Integer, Task> seenAtTestStart = Map.of();
+    private long sampleCount;
     private long lastCpuNanos = processCpuNanos();
     private long lastSampleNanos = startNanos;
     private Thread thread;
@@ -105,6 +116,7 @@ public final class ProcessMonitor implements AutoCloseable {
         this.periodNanos = TimeUnit.MILLISECONDS.toNanos(periodMillis);
         this.state = state;
         this.atStart = cpuByTask();
+        seen.putAll(atStart);
     }
 
     /** Starts the sampling thread ({@code ardusim-resources}); the first sample is taken at once. */
@@ -143,18 +155,24 @@ public final class ProcessMonitor implements AutoCloseable {
                 heap.getUsed() / 1048576.0, heap.getCommitted() / 1048576.0,
                 ManagementFactory.getThreadMXBean().getThreadCount(), files[0], files[1]);
         samples.add(s);
+        if (++sampleCount % TASK_SCAN_EVERY == 0) {
+            seen.putAll(cpuByTask());
+        }
         return s;
     }
 
     /** Marks the start of the test: {@code cpu.csv}'s test columns count from here. */
     public synchronized void testStarted() {
         testStart = cpuByTask();
+        seen.putAll(testStart);
+        seenAtTestStart = new java.util.HashMap<>(seen);
     }
 
     /** Marks the end of the test. */
     public synchronized void testEnded() {
         if (testStart != null && testEnd == null) {
-            testEnd = cpuByTask();
+            seen.putAll(cpuByTask());
+            testEnd = new java.util.HashMap<>(seen);   // with the threads that ended during the test
         }
     }
 
@@ -173,12 +191,8 @@ public final class ProcessMonitor implements AutoCloseable {
      * {@link #testEnded()} ({@code test}; to now when the test has not ended).
      */
     public synchronized Map<Part, double[]> cpuSplit() {
-        Map<Integer, Task> latest = new java.util.HashMap<>(atStart);
-        for (Map<Integer, Task> m : java.util.Arrays.asList(testStart, testEnd, cpuByTask())) {
-            if (m != null) {
-                latest.putAll(m);
-            }
-        }
+        Map<Integer, Task> latest = new java.util.HashMap<>(seen);
+        latest.putAll(cpuByTask());
         Map<Part, double[]> out = new LinkedHashMap<>();
         for (Part p : Part.values()) {
             out.put(p, new double[2]);
@@ -190,7 +204,7 @@ public final class ProcessMonitor implements AutoCloseable {
         if (testStart != null) {
             Map<Integer, Task> end = testEnd != null ? testEnd : cpuByTask();
             end.forEach((tid, t) -> {
-                Task before = testStart.get(tid);
+                Task before = testStart.containsKey(tid) ? testStart.get(tid) : seenAtTestStart.get(tid);
                 out.get(t.part())[1] += Math.max(0, t.cpuS() - (before == null ? 0 : before.cpuS()));
             });
         }
@@ -320,12 +334,27 @@ public final class ProcessMonitor implements AutoCloseable {
                 String[] f = stat.substring(close + 2).split(" ");
                 // after the name: state(0) ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt utime(11)
                 double s = (Long.parseLong(f[11]) + Long.parseLong(f[12])) / (double) CLOCK_TICKS_PER_S;
+                double exact = schedstatSeconds(task);   // nanoseconds where the kernel has it; ticks are 10 ms
+                if (exact >= 0) {
+                    s = exact;
+                }
                 out.put(Integer.parseInt(task.getFileName().toString()), new Task(Part.of(name), s));
             }
         } catch (IOException | RuntimeException e) {
             return out;
         }
         return out;
+    }
+
+    /** The thread's time on the CPU from {@code schedstat} (its first field, ns), or −1 where there is none. */
+    private static double schedstatSeconds(Path task) {
+        try {
+            String line = Files.readString(task.resolve("schedstat"), StandardCharsets.ISO_8859_1);
+            int sp = line.indexOf(' ');
+            return Long.parseLong(sp < 0 ? line.strip() : line.substring(0, sp)) / 1e9;
+        } catch (IOException | RuntimeException e) {
+            return -1;
+        }
     }
 
     private static double statusMb(String key) {

@@ -116,6 +116,10 @@ public final class RealUavRunner {
     public record Status(RealUavState state, Optional<Telemetry> telemetry, String protocol, String protocolState) {
     }
 
+    /** Why a real UAV refuses {@code simulation.clock VIRTUAL}, in one line. */
+    public static final String VIRTUAL_REFUSED = "simulation.clock VIRTUAL: a real UAV flies on the wall clock; "
+            + "set simulation.clock WALL (or leave it out) in the uav's configuration";
+
     public RealUavRunner(RealUavConfig config) {
         this.config = config;
         this.experiment = config.experiment();
@@ -224,6 +228,9 @@ public final class RealUavRunner {
     }
 
     private Plan prepare() throws ExperimentException {
+        if (experiment.simulation().virtual()) {
+            throw new ExperimentException(VIRTUAL_REFUSED);
+        }
         InetAddress broadcast;
         int uavId;
         try {

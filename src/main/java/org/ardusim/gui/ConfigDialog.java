@@ -107,6 +107,7 @@ public final class ConfigDialog extends JDialog {
             Map.entry("collision.oncePerContact", "Report a contact once"),
             Map.entry("wind.speedMps", "Wind speed"), Map.entry("wind.directionDeg", "Blowing from"),
             Map.entry("simulation.speedup", "Speed-up"), Map.entry("simulation.physicsRateHz", "Physics rate"),
+            Map.entry("simulation.clock", "Clock (WALL, or VIRTUAL: as fast as it computes)"),
             Map.entry("simulation.seed", "Random seed"), Map.entry("simulation.timeLimitS", "Time limit"),
             Map.entry("output.folder", "Results folder"), Map.entry("output.pathSampleRateHz", "Path sample rate"),
             Map.entry("output.resources", "Record CPU and memory"),

@@ -147,6 +147,20 @@ class RunCommandTest {
     }
 
     @Test
+    void virtualTimeWithSitlIsOneLineBeforeAnythingStarts() throws Exception {
+        Path binary = java.nio.file.Files.writeString(dir.resolve("arducopter"), "#!/bin/sh\nexit 1\n");
+        binary.toFile().setExecutable(true);
+        Path out = dir.resolve("out");
+        Captured o = run("run", "--backend", "sitl", "--sitl", binary.toString(), "--virtual-time", "--missions",
+                "missions/single-square.waypoints", "--output", out.toString());
+        assertThat(o.code()).as("bad input, found before anything starts").isEqualTo(Main.EXIT_USAGE);
+        assertThat(o.err().lines()).containsExactly("ardusim run: simulation.clock VIRTUAL: SITL runs on its own wall "
+                + "clock; use uavs.backend EMBEDDED for virtual time, or simulation.clock WALL with SITL");
+        assertThat(out).doesNotExist();
+        noStackTrace(o);
+    }
+
+    @Test
     void theStatusLineShowsTheWaitForReadinessOnOneUpdatingLine() {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream ps = new PrintStream(bytes, true, StandardCharsets.UTF_8);

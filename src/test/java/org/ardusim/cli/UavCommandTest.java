@@ -60,6 +60,20 @@ class UavCommandTest {
     }
 
     @Test
+    void virtualTimeIsRefusedInOneLineBeforeAnythingOpens() throws Exception {
+        Path config = Files.writeString(dir.resolve("uav.json"), """
+                {"simulation": {"clock": "VIRTUAL"}, "uav": {"id": "0", "broadcast": "127.0.0.1"}}
+                """);
+        Captured o = Captured.run("uav", "--config", config.toString(), "--start-now", "--output",
+                dir.resolve("out").toString());
+        assertOneLine(o);
+        assertThat(o.code()).isEqualTo(Main.EXIT_USAGE);
+        assertThat(o.err().strip()).isEqualTo("ardusim uav: simulation.clock VIRTUAL: a real UAV flies on the wall "
+                + "clock; set simulation.clock WALL (or leave it out) in the uav's configuration");
+        assertThat(dir.resolve("out")).doesNotExist();
+    }
+
+    @Test
     void aMissingMissionIsOneLine() {
         Captured o = Captured.run("uav", "--uav-id", "0", "--broadcast", "127.0.0.1",
                 "--missions", dir.resolve("nope.waypoints").toString(), "--start-now");

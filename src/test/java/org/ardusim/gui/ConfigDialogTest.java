@@ -58,7 +58,7 @@ class ConfigDialogTest {
                 Map.entry("collision.landAllOnCollision", "true"), Map.entry("collision.oncePerContact", "false"),
                 Map.entry("wind.speedMps", "6"), Map.entry("wind.directionDeg", "270"),
                 Map.entry("simulation.speedup", "2"), Map.entry("simulation.physicsRateHz", "200"),
-                Map.entry("simulation.seed", "42"), Map.entry("simulation.timeLimitS", "600"),
+                Map.entry("simulation.clock", "VIRTUAL"), Map.entry("simulation.seed", "42"), Map.entry("simulation.timeLimitS", "600"),
                 Map.entry("output.folder", "/tmp/ardusim-results"), Map.entry("output.pathSampleRateHz", "10"),
                 Map.entry("output.resources", "true"),
                 Map.entry("gui.renderingQuality", "RQ4"))));
@@ -101,8 +101,10 @@ class ConfigDialogTest {
         assertThat(Edt.call(() -> d.optionsEditor().optionsJson()).replaceAll("\\s", "")).isEqualTo("{\"beaconHz\":5}");
         Edt.await("the missions previewed", WAIT, () -> d.previewMap().snapshot().planned().size() == 10);
         assertThat(Edt.call(d::currentConfig)).isEqualTo(saved);
-        assertThat(Edt.call(d::problems)).isEmpty();
-        assertThat(Edt.call(d::startEnabled)).isTrue();
+        // every key changed includes SITL with virtual time, which cannot run: said beside the clock field
+        assertThat(Edt.call(d::problems)).containsOnlyKeys("simulation.clock");
+        assertThat(Edt.call(() -> d.reasonShown("simulation.clock"))).contains("SITL runs on its own wall clock");
+        assertThat(Edt.call(d::startEnabled)).isFalse();
 
         Path again = dir.resolve("again.json");
         assertThat(Edt.call(() -> d.saveTo(again))).isTrue();

@@ -32,6 +32,10 @@ final class StudyCommand implements Callable<Integer> {
             + "then sitl/arducopter; the part is skipped without one).")
     Path sitl;
 
+    @Option(names = "--resume", description = "Keep the runs of an earlier study into the same --out that ran the "
+            + "same command to its end; run only the others (a plan cut short, or grown by repetitions or counts).")
+    boolean resume;
+
     @Override
     public Integer call() {
         StudyPlan p;
@@ -55,7 +59,7 @@ final class StudyCommand implements Callable<Integer> {
             binary = Optional.empty();
         }
         try {
-            int failed = new Study(p, out, binary, line -> System.err.println(line)).run();
+            int failed = new Study(p, out, binary, line -> System.err.println(line), resume).run();
             return failed == 0 ? 0 : 1;
         } catch (IOException e) {
             spec.commandLine().getErr().println("ardusim study: " + e.getMessage());

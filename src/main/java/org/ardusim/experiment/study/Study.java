@@ -21,7 +21,9 @@ import java.util.stream.Stream;
  * path, so each run's memory is its own and the launcher's defaults apply), one at a time, its output into
  * {@code OUT/runs/<id>/}; then the study's CSV files and pictures into {@code OUT}. The load test's lags are
  * measured against a one-UAV reference flight of the same path and traffic, flown first. A run that fails is
- * recorded as failed and the study goes on.
+ * recorded as failed and the study goes on. With {@code resume}, a run whose folder holds a completed run of the same
+ * command (its {@value #ARGS_FILE}) is taken as it is instead of run again, so a plan of hours that was cut short (or
+ * grown by more repetitions or counts) goes on where it stopped.
  */
 public final class Study {
     /** One run of the study. */
@@ -32,18 +34,30 @@ public final class Study {
     record Done(Run run, Optional<RunFigures> figures, double wallS, String failure) {
     }
 
+    /** In each run's folder: the run's command-line arguments, one a line, then its wall seconds (the last line). */
+    static final String ARGS_FILE = "run-args.txt";
+
     private final StudyPlan plan;
     private final Path out;
     private final Optional<Path> sitl;
     private final Consumer<String> progress;
+    private final boolean resume;
     private volatile Process running;
+    /** Runs executed (not kept) so far: the ETA's basis. */
+    private int ran;
 
     /** A study of {@code plan} writing into {@code out}; {@code sitl} the binary for the SITL part (else skipped). */
     public Study(StudyPlan plan, Path out, Optional<Path> sitl, Consumer<String> progress) {
+        this(plan, out, sitl, progress, false);
+    }
+
+    /** The same, keeping the completed runs of an earlier study into {@code out} when {@code resume}. */
+    public Study(StudyPlan plan, Path out, Optional<Path> sitl, Consumer<String> progress, boolean resume) {
         this.plan = plan;
         this.out = out;
         this.sitl = sitl;
         this.progress = progress;
+        this.resume = resume;
     }
 
     /** Runs the whole plan; returns how many runs failed. */
@@ -197,12 +211,20 @@ public final class Study {
 
     private Done execute(Run r, int index, int planned, long start) throws IOException, InterruptedException {
         double elapsedMin = (System.nanoTime() - start) / 60e9;
-        String eta = index == 0 ? "" : String.format(Locale.ROOT, " · about %.0f min left",
-                elapsedMin / index * (planned - index));
+        String eta = ran == 0 ? "" : String.format(Locale.ROOT, " · about %.0f min left",
+                elapsedMin / ran * (planned - index));   // runs kept from an earlier study took no time
+        Path dir = out.resolve("runs").resolve(r.id());
+        if (resume) {
+            Optional<Done> kept = kept(r, dir);
+            if (kept.isPresent()) {
+                progress.accept(String.format(Locale.ROOT, "study %s: run %d/%d %s kept from the earlier study",
+                        plan.name(), index + 1, planned, r.id()));
+                return kept.get();
+            }
+        }
         progress.accept(String.format(Locale.ROOT, "study %s: run %d/%d %s (%d UAV%s%s)%s", plan.name(), index + 1,
                 planned, r.id(), r.uavs(), r.uavs() == 1 ? "" : "s", r.communications() ? ", communications" : "",
                 eta));
-        Path dir = out.resolve("runs").resolve(r.id());
         if (Files.isDirectory(dir)) {
             deleteTree(dir);   // a run of an earlier study of the same name: replaced, never mixed
         }
@@ -218,6 +240,7 @@ public final class Study {
         cmd.add("--output");
         cmd.add(dir.toString());
         long t0 = System.nanoTime();
+        ran++;
         Process p = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(dir.resolve("console.txt")
                 .toFile()).start();
         running = p;
@@ -240,9 +263,39 @@ public final class Study {
         }
         try {
             RunFigures f = RunFigures.read(folder.get());
+            if (exit == 0) {
+                List<String> lines = new ArrayList<>(r.args());
+                lines.add(String.format(Locale.ROOT, "%.3f", wallS));
+                Files.write(dir.resolve(ARGS_FILE), lines, StandardCharsets.UTF_8);
+            }
             return new Done(r, Optional.of(f), wallS, exit == 0 ? "" : "exit " + exit);
         } catch (IOException | RuntimeException e) {
             return new Done(r, Optional.empty(), wallS, "unreadable results: " + e.getMessage());
+        }
+    }
+
+    /**
+     * The earlier run in {@code dir} when it ran exactly {@code r}'s arguments, ended with exit 0 and its results
+     * read: that run's figures and wall time. Anything else (no such run, another command, a run cut short) runs again.
+     */
+    private Optional<Done> kept(Run r, Path dir) throws IOException {
+        Path args = dir.resolve(ARGS_FILE);
+        if (!Files.isRegularFile(args)) {
+            return Optional.empty();
+        }
+        List<String> lines = Files.readAllLines(args, StandardCharsets.UTF_8);
+        if (lines.size() != r.args().size() + 1 || !lines.subList(0, r.args().size()).equals(r.args())) {
+            return Optional.empty();
+        }
+        Optional<Path> folder = resultsFolder(r);
+        if (folder.isEmpty()) {
+            return Optional.empty();
+        }
+        try {
+            double wallS = Double.parseDouble(lines.get(lines.size() - 1));
+            return Optional.of(new Done(r, Optional.of(RunFigures.read(folder.get())), wallS, ""));
+        } catch (IOException | RuntimeException e) {
+            return Optional.empty();
         }
     }
 

@@ -92,6 +92,42 @@ class StudyTest {
     }
 
     @Test
+    @Timeout(300)
+    void resumeKeepsTheRunsThatRanTheSameCommandToTheirEndAndRunsOnlyTheRest() throws Exception {
+        String tiny = """
+                {"name": "resume", "loadtest": {"uavs": [1], "communications": [false], "repetitions": %d,
+                 "lengthM": 20, "speedup": 10}}""";
+        StudyPlan one = StudyPlan.parse(JsonParser.parseString(tiny.formatted(1)), "resume");
+        List<String> first = new CopyOnWriteArrayList<>();
+        assertThat(new Study(one, dir, Optional.empty(), first::add).run()).as(String.join("\n", first)).isZero();
+        List<String> rows = Files.readAllLines(dir.resolve("runs.csv"));
+        assertThat(rows).hasSize(3);   // header, the reference, one run
+
+        // the same plan again: nothing runs, the study's files are written from the runs kept
+        List<String> again = new CopyOnWriteArrayList<>();
+        assertThat(new Study(one, dir, Optional.empty(), again::add, true).run()).isZero();
+        assertThat(again).filteredOn(l -> l.contains(" run ")).containsExactly(
+                "study resume: run 1/2 loadtest-ref-quiet kept from the earlier study",
+                "study resume: run 2/2 loadtest-n1-quiet-r1 kept from the earlier study");
+        assertThat(Files.readAllLines(dir.resolve("runs.csv"))).isEqualTo(rows);
+
+        // one more repetition: only it runs; a run cut short (its folder without the arguments file) runs again
+        Files.delete(dir.resolve("runs/loadtest-n1-quiet-r1").resolve(Study.ARGS_FILE));
+        StudyPlan two = StudyPlan.parse(JsonParser.parseString(tiny.formatted(2)), "resume");
+        List<String> grown = new CopyOnWriteArrayList<>();
+        assertThat(new Study(two, dir, Optional.empty(), grown::add, true).run()).as(String.join("\n", grown))
+                .isZero();
+        assertThat(grown).filteredOn(l -> l.contains(" run ")).satisfiesExactly(
+                l -> assertThat(l).isEqualTo("study resume: run 1/3 loadtest-ref-quiet kept from the earlier study"),
+                l -> assertThat(l).startsWith("study resume: run 2/3 loadtest-n1-quiet-r1 (1 UAV)"),
+                l -> assertThat(l).startsWith("study resume: run 3/3 loadtest-n1-quiet-r2 (1 UAV)"));
+        List<String[]> runs = RunFigures.csv(dir.resolve("runs.csv"));
+        assertThat(runs.stream().map(r -> r[1])).containsExactly("loadtest-ref-quiet", "loadtest-n1-quiet-r1",
+                "loadtest-n1-quiet-r2");
+        assertThat(runs).allMatch(r -> r[5].equals("COMPLETED"));
+    }
+
+    @Test
     void theChannelIsFullAt190UavsOf5FramesOf705Bytes() {
         assertThat(StudyReport.capacityUavs(705, 5)).isBetween(190.0, 190.2);   // 1052 µs a frame
     }

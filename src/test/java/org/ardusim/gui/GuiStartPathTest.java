@@ -18,6 +18,7 @@ import org.ardusim.experiment.output.Outcome;
 import org.ardusim.testing.BackendRuns;
 import org.ardusim.testing.Sitl;
 import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -88,5 +89,32 @@ class GuiStartPathTest {
         Edt.run(() -> w.button("exit").doClick());
         done.get(30, TimeUnit.SECONDS);
         on.assertNothingLeft();
+    }
+
+    @Test
+    @Timeout(120)
+    void virtualTimeChosenInTheDialogWaitsForStartAndFliesToTheResults() throws Exception {
+        CompletableFuture<Void> done = ArduSimGui.launch(ExperimentConfig.defaults(), 0);
+        ConfigDialog d = Edt.awaitWindow("the configuration dialog", WAIT, ConfigDialog.class);
+        Edt.run(() -> {
+            d.setFieldText("missions.path", "missions/ten");
+            d.setFieldText("uavs.count", "2");
+            d.setFieldText("output.folder", dir.resolve("results").toString());
+            d.setFieldText("simulation.clock", "VIRTUAL");
+        });
+        Edt.await("Start enabled in the dialog", WAIT, d::startEnabled);
+        Edt.run(() -> ((JButton) ConfigDialogTest.find(d, "start")).doClick());
+        ExperimentWindow w = ExperimentWindows.showing();
+        assertThat(w).as("the experiment window").isNotNull();
+        // the person's Start holds virtual time: the UAVs wait on the ground however long it takes
+        Edt.await("the UAVs ready and waiting for Start", WAIT, () -> w.state() == ExperimentState.READY_FOR_TEST
+                && w.button("start").isEnabled());
+        Edt.run(() -> w.button("start").doClick());
+        Edt.await("the results dialog", WAIT, () -> w.resultsDialog() != null && w.resultsDialog().isShowing());
+        assertThat(Edt.call(() -> w.result().outcome())).as(Edt.call(() -> w.result().reason()))
+                .isEqualTo(Outcome.COMPLETED);
+        assertThat(Edt.call(() -> w.resultsDialog().reportText())).contains("2 of 2 UAVs completed");
+        Edt.run(() -> w.button("exit").doClick());
+        done.get(30, TimeUnit.SECONDS);
     }
 }

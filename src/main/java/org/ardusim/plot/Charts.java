@@ -194,11 +194,18 @@ public final class Charts {
         return new ChartPicture(chart);
     }
 
-    /** A vertical line across an XY chart at {@code x}, labelled at its top (events such as state changes). */
+    /**
+     * A vertical line across an XY chart at {@code x}, labelled at its top (events such as state changes). The label
+     * goes on the side of the line with more room: to its right in the left half of the axis, else to its left, so
+     * a line near either edge keeps its label inside the plot.
+     */
     public static void markX(ChartPicture chart, double x, String label, Color colour) {
-        chart.chart().getXYPlot().addDomainMarker(marker(x, colour, new BasicStroke(1f, BasicStroke.CAP_BUTT,
-                BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), label, 9, RectangleAnchor.TOP_LEFT,
-                TextAnchor.TOP_RIGHT));
+        XYPlot plot = chart.chart().getXYPlot();
+        boolean right = x < plot.getDomainAxis().getRange().getCentralValue();
+        plot.addDomainMarker(marker(x, colour, new BasicStroke(1f, BasicStroke.CAP_BUTT,
+                BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), label, 9,
+                right ? RectangleAnchor.TOP_RIGHT : RectangleAnchor.TOP_LEFT,
+                right ? TextAnchor.TOP_LEFT : TextAnchor.TOP_RIGHT));
     }
 
     /** A horizontal line across an XY chart at {@code y}, labelled (a threshold such as the collision distance). */

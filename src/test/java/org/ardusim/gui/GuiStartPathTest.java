@@ -62,10 +62,7 @@ class GuiStartPathTest {
                 d.setFieldText("uavs.sitlBinary", Sitl.path());
             }
         });
-        Edt.await("Start enabled in the dialog", WAIT, d::startEnabled);
-        Edt.run(() -> ((JButton) ConfigDialogTest.find(d, "start")).doClick());
-        ExperimentWindow w = ExperimentWindows.showing();
-        assertThat(w).as("the experiment window").isNotNull();
+        ExperimentWindow w = start(d);
         List<String> statuses = new CopyOnWriteArrayList<>();
         ScheduledExecutorService watch = Executors.newSingleThreadScheduledExecutor();
         watch.scheduleAtFixedRate(() -> statuses.add(Edt.call(w::statusText)), 0, 200, TimeUnit.MILLISECONDS);
@@ -81,13 +78,7 @@ class GuiStartPathTest {
         if (backend == Backend.SITL) {   // SITL takes tens of its seconds to be ready: the wait is seen in progress
             assertThat(statuses).anyMatch(s -> s.contains("STARTING_UAVS") && s.matches(".*ready to arm: [01]/2.*"));
         }
-        Edt.run(() -> w.button("start").doClick());
-        Edt.await("the results dialog", RUN, () -> w.resultsDialog() != null && w.resultsDialog().isShowing());
-        assertThat(Edt.call(() -> w.result().outcome())).as(Edt.call(() -> w.result().reason()))
-                .isEqualTo(Outcome.COMPLETED);
-        assertThat(Edt.call(() -> w.resultsDialog().reportText())).contains("2 of 2 UAVs completed");
-        Edt.run(() -> w.button("exit").doClick());
-        done.get(30, TimeUnit.SECONDS);
+        flyBothToTheResultsAndExit(w, done, RUN);
         on.assertNothingLeft();
     }
 
@@ -102,15 +93,27 @@ class GuiStartPathTest {
             d.setFieldText("output.folder", dir.resolve("results").toString());
             d.setFieldText("simulation.clock", "VIRTUAL");
         });
+        ExperimentWindow w = start(d);
+        // the person's Start holds virtual time: the UAVs wait on the ground however long it takes
+        Edt.await("the UAVs ready and waiting for Start", WAIT, () -> w.state() == ExperimentState.READY_FOR_TEST
+                && w.button("start").isEnabled());
+        flyBothToTheResultsAndExit(w, done, WAIT);
+    }
+
+    /** Presses the dialog's Start once it is enabled; the experiment window it opens. */
+    private static ExperimentWindow start(ConfigDialog d) {
         Edt.await("Start enabled in the dialog", WAIT, d::startEnabled);
         Edt.run(() -> ((JButton) ConfigDialogTest.find(d, "start")).doClick());
         ExperimentWindow w = ExperimentWindows.showing();
         assertThat(w).as("the experiment window").isNotNull();
-        // the person's Start holds virtual time: the UAVs wait on the ground however long it takes
-        Edt.await("the UAVs ready and waiting for Start", WAIT, () -> w.state() == ExperimentState.READY_FOR_TEST
-                && w.button("start").isEnabled());
+        return w;
+    }
+
+    /** Presses the window's Start, awaits the results of both UAVs' flight (completed), exits the GUI. */
+    private static void flyBothToTheResultsAndExit(ExperimentWindow w, CompletableFuture<Void> done, Duration flight)
+            throws Exception {
         Edt.run(() -> w.button("start").doClick());
-        Edt.await("the results dialog", WAIT, () -> w.resultsDialog() != null && w.resultsDialog().isShowing());
+        Edt.await("the results dialog", flight, () -> w.resultsDialog() != null && w.resultsDialog().isShowing());
         assertThat(Edt.call(() -> w.result().outcome())).as(Edt.call(() -> w.result().reason()))
                 .isEqualTo(Outcome.COMPLETED);
         assertThat(Edt.call(() -> w.resultsDialog().reportText())).contains("2 of 2 UAVs completed");

@@ -21,7 +21,8 @@ import java.util.regex.Pattern;
 /**
  * What the simulator's own process costs over a whole run, from the first UAV started to the last results file
  * written: one sample a period (CPU, resident memory, its high-water mark, heap, threads, open files and
- * sockets) and the CPU time of every thread grouped by the part of the simulator it belongs to. The runner
+ * sockets; and the same for the processes it started, such as one ArduCopter SITL per UAV) and the CPU time of
+ * every thread grouped by the part of the simulator it belongs to. The runner
  * writes {@code resources.csv} (a row a period, one at each state change, one after writing, and a last one in
  * state {@code ENDED} once the run has closed everything) and {@code cpu.csv} when {@code output.resources} is
  * on; both are wall-clock measurements of this machine, so they are not part of a run's reproducible results.
@@ -31,7 +32,8 @@ import java.util.regex.Pattern;
 public final class ProcessMonitor implements AutoCloseable {
     /** {@code resources.csv}'s header. */
     public static final String RESOURCES_HEADER =
-            "wall_s,state,cpu_percent,rss_mb,rss_peak_mb,heap_used_mb,heap_committed_mb,threads,open_files,sockets";
+            "wall_s,state,cpu_percent,rss_mb,rss_peak_mb,heap_used_mb,heap_committed_mb,threads,open_files,sockets,"
+                    + "children,children_cpu_percent,children_rss_mb";
     /** {@code cpu.csv}'s header. */
     public static final String CPU_HEADER = "part,run_cpu_s,run_percent,test_cpu_s,test_percent";
 
@@ -76,9 +78,18 @@ public final class ProcessMonitor implements AutoCloseable {
         }
     }
 
-    /** One sample; NaN / −1 where the platform does not tell. */
+    /**
+     * One sample; NaN / −1 where the platform does not tell. {@code children}: the live processes this one started
+     * (and theirs), {@code childCpuPercent} their CPU since the previous sample, {@code childRssMb} the sum of their
+     * resident sets (pages they share, such as one binary's text, counted once per process).
+     */
     public record Sample(double wallS, String state, double cpuPercent, double rssMb, double rssPeakMb,
-            double heapUsedMb, double heapCommittedMb, int threads, int openFiles, int sockets) {
+            double heapUsedMb, double heapCommittedMb, int threads, int openFiles, int sockets, int children,
+            double childCpuPercent, double childRssMb) {
+        Sample withState(String newState) {
+            return new Sample(wallS, newState, cpuPercent, rssMb, rssPeakMb, heapUsedMb, heapCommittedMb, threads,
+                    openFiles, sockets, children, childCpuPercent, childRssMb);
+        }
     }
 
     private static final Path PROC = Path.of("/proc/self");
@@ -106,6 +117,8 @@ public final class ProcessMonitor implements AutoCloseable {
     private long sampleCount;
     private long lastCpuNanos = processCpuNanos();
     private long lastSampleNanos = startNanos;
+    /** The CPU seconds of every descendant process at the previous sample, by pid. */
+    private Map<Long, Double> lastChildCpu = new java.util.HashMap<>();
     private Thread thread;
 
     /** A monitor sampling every {@code periodMillis}; {@code state} names the experiment's state per sample. */
@@ -148,12 +161,15 @@ public final class ProcessMonitor implements AutoCloseable {
             pct = 100.0 * (cpu - lastCpuNanos) / (now - lastSampleNanos);
         }
         lastCpuNanos = cpu;
+        double intervalS = (now - lastSampleNanos) / 1e9;
         lastSampleNanos = now;
+        double[] children = children(intervalS);
         MemoryUsage heap = ManagementFactory.getMemoryMXBean().getHeapMemoryUsage();
         int[] files = openFiles();
         Sample s = new Sample((now - startNanos) / 1e9, state.get(), pct, statusMb("VmRSS"), statusMb("VmHWM"),
                 heap.getUsed() / 1048576.0, heap.getCommitted() / 1048576.0,
-                ManagementFactory.getThreadMXBean().getThreadCount(), files[0], files[1]);
+                ManagementFactory.getThreadMXBean().getThreadCount(), files[0], files[1], (int) children[0],
+                children[1], children[2]);
         samples.add(s);
         if (++sampleCount % TASK_SCAN_EVERY == 0) {
             seen.putAll(cpuByTask());
@@ -248,18 +264,17 @@ public final class ProcessMonitor implements AutoCloseable {
         }
         Sample s = sample();
         try {
-            Files.writeString(f, row(new Sample(s.wallS(), state, s.cpuPercent(), s.rssMb(), s.rssPeakMb(),
-                    s.heapUsedMb(), s.heapCommittedMb(), s.threads(), s.openFiles(), s.sockets())),
-                    StandardCharsets.UTF_8, java.nio.file.StandardOpenOption.APPEND);
+            Files.writeString(f, row(s.withState(state)), StandardCharsets.UTF_8,
+                    java.nio.file.StandardOpenOption.APPEND);
         } catch (IOException e) {
             // the folder is finished; a missing last row is not worth failing the run
         }
     }
 
     private static String row(Sample s) {
-        return String.format(Locale.ROOT, "%.2f,%s,%.1f,%.1f,%.1f,%.1f,%.1f,%d,%d,%d%n", s.wallS(), s.state(),
-                s.cpuPercent(), s.rssMb(), s.rssPeakMb(), s.heapUsedMb(), s.heapCommittedMb(), s.threads(),
-                s.openFiles(), s.sockets());
+        return String.format(Locale.ROOT, "%.2f,%s,%.1f,%.1f,%.1f,%.1f,%.1f,%d,%d,%d,%d,%.1f,%.1f%n", s.wallS(),
+                s.state(), s.cpuPercent(), s.rssMb(), s.rssPeakMb(), s.heapUsedMb(), s.heapCommittedMb(),
+                s.threads(), s.openFiles(), s.sockets(), s.children(), s.childCpuPercent(), s.childRssMb());
     }
 
     /** One line for run.log: peak RSS, mean CPU and the largest parts of the test's CPU. */
@@ -357,9 +372,51 @@ public final class ProcessMonitor implements AutoCloseable {
         }
     }
 
-    private static double statusMb(String key) {
+    /**
+     * {live descendant processes, their CPU % over the last {@code intervalS}, the sum of their RSS in MB}; a
+     * process that started in the interval counts all its CPU in it, one that ended loses its last interval's.
+     * {0, NaN, NaN} where there is no /proc.
+     */
+    private double[] children(double intervalS) {
+        if (!Files.isDirectory(PROC)) {
+            return new double[] {0, Double.NaN, Double.NaN};
+        }
+        Map<Long, Double> cpu = new java.util.HashMap<>();
+        double used = 0;
+        double rss = 0;
+        for (ProcessHandle h : (Iterable<ProcessHandle>) ProcessHandle.current().descendants()::iterator) {
+            Path proc = Path.of("/proc", Long.toString(h.pid()));
+            double s = processCpuSeconds(proc);
+            double mb = statusMb(proc, "VmRSS");
+            if (s < 0 || Double.isNaN(mb)) {
+                continue;   // ended between the listing and the read
+            }
+            cpu.put(h.pid(), s);
+            used += Math.max(0, s - lastChildCpu.getOrDefault(h.pid(), 0.0));
+            rss += mb;
+        }
+        lastChildCpu = cpu;
+        return new double[] {cpu.size(), intervalS > 0 ? 100 * used / intervalS : Double.NaN, rss};
+    }
+
+    /** A process's CPU seconds (user + system) from its {@code stat}, or −1 when it is gone. */
+    private static double processCpuSeconds(Path proc) {
         try {
-            for (String line : Files.readAllLines(PROC.resolve("status"), StandardCharsets.ISO_8859_1)) {
+            String stat = Files.readString(proc.resolve("stat"), StandardCharsets.ISO_8859_1);
+            String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
+            return (Long.parseLong(f[11]) + Long.parseLong(f[12])) / (double) CLOCK_TICKS_PER_S;
+        } catch (IOException | RuntimeException e) {
+            return -1;
+        }
+    }
+
+    private static double statusMb(String key) {
+        return statusMb(PROC, key);
+    }
+
+    private static double statusMb(Path proc, String key) {
+        try {
+            for (String line : Files.readAllLines(proc.resolve("status"), StandardCharsets.ISO_8859_1)) {
                 if (line.startsWith(key + ":")) {
                     String[] f = line.substring(key.length() + 1).trim().split("\\s+");
                     return Long.parseLong(f[0]) / 1024.0;   // kB

@@ -6,13 +6,17 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
 import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import org.ardusim.experiment.ProcessMonitor.Part;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 
-/** The CPU split by part: real threads burning real CPU, read back from /proc (Linux only). */
+/**
+ * The CPU split by part and the processes a run starts: real threads and a real child process burning real CPU,
+ * read back from /proc (Linux only).
+ */
 class ProcessMonitorTest {
 
     @Test
@@ -52,6 +56,42 @@ class ProcessMonitorTest {
             assertThat(burnedNanos.get()).isGreaterThanOrEqualTo(300_000_000L);
             assertThat(testCpu).as("protocol CPU s in the test (the thread burned %.3f s)", burnedNanos.get() / 1e9)
                     .isGreaterThanOrEqualTo(0.29).isLessThan(burnedNanos.get() / 1e9 + 0.1);
+        }
+    }
+
+    @Test
+    @Timeout(value = 60, unit = TimeUnit.SECONDS)
+    void aChildProcessCountsInTheChildrenColumnsWhileItLivesAndNotAfter() throws Exception {
+        assumeTrue(Files.isDirectory(Path.of("/proc/self/task")), "needs /proc (Linux)");
+        // 64 MB written (so resident) and then a busy loop: what one SITL process looks like to the monitor
+        Process child = new ProcessBuilder("python3", "-c", "b = bytearray(64 << 20)\nwhile True: b[0] ^= 1")
+                .redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        try (ProcessMonitor m = new ProcessMonitor(50, () -> "TEST_IN_PROGRESS")) {
+            m.start();
+            ProcessMonitor.Sample busy = awaitSample(m, s -> s.children() == 1 && s.childRssMb() >= 64
+                    && s.childCpuPercent() > 0);
+            assertThat(busy.childRssMb()).as("the child's own memory, not this JVM's").isLessThan(64 + 100);
+            child.destroyForcibly();
+            child.waitFor();
+            ProcessMonitor.Sample after = awaitSample(m, s -> s.children() == 0);
+            assertThat(after.childRssMb()).isZero();
+            assertThat(after.childCpuPercent()).isZero();
+        } finally {
+            child.destroyForcibly();
+        }
+    }
+
+    private static ProcessMonitor.Sample awaitSample(ProcessMonitor m,
+            java.util.function.Predicate<ProcessMonitor.Sample> wanted) throws InterruptedException {
+        int seen = 0;
+        while (true) {
+            List<ProcessMonitor.Sample> all = m.samples();
+            for (; seen < all.size(); seen++) {
+                if (wanted.test(all.get(seen))) {
+                    return all.get(seen);
+                }
+            }
+            Thread.sleep(10);   // the monitor samples every 50 ms; the test's timeout bounds the wait
         }
     }
 }

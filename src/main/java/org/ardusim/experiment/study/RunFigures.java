@@ -16,15 +16,16 @@ import java.util.Map;
 /**
  * The figures of one study run, read from its results folder: outcome, readiness, the process's CPU and memory
  * ({@code resources.csv}, {@code cpu.csv}; threads and sockets left: at the last row, once the run closed
- * everything, against the first, before it started anything), the radio totals and the UAVs' flight times
- * ({@code summary.json}) and every lag ({@code lag.csv}, load test only; NaN-free, sorted), and how fast the vehicles' clocks ran against the
- * asked speed-up and how far the experiment clock was paced down to follow them ({@code run.log}; NaN when the log
- * does not say).
+ * everything, against the first, before it started anything), the same of the processes it started (the SITL
+ * backend's, one per UAV; NaN in a folder written before {@code resources.csv} had them), the radio totals and
+ * the UAVs' flight times ({@code summary.json}) and every lag ({@code lag.csv}, load test only; NaN-free,
+ * sorted), and how fast the vehicles' clocks ran against the asked speed-up and how far the experiment clock was
+ * paced down to follow them ({@code run.log}; NaN when the log does not say).
  */
 record RunFigures(String outcome, double readyS, double cpuMeanPercent, double rssPeakMb, double heapPeakMb,
         int threadsMax, int threadsLeft, int socketsLeft, Map<String, Double> testCpuS, Map<String, Long> radio,
         double flightTimeMeanS, double[] lagsS, Map<Double, double[]> lagByMark, double vehicleClock,
-        double pacedLowest) {
+        double pacedLowest, double childCpuMeanPercent, double childRssPeakMb, double totalRssPeakMb) {
     private static final java.util.regex.Pattern CLOCK =
             java.util.regex.Pattern.compile("vehicle clocks \\(from heartbeats\\): ([0-9.]+)× mean");
     private static final java.util.regex.Pattern PACED =
@@ -58,6 +59,10 @@ record RunFigures(String outcome, double readyS, double cpuMeanPercent, double r
         int socketsEnd = -1;
         int threadsFirst = -1;
         int socketsFirst = -1;
+        double childCpuSum = 0;
+        int childCpuN = 0;
+        double childRssPeak = Double.NaN;
+        double totalRssPeak = Double.NaN;
         for (String[] r : csv(folder.resolve("resources.csv"))) {
             if (threadsFirst < 0) {
                 threadsFirst = Integer.parseInt(r[7]);
@@ -74,6 +79,16 @@ record RunFigures(String outcome, double readyS, double cpuMeanPercent, double r
             rssPeak = Math.max(rssPeak, Double.parseDouble(r[4]));
             heapPeak = Math.max(heapPeak, Double.parseDouble(r[5]));
             threadsMax = Math.max(threadsMax, Integer.parseInt(r[7]));
+            if (r.length > 12) {   // the children's columns
+                double childRss = Double.parseDouble(r[12]);
+                if (state.equals("TEST_IN_PROGRESS") && !r[11].equals("NaN")) {
+                    childCpuSum += Double.parseDouble(r[11]);
+                    childCpuN++;
+                }
+                childRssPeak = Double.isNaN(childRssPeak) ? childRss : Math.max(childRssPeak, childRss);
+                double total = Double.parseDouble(r[3]) + childRss;
+                totalRssPeak = Double.isNaN(totalRssPeak) ? total : Math.max(totalRssPeak, total);
+            }
             threadsEnd = Integer.parseInt(r[7]);
             socketsEnd = Integer.parseInt(r[9]);
         }
@@ -113,7 +128,8 @@ record RunFigures(String outcome, double readyS, double cpuMeanPercent, double r
         byMark.forEach((m, v) -> marks.put(m, v.stream().mapToDouble(Double::doubleValue).sorted().toArray()));
         return new RunFigures(outcome, readyS, cpuN == 0 ? Double.NaN : cpuSum / cpuN, rssPeak, heapPeak,
                 threadsMax, threadsEnd - threadsFirst, socketsEnd - socketsFirst, cpu, radio,
-                flown == 0 ? Double.NaN : flight / flown, sorted, marks, clock, paced);
+                flown == 0 ? Double.NaN : flight / flown, sorted, marks, clock, paced,
+                childCpuN == 0 ? Double.NaN : childCpuSum / childCpuN, childRssPeak, totalRssPeak);
     }
 
     /** The q-quantile (0..1) of sorted values, linear between neighbours; NaN when there are none. */

@@ -38,6 +38,8 @@ final class StudyReport {
     static final double SOFT_MAX_S = 0.5;
     /** ...and the vehicles' clocks at least this fraction of the asked rate (the experiment clock follows them). */
     static final double MIN_CLOCK = 0.99;
+    /** The soak's warm-up, at most: its ranges are read from this long (or a third of the test) into the test. */
+    static final double SOAK_WARM_UP_S = 300;
     private static final int W = 1000;
     private static final int H = 560;
     private static final Color QUIET = new Color(0x2E7D32);
@@ -347,22 +349,24 @@ final class StudyReport {
             return;
         }
         double base = Double.NaN;
-        md.append("| UAVs | outcome | ready s | Java CPU % | Java RSS MB | flight s (mean) | slow-down vs 1 |\n");
-        md.append("|---|---|---|---|---|---|---|\n");
+        md.append("| UAVs | outcome | ready s | CPU % Java | CPU % SITL | RSS peak MB Java | RSS peak MB SITL | "
+                + "RSS peak MB all | flight s (mean) | slow-down vs 1 |\n");
+        md.append("|---|---|---|---|---|---|---|---|---|---|\n");
         for (Done d : done) {
             if (!d.run().part().equals("sitl")) {
                 continue;
             }
             if (d.figures().isEmpty()) {
-                md.append("| ").append(d.run().uavs()).append(" | FAILED: ").append(d.failure()).append(" |||||\n");
+                md.append("| ").append(d.run().uavs()).append(" | FAILED: ").append(d.failure()).append(" ||||||||\n");
                 continue;
             }
             RunFigures f = d.figures().get();
             if (d.run().uavs() == 1) {
                 base = f.flightTimeMeanS();
             }
-            md.append(String.format(Locale.ROOT, "| %d | %s | %.1f | %.0f | %.0f | %.1f | %s |%n", d.run().uavs(),
-                    f.outcome(), f.readyS(), f.cpuMeanPercent(), f.rssPeakMb(), f.flightTimeMeanS(),
+            md.append(String.format(Locale.ROOT, "| %d | %s | %.1f | %.0f | %.0f | %.0f | %.0f | %.0f | %.1f | %s |%n",
+                    d.run().uavs(), f.outcome(), f.readyS(), f.cpuMeanPercent(), f.childCpuMeanPercent(),
+                    f.rssPeakMb(), f.childRssPeakMb(), f.totalRssPeakMb(), f.flightTimeMeanS(),
                     Double.isFinite(base) ? String.format(Locale.ROOT, "%.3f", f.flightTimeMeanS() / base) : "—"));
         }
         md.append("\n");
@@ -389,6 +393,20 @@ final class StudyReport {
             Points files = new Points();
             Points sockets = new Points();
             double next = 0;
+            // after the warm-up, while the test runs: the ranges that show growth, or none
+            double[] rssRange = {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY};
+            double[] threadRange = rssRange.clone();
+            double[] fileRange = rssRange.clone();
+            List<String[]> test = rows.stream().filter(r -> r[1].equals("TEST_IN_PROGRESS")).toList();
+            double warmUpS = test.isEmpty() ? 0 : Math.min(SOAK_WARM_UP_S,
+                    (Double.parseDouble(test.get(test.size() - 1)[0]) - Double.parseDouble(test.get(0)[0])) / 3);
+            for (String[] r : test) {
+                if (Double.parseDouble(r[0]) >= Double.parseDouble(test.get(0)[0]) + warmUpS) {
+                    widen(rssRange, Double.parseDouble(r[3]));
+                    widen(threadRange, Integer.parseInt(r[7]));
+                    widen(fileRange, Integer.parseInt(r[8]));
+                }
+            }
             for (String[] r : rows) {
                 double t = Double.parseDouble(r[0]);
                 if (t + 1e-9 < next && !r[1].equals("ENDED")) {
@@ -415,7 +433,17 @@ final class StudyReport {
             md.append(String.format(Locale.ROOT, "## Soak%n%n%d UAVs for %.0f min: %s; RSS peak %.0f MB; at the end "
                             + "(state %s) %s threads, %s open files, %s sockets.%n%n", d.run().uavs(), d.wallS() / 60,
                     f.outcome(), f.rssPeakMb(), last[1], last[7], last[8], last[9]));
+            if (rssRange[0] <= rssRange[1]) {
+                md.append(String.format(Locale.ROOT, "After the warm-up (from %.1f min into the test to its end): RSS "
+                                + "%.0f–%.0f MB, threads %.0f–%.0f, open files %.0f–%.0f.%n%n", warmUpS / 60,
+                        rssRange[0], rssRange[1], threadRange[0], threadRange[1], fileRange[0], fileRange[1]));
+            }
         }
+    }
+
+    private static void widen(double[] range, double v) {
+        range[0] = Math.min(range[0], v);
+        range[1] = Math.max(range[1], v);
     }
 
     private static double percent(long part, long whole) {

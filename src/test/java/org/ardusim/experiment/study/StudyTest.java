@@ -74,7 +74,9 @@ class StudyTest {
         assertThat(soak.get(soak.size() - 1)[1]).isEqualTo("ENDED");
         String md = Files.readString(dir.resolve("summary.md"));
         assertThat(md).contains("| 3 | yes |").contains("Largest UAV count in soft real time")
-                .contains("Skipped: no SITL binary.").contains("## Soak");
+                .contains("Skipped: no SITL binary.").contains("## Soak")
+                .containsPattern("After the warm-up \\(from [0-9.]+ min into the test to its end\\): "
+                        + "RSS [0-9]+–[0-9]+ MB");
     }
 
     @Test

@@ -40,6 +40,8 @@ final class StudyReport {
     static final double MIN_CLOCK = 0.99;
     /** The soak's warm-up, at most: its ranges are read from this long (or a third of the test) into the test. */
     static final double SOAK_WARM_UP_S = 300;
+    /** ...and up to this long (or a third of the test) before its end. */
+    static final double SOAK_ENDING_S = 60;
     private static final int W = 1000;
     private static final int H = 560;
     private static final Color QUIET = new Color(0x2E7D32);
@@ -398,10 +400,13 @@ final class StudyReport {
             double[] threadRange = rssRange.clone();
             double[] fileRange = rssRange.clone();
             List<String[]> test = rows.stream().filter(r -> r[1].equals("TEST_IN_PROGRESS")).toList();
-            double warmUpS = test.isEmpty() ? 0 : Math.min(SOAK_WARM_UP_S,
-                    (Double.parseDouble(test.get(test.size() - 1)[0]) - Double.parseDouble(test.get(0)[0])) / 3);
+            double testS = test.isEmpty() ? 0
+                    : Double.parseDouble(test.get(test.size() - 1)[0]) - Double.parseDouble(test.get(0)[0]);
+            double warmUpS = Math.min(SOAK_WARM_UP_S, testS / 3);
+            double endingS = Math.min(SOAK_ENDING_S, testS / 3);   // the protocol's threads end in it
             for (String[] r : test) {
-                if (Double.parseDouble(r[0]) >= Double.parseDouble(test.get(0)[0]) + warmUpS) {
+                double t = Double.parseDouble(r[0]) - Double.parseDouble(test.get(0)[0]);
+                if (t >= warmUpS && t <= testS - endingS) {
                     widen(rssRange, Double.parseDouble(r[3]));
                     widen(threadRange, Integer.parseInt(r[7]));
                     widen(fileRange, Integer.parseInt(r[8]));
@@ -434,8 +439,9 @@ final class StudyReport {
                             + "(state %s) %s threads, %s open files, %s sockets.%n%n", d.run().uavs(), d.wallS() / 60,
                     f.outcome(), f.rssPeakMb(), last[1], last[7], last[8], last[9]));
             if (rssRange[0] <= rssRange[1]) {
-                md.append(String.format(Locale.ROOT, "After the warm-up (from %.1f min into the test to its end): RSS "
-                                + "%.0f–%.0f MB, threads %.0f–%.0f, open files %.0f–%.0f.%n%n", warmUpS / 60,
+                md.append(String.format(Locale.ROOT, "After the warm-up (from %.1f min into the test to %.1f min before "
+                                + "its end, when the UAVs land): RSS %.0f–%.0f MB, threads %.0f–%.0f, open files "
+                                + "%.0f–%.0f.%n%n", warmUpS / 60, endingS / 60,
                         rssRange[0], rssRange[1], threadRange[0], threadRange[1], fileRange[0], fileRange[1]));
             }
         }

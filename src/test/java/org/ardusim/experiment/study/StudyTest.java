@@ -75,8 +75,8 @@ class StudyTest {
         String md = Files.readString(dir.resolve("summary.md"));
         assertThat(md).contains("| 3 | yes |").contains("Largest UAV count in soft real time")
                 .contains("Skipped: no SITL binary.").contains("## Soak")
-                .containsPattern("After the warm-up \\(from [0-9.]+ min into the test to its end\\): "
-                        + "RSS [0-9]+–[0-9]+ MB");
+                .containsPattern("After the warm-up \\(from [0-9.]+ min into the test to [0-9.]+ min before its "
+                        + "end, when the UAVs land\\): RSS [0-9]+–[0-9]+ MB");
     }
 
     @Test

@@ -245,8 +245,9 @@ final class StudyReport {
         return new ChartPicture(c);
     }
 
+    /** The UAV count; a count of the plan's {@code beyond} part (its own, usually shorter, path) marked "b". */
     private static String label(Point p) {
-        return (p.part().equals("beyond") ? "≥" : "") + p.uavs();
+        return p.uavs() + (p.part().equals("beyond") ? " b" : "");
     }
 
     private static ChartPicture lagProgress(List<Point> points) {
@@ -320,6 +321,10 @@ final class StudyReport {
                     p.cpuMean(),
                     p.rssPeak(), p.readyS(), p.comms() ? String.format(Locale.ROOT, "%.1f", p.carrierPercent()) : "—",
                     p.comms() ? String.format(Locale.ROOT, "%.1f", p.collisionPercent()) : "—"));
+        }
+        if (plan.beyond() != null && points.stream().anyMatch(p -> p.part().equals("beyond"))) {
+            md.append(String.format(Locale.ROOT, "%nb: the plan's `beyond` part, on its own path of %.0f m.%n",
+                    plan.beyond().lengthM()));
         }
         for (boolean comms : new boolean[] {false, true}) {
             Optional<Point> best = Optional.empty();

@@ -302,6 +302,8 @@ final class StudyReport {
         JFreeChart c = ChartFactory.createStackedBarChart("Where the CPU goes while flying (c: with communications)",
                 "UAVs", "% of the process's CPU", data, PlotOrientation.VERTICAL, true, false, false);
         Charts.style(c);
+        // "1000 c" is wider than a bar when there are 18: let a label take two bars' width rather than be cut
+        c.getCategoryPlot().getDomainAxis().setMaximumCategoryLabelWidthRatio(2f);
         return new ChartPicture(c);
     }
 

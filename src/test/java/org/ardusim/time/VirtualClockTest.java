@@ -96,6 +96,22 @@ class VirtualClockTest {
         AtomicInteger timeMovedWhileRunning = new AtomicInteger();
         int n = 8;
         CountDownLatch done = new CountDownLatch(n);
+        // the test thread holds time at 0 while it starts the workers: else the first could sleep, alone, and move
+        // time before the next is started (seen on a busy machine: 51 ms at the end)
+        c.attach();
+        try {
+            startWorkers(c, n, inside, most, timeMovedWhileRunning, done);
+        } finally {
+            c.detach();
+        }
+        assertThat(done.await(30, TimeUnit.SECONDS)).isTrue();
+        assertThat(most.get()).as("threads inside at once").isEqualTo(1);
+        assertThat(timeMovedWhileRunning.get()).isZero();
+        assertThat(c.nanoTime()).isEqualTo(50 * 1_000_000L);
+    }
+
+    private void startWorkers(ExperimentClock c, int n, AtomicInteger inside, AtomicInteger most,
+            AtomicInteger timeMovedWhileRunning, CountDownLatch done) {
         for (int i = 0; i < n; i++) {
             start(c, "worker" + i, () -> {
                 for (int k = 0; k < 50; k++) {
@@ -114,10 +130,6 @@ class VirtualClockTest {
                 done.countDown();
             });
         }
-        assertThat(done.await(30, TimeUnit.SECONDS)).isTrue();
-        assertThat(most.get()).as("threads inside at once").isEqualTo(1);
-        assertThat(timeMovedWhileRunning.get()).isZero();
-        assertThat(c.nanoTime()).isEqualTo(50 * 1_000_000L);
     }
 
     @Test

@@ -346,9 +346,7 @@ public final class ProcessMonitor implements AutoCloseable {
                     continue;
                 }
                 String name = stat.substring(open + 1, close);
-                String[] f = stat.substring(close + 2).split(" ");
-                // after the name: state(0) ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt utime(11)
-                double s = (Long.parseLong(f[11]) + Long.parseLong(f[12])) / (double) CLOCK_TICKS_PER_S;
+                double s = statCpuSeconds(stat);
                 double exact = schedstatSeconds(task);   // nanoseconds where the kernel has it; ticks are 10 ms
                 if (exact >= 0) {
                     s = exact;
@@ -402,12 +400,17 @@ public final class ProcessMonitor implements AutoCloseable {
     /** A process's CPU seconds (user + system) from its {@code stat}, or −1 when it is gone. */
     private static double processCpuSeconds(Path proc) {
         try {
-            String stat = Files.readString(proc.resolve("stat"), StandardCharsets.ISO_8859_1);
-            String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
-            return (Long.parseLong(f[11]) + Long.parseLong(f[12])) / (double) CLOCK_TICKS_PER_S;
+            return statCpuSeconds(Files.readString(proc.resolve("stat"), StandardCharsets.ISO_8859_1));
         } catch (IOException | RuntimeException e) {
             return -1;
         }
+    }
+
+    /** User + system seconds from the text of a process's or thread's {@code stat} (10 ms ticks). */
+    private static double statCpuSeconds(String stat) {
+        String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
+        // after the name: state(0) ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt utime(11) stime
+        return (Long.parseLong(f[11]) + Long.parseLong(f[12])) / (double) CLOCK_TICKS_PER_S;
     }
 
     private static double statusMb(String key) {

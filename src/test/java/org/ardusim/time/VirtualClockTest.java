@@ -100,7 +100,24 @@ class VirtualClockTest {
         // time before the next is started (seen on a busy machine: 51 ms at the end)
         c.attach();
         try {
-            startWorkers(c, n, inside, most, timeMovedWhileRunning, done);
+            for (int i = 0; i < n; i++) {
+                start(c, "worker" + i, () -> {
+                    for (int k = 0; k < 50; k++) {
+                        int now = inside.incrementAndGet();
+                        most.accumulateAndGet(now, Math::max);
+                        long t0 = c.nanoTime();
+                        for (int spin = 0; spin < 20_000; spin++) {
+                            Thread.onSpinWait();   // real work: on two cores another thread would run meanwhile
+                        }
+                        if (c.nanoTime() != t0) {
+                            timeMovedWhileRunning.incrementAndGet();
+                        }
+                        inside.decrementAndGet();
+                        c.sleep(1_000_000);
+                    }
+                    done.countDown();
+                });
+            }
         } finally {
             c.detach();
         }
@@ -108,28 +125,6 @@ class VirtualClockTest {
         assertThat(most.get()).as("threads inside at once").isEqualTo(1);
         assertThat(timeMovedWhileRunning.get()).isZero();
         assertThat(c.nanoTime()).isEqualTo(50 * 1_000_000L);
-    }
-
-    private void startWorkers(ExperimentClock c, int n, AtomicInteger inside, AtomicInteger most,
-            AtomicInteger timeMovedWhileRunning, CountDownLatch done) {
-        for (int i = 0; i < n; i++) {
-            start(c, "worker" + i, () -> {
-                for (int k = 0; k < 50; k++) {
-                    int now = inside.incrementAndGet();
-                    most.accumulateAndGet(now, Math::max);
-                    long t0 = c.nanoTime();
-                    for (int spin = 0; spin < 20_000; spin++) {
-                        Thread.onSpinWait();   // real work: on two cores another thread would run meanwhile
-                    }
-                    if (c.nanoTime() != t0) {
-                        timeMovedWhileRunning.incrementAndGet();
-                    }
-                    inside.decrementAndGet();
-                    c.sleep(1_000_000);
-                }
-                done.countDown();
-            });
-        }
     }
 
     @Test

@@ -407,12 +407,12 @@ final class StudyReport {
             double[] threadRange = rssRange.clone();
             double[] fileRange = rssRange.clone();
             List<String[]> test = rows.stream().filter(r -> r[1].equals("TEST_IN_PROGRESS")).toList();
-            double testS = test.isEmpty() ? 0
-                    : Double.parseDouble(test.get(test.size() - 1)[0]) - Double.parseDouble(test.get(0)[0]);
+            double testStartS = test.isEmpty() ? 0 : Double.parseDouble(test.get(0)[0]);
+            double testS = test.isEmpty() ? 0 : Double.parseDouble(test.get(test.size() - 1)[0]) - testStartS;
             double warmUpS = Math.min(SOAK_WARM_UP_S, testS / 3);
             double endingS = Math.min(SOAK_ENDING_S, testS / 3);   // the protocol's threads end in it
             for (String[] r : test) {
-                double t = Double.parseDouble(r[0]) - Double.parseDouble(test.get(0)[0]);
+                double t = Double.parseDouble(r[0]) - testStartS;
                 if (t >= warmUpS && t <= testS - endingS) {
                     widen(rssRange, Double.parseDouble(r[3]));
                     widen(threadRange, Integer.parseInt(r[7]));

@@ -383,7 +383,9 @@ public final class Controller implements Copter, AutoCloseable {
                 }
             }
             case GlobalPositionInt.ID -> {
-                if (tel.position(GlobalPositionInt.decode(f.reader()), loop.nanoTime())) {
+                GlobalPositionInt p = GlobalPositionInt.decode(f.reader());
+                listeners.vehicleTime(p.timeBootMs());
+                if (tel.position(p, loop.nanoTime())) {
                     publish();
                     maybeReady();
                 }

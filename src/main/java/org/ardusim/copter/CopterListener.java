@@ -25,10 +25,19 @@ public interface CopterListener {
     }
 
     /**
-     * The vehicle's HEARTBEAT arrived (ArduPilot sends one per second of its own time: the pacer of a run measures
-     * from their spacing how fast the vehicles really run).
+     * The vehicle's HEARTBEAT arrived (ArduPilot sends one per second of its own time, and one more at each mode
+     * change).
      */
     default void onHeartbeat(int uavId) {
+    }
+
+    /**
+     * The vehicle's own clock, read off each GLOBAL_POSITION_INT (5 Hz): its {@code time_boot_ms}, milliseconds since
+     * it booted in its own time (SITL's runs at its {@code --speedup}, the embedded vehicle's on the experiment clock).
+     * How fast it advances against the wall clock is how fast the vehicle really runs: the run's clock pacer and
+     * its {@code vehicle clocks} line measure so.
+     */
+    default void onVehicleTime(int uavId, long timeBootMs) {
     }
 
     /** The vehicle sent a STATUSTEXT (e.g. "PreArm: ...", "EKF3 IMU0 is using GPS"). */

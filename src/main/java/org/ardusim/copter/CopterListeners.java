@@ -51,6 +51,10 @@ final class CopterListeners {
         each(l -> l.onHeartbeat(uavId));
     }
 
+    void vehicleTime(long timeBootMs) {
+        each(l -> l.onVehicleTime(uavId, timeBootMs));
+    }
+
     void statusText(int severity, String text) {
         each(l -> l.onStatusText(uavId, severity, text));
     }

@@ -13,14 +13,16 @@ import org.ardusim.time.ExperimentClock;
 
 /**
  * Keeps the experiment clock on the SITL processes' time. ArduPilot SITL runs its own clock at its own
- * {@code --speedup}, which a loaded machine cannot always hold (ten SITL processes on two cores); it sends one
- * HEARTBEAT per second of that time, so the spacing of a vehicle's heartbeats says how fast its clock runs against
- * the wall clock. The pacer hears every heartbeat ({@link CopterListener#onHeartbeat}, on the link loop: it only
- * stamps it with the wall clock), keeps each UAV's last {@link #WINDOW} heartbeat times, and once a second sets the
- * rate of the experiment clock ({@link ExperimentClock#setRate}) to the median of the UAVs' measured rates, capped at
- * the asked speed-up (vehicles never run faster than asked; a small surplus is measurement noise). UAVs without a
- * recent heartbeat (lost, not connected yet) do not count; with none, the rate stays. Follows at most
- * {@link #MAX_SAMPLED} UAVs, spread over the ids: the vehicles of one run share the machine and run at one pace.
+ * {@code --speedup}, which a loaded machine cannot always hold (ten SITL processes on two cores); each of its
+ * GLOBAL_POSITION_INT (5 Hz) carries that clock ({@code time_boot_ms}), so how far it advances over a span of wall
+ * time says how fast the vehicle runs. The pacer hears every one ({@link CopterListener#onVehicleTime}, on the link
+ * loop: it only stamps it with the wall clock), keeps each UAV's last {@link #WINDOW} samples one vehicle second
+ * apart, and once a second sets the rate of the experiment clock ({@link ExperimentClock#setRate}) to the median of
+ * the UAVs' measured rates, capped at the asked speed-up (vehicles never run faster than asked; a small surplus is
+ * measurement noise). UAVs without a recent sample (lost, not connected yet) do not count; with none, the rate stays.
+ * Follows at most {@link #MAX_SAMPLED} UAVs, spread over the ids: the vehicles of one run share the machine and run
+ * at one pace. (Heartbeats, one per vehicle second, were the first measure: the extra one ArduPilot sends at each
+ * mode change made a window read fast.)
  * The embedded fleet needs no pacer: its physics loop runs on the experiment clock and lowers it itself.
  *
  * <p>Measuring against the wall clock is the pacer's purpose; nothing of the experiment reads it. Thread:
@@ -36,7 +38,9 @@ final class ClockPacer implements CopterListener, AutoCloseable {
     private final double asked;
     private final int uavCount;
     private final int step;
-    private final long[][] beats;
+    /** Per sampled UAV, a ring of wall nanoseconds and the vehicle milliseconds read at them. */
+    private final long[][] wall;
+    private final long[][] boot;
     private final int[] count;
     private final Consumer<String> log;
     private final ScheduledExecutorService thread;
@@ -48,7 +52,8 @@ final class ClockPacer implements CopterListener, AutoCloseable {
         this.uavCount = copters.size();
         this.step = Math.max(1, (uavCount + MAX_SAMPLED - 1) / MAX_SAMPLED);
         int sampled = (uavCount + step - 1) / step;
-        this.beats = new long[sampled][WINDOW];
+        this.wall = new long[sampled][WINDOW];
+        this.boot = new long[sampled][WINDOW];
         this.count = new int[sampled];
         this.log = log;
         this.thread = Executors.newSingleThreadScheduledExecutor(r -> {
@@ -63,26 +68,43 @@ final class ClockPacer implements CopterListener, AutoCloseable {
     }
 
     @Override
-    public void onHeartbeat(int uavId) {
+    public void onVehicleTime(int uavId, long timeBootMs) {
         if (uavId < 0 || uavId >= uavCount || uavId % step != 0) {
             return;
         }
         long now = System.nanoTime();
         int i = uavId / step;
         synchronized (this) {
-            beats[i][count[i] % WINDOW] = now;
-            count[i]++;
+            count[i] = add(wall[i], boot[i], count[i], now, timeBootMs);
         }
+    }
+
+    /**
+     * Keeps a sample in a UAV's rings when it is a vehicle second or more after the newest kept; a vehicle clock that
+     * went back (a reboot) empties them first. Returns the new count of samples kept.
+     */
+    static int add(long[] wallRing, long[] bootRing, int count, long wallNanos, long bootMs) {
+        if (count > 0) {
+            long newest = bootRing[(count - 1) % bootRing.length];
+            if (bootMs < newest) {
+                count = 0;
+            } else if (bootMs - newest < 1000) {
+                return count;
+            }
+        }
+        wallRing[count % wallRing.length] = wallNanos;
+        bootRing[count % bootRing.length] = bootMs;
+        return count + 1;
     }
 
     private void update() {
         try {
             long now = System.nanoTime();
-            double[] rates = new double[beats.length];
+            double[] rates = new double[wall.length];
             int n = 0;
             synchronized (this) {
-                for (int i = 0; i < beats.length; i++) {
-                    double r = rateOf(beats[i], count[i], now);
+                for (int i = 0; i < wall.length; i++) {
+                    double r = rateOf(wall[i], boot[i], count[i], now);
                     if (!Double.isNaN(r)) {
                         rates[n++] = r;
                     }
@@ -107,25 +129,25 @@ final class ClockPacer implements CopterListener, AutoCloseable {
     }
 
     /**
-     * One UAV's rate from its last heartbeats (ring of {@code window.length}, {@code count} seen in all, wall
-     * nanoseconds): vehicle seconds per wall second; NaN with fewer than 3 or when the last is older than 3
-     * heartbeat periods.
+     * One UAV's rate from its kept samples (rings of {@code wallRing.length}, {@code count} kept in all): vehicle
+     * seconds per wall second between the oldest and the newest; NaN with fewer than 3 or when the newest is older
+     * than 3 of their mean wall spacings.
      */
-    static double rateOf(long[] window, int count, long nowNanos) {
-        int n = Math.min(count, window.length);
+    static double rateOf(long[] wallRing, long[] bootRing, int count, long nowNanos) {
+        int n = Math.min(count, wallRing.length);
         if (n < 3) {
             return Double.NaN;
         }
-        long newest = window[(count - 1) % window.length];
-        long oldest = window[(count - n) % window.length];
-        if (newest <= oldest) {
+        int newest = (count - 1) % wallRing.length;
+        int oldest = (count - n) % wallRing.length;
+        long wallNanos = wallRing[newest] - wallRing[oldest];
+        if (wallNanos <= 0) {
             return Double.NaN;
         }
-        double periodNanos = (double) (newest - oldest) / (n - 1);
-        if (nowNanos - newest > 3 * periodNanos) {
+        if (nowNanos - wallRing[newest] > 3 * wallNanos / (n - 1)) {
             return Double.NaN;   // silent: lost or stopped, its rate is unknown now
         }
-        return 1e9 / periodNanos;
+        return (bootRing[newest] - bootRing[oldest]) * 1e6 / wallNanos;
     }
 
     static double median(double[] v) {

@@ -6,23 +6,41 @@ import static org.assertj.core.api.Assertions.within;
 import org.ardusim.time.ExperimentClock;
 import org.junit.jupiter.api.Test;
 
-/** The SITL pacer's rule: the vehicles' rate from their heartbeat times, and the rate it gives the clock. */
+/** The SITL pacer's rule: the vehicles' rate from their clocks (time_boot_ms) against the wall clock, and the rate it gives the clock. */
 class ClockPacerTest {
 
     @Test
-    void heartbeatsOneVehicleSecondApartGiveTheVehiclesRate() {
-        long[] ring = new long[ClockPacer.WINDOW];
+    void theVehiclesTimeOverTheWallTimeGivesItsRate() {
+        long[] wall = new long[ClockPacer.WINDOW];
+        long[] boot = new long[ClockPacer.WINDOW];
         int count = 0;
-        for (int k = 0; k < 9; k++) {   // a vehicle at 1.7×: one heartbeat per 1/1.7 s of wall time
-            ring[count % ring.length] = (long) (k * 1e9 / 1.7);
-            count++;
+        long lastWall = 0;
+        for (int k = 0; k < 60; k++) {   // a vehicle at 1.7×: GLOBAL_POSITION_INT every 200 vehicle ms
+            long bootMs = 5_000 + 200L * k;
+            lastWall = (long) (k * 0.2e9 / 1.7);
+            count = ClockPacer.add(wall, boot, count, lastWall, bootMs);
         }
-        long last = (long) (8 * 1e9 / 1.7);
-        assertThat(ClockPacer.rateOf(ring, count, last + 100_000_000L)).isCloseTo(1.7, within(1e-6));
-        assertThat(ClockPacer.rateOf(ring, count, last + 2_000_000_000L)).as("silent for 3 periods: unknown")
+        assertThat(count).as("one sample kept per vehicle second of the 12 s").isEqualTo(12);
+        assertThat(ClockPacer.rateOf(wall, boot, count, lastWall + 100_000_000L)).isCloseTo(1.7, within(1e-6));
+        assertThat(ClockPacer.rateOf(wall, boot, count, lastWall + 2_000_000_000L)).as("silent for 3 spacings: unknown")
                 .isNaN();
-        assertThat(ClockPacer.rateOf(ring, 2, last)).as("two heartbeats are not enough").isNaN();
         assertThat(ClockPacer.median(new double[] {1.9, 1.5, 1.7})).isEqualTo(1.7);
+    }
+
+    @Test
+    void aRebootStartsTheWindowAgain() {
+        long[] wall = new long[ClockPacer.WINDOW];
+        long[] boot = new long[ClockPacer.WINDOW];
+        int count = 0;
+        for (int k = 0; k < 10; k++) {
+            count = ClockPacer.add(wall, boot, count, k * 1_000_000_000L, 40_000 + 1_000L * k);
+        }
+        count = ClockPacer.add(wall, boot, count, 10_000_000_000L, 300);   // rebooted: its clock starts again
+        count = ClockPacer.add(wall, boot, count, 11_000_000_000L, 1_300);
+        assertThat(count).isEqualTo(2);
+        assertThat(ClockPacer.rateOf(wall, boot, count, 11_000_000_000L)).as("two samples are not enough").isNaN();
+        count = ClockPacer.add(wall, boot, count, 12_000_000_000L, 2_300);
+        assertThat(ClockPacer.rateOf(wall, boot, count, 12_000_000_000L)).isCloseTo(1.0, within(1e-9));
     }
 
     @Test

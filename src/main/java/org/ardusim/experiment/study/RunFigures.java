@@ -26,8 +26,9 @@ record RunFigures(String outcome, double readyS, double cpuMeanPercent, double r
         int threadsMax, int threadsLeft, int socketsLeft, Map<String, Double> testCpuS, Map<String, Long> radio,
         double flightTimeMeanS, double[] lagsS, Map<Double, double[]> lagByMark, double vehicleClock,
         double pacedLowest, double childCpuMeanPercent, double childRssPeakMb, double totalRssPeakMb) {
+    /** The run.log line; runs before 2026-12-24 measured "(from heartbeats)". */
     private static final java.util.regex.Pattern CLOCK =
-            java.util.regex.Pattern.compile("vehicle clocks \\(from heartbeats\\): ([0-9.]+)× mean");
+            java.util.regex.Pattern.compile("vehicle clocks \\(from [a-z_ ]+\\): ([0-9.]+)× mean");
     private static final java.util.regex.Pattern PACED =
             java.util.regex.Pattern.compile("experiment clock paced to the vehicles: lowest ([0-9.]+)×");
 

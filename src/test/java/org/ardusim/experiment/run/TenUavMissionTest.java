@@ -103,8 +103,10 @@ class TenUavMissionTest {
         double experiment = Double.parseDouble(clocks.replaceFirst(".*experiment clock ([0-9.]+)× over the test.*",
                 "$1"));
         assertThat(slowest).as("every vehicle really ran faster than real time: " + clocks).isGreaterThan(1);
+        // the embedded vehicles' physics runs on the experiment clock: their time_boot_ms is its time; SITL's
+        // clocks run on their own, and the pacer follows them within its dead band
         assertThat(experiment).as("the experiment clock kept the vehicles' time: " + clocks)
-                .isCloseTo(mean, org.assertj.core.api.Assertions.withinPercentage(5));
+                .isCloseTo(mean, org.assertj.core.api.Assertions.withinPercentage(backend == Backend.SITL ? 5 : 1));
         double[] cpu = on.cpuUsedS();
         String figures = String.format(Locale.ROOT, "%s: 10 UAVs, speed-up %s: wall %.1f s, ready after %.1f s, "
                 + "test %.1f s (experiment), CPU %.1f s JVM + %.1f s SITL = %.2f cores; %s", backend,

@@ -564,7 +564,7 @@ public final class ExperimentRunner {
             if (!awaitReadyToArm(s)) {
                 return notStarted(startedAt, "interrupted while waiting for the UAVs to be ready to arm");
             }
-            if (!configureVehicles(s.controllers)) {
+            if (!configureVehicles(s.controllers, s.clock)) {
                 return notStarted(startedAt, "interrupted while configuring the UAVs");
             }
             var r = config.radio();
@@ -811,7 +811,7 @@ public final class ExperimentRunner {
     }
 
     /** Cruise speed and wind on every vehicle, all at once. */
-    private boolean configureVehicles(List<Controller> controllers) throws ExperimentException {
+    private boolean configureVehicles(List<Controller> controllers, ExperimentClock clock) throws ExperimentException {
         Map<String, Double> params = new LinkedHashMap<>();
         params.put("WPNAV_SPEED", config.uavs().flightSpeedMps() * 100);
         var wind = config.wind();
@@ -826,13 +826,15 @@ public final class ExperimentRunner {
             pending.add(i);
         }
         Duration linkWait = Duration.ofMillis((long) (config.uavs().readyTimeoutS() * 1000));
+        long linkWaitWall = clock.wallNanosFor(linkWait.toNanos());   // experiment time; a future's timeout is wall's
         for (int attempt = 1; ; attempt++) {
             List<CompletableFuture<CommandResult>> futures = new ArrayList<>();
             for (int i : pending) {
                 Controller c = controllers.get(i);
                 for (var p : params.entrySet()) {
                     futures.add(attempt == 1 ? c.setParamAsync(p.getKey(), p.getValue())
-                            : c.linkUpAsync().orTimeout(linkWait.toMillis(), TimeUnit.MILLISECONDS)
+                            : (linkWaitWall == Long.MAX_VALUE ? c.linkUpAsync()
+                                    : c.linkUpAsync().orTimeout(linkWaitWall, TimeUnit.NANOSECONDS))
                                     .handle((x, e) -> e == null)
                                     .thenCompose(up -> up ? c.setParamAsync(p.getKey(), p.getValue())
                                             : CompletableFuture.completedFuture(CommandResult.of(

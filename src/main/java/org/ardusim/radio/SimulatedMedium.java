@@ -84,12 +84,17 @@ public final class SimulatedMedium implements AutoCloseable {
 
     private final ReentrantLock lock = new ReentrantLock();
     private final PriorityQueue<Intent> intents = new PriorityQueue<>(INTENT_ORDER);
-    /** When sleeping receivers have a frame due: served by the delivery thread. */
     /**
      * When sleeping receivers have a frame due, served by the delivery thread: receivers by instant, each instant's in
      * the order they were asked for. Frames on air at once mostly end together, so there are few instants.
      */
     private final TreeMap<Long, ArrayList<Node>> wakes = new TreeMap<>();
+    /**
+     * The instant last looked up in {@link #wakes} and its list (null: none): a frame asks for its end instant once per
+     * receiver in a row, up to 999 times, and a tree look-up each time was a third of a 1000-UAV run's CPU.
+     */
+    private long lastWakeAt;
+    private ArrayList<Node> lastWakes;
     private final ClockCondition deliveryReady;
     private long deliveryDeadlineNanos = Long.MAX_VALUE;
     private final Thread delivery;
@@ -586,7 +591,11 @@ public final class SimulatedMedium implements AutoCloseable {
             return; // it will be looked at earlier anyway
         }
         r.wakeAtNanos = atNanos;
-        wakes.computeIfAbsent(atNanos, k -> new ArrayList<>()).add(r);
+        if (lastWakes == null || lastWakeAt != atNanos) {
+            lastWakes = wakes.computeIfAbsent(atNanos, k -> new ArrayList<>());
+            lastWakeAt = atNanos;
+        }
+        lastWakes.add(r);
         if (atNanos < deliveryDeadlineNanos) {
             deliveryReady.signal();
         }
@@ -607,6 +616,9 @@ public final class SimulatedMedium implements AutoCloseable {
                 while ((due = wakes.firstEntry()) != null && due.getKey() <= now) {
                     wakes.pollFirstEntry();
                     long at = due.getKey();
+                    if (due.getValue() == lastWakes) {
+                        lastWakes = null;   // no longer in the map: a wake at that instant needs a new list
+                    }
                     for (Node r : due.getValue()) {
                         if (r.wakeAtNanos != at) {
                             continue; // superseded by an earlier wake that has already been served

@@ -955,7 +955,7 @@ public final class ExperimentRunner {
     }
 
     /**
-     * How fast the vehicles' clocks ran (from their heartbeats) and the experiment clock over the test; a warning
+     * How fast the vehicles' clocks ran (from their time_boot_ms) and the experiment clock over the test; a warning
      * when the vehicles could not keep up with the asked speed-up (the experiment clock then followed them).
      */
     private void logClocks(Started s, double experimentRate, double heldS, double testDurationS) {

@@ -90,7 +90,8 @@ class BatchJobsTest {
         for (Map<String, String> row : IndexRows.all(index)) {
             Path log = out.resolve(row.get("folder")).resolve("run.log");
             List<String> fleets = Files.readAllLines(log).stream().filter(l -> l.contains("Fleet - ")).toList();
-            assertThat(fleets).as("fleet lines in %s", log).singleElement().asString()
+            // the description names what was found: this failed once in a full CI run (2026-12-24), not since
+            assertThat(fleets).as("fleet lines in %s (row %s): %s", log, row, fleets).singleElement().asString()
                     .endsWith("Fleet - " + row.get("uavs") + " vehicle(s) in process");
         }
         assertNoBatchThreadLeft();
@@ -116,7 +117,8 @@ class BatchJobsTest {
             Path log = out.resolve(row.get("folder")).resolve("run.log");
             List<Matcher> fleets = Files.readAllLines(log).stream().map(FLEET_LINE::matcher)
                     .filter(Matcher::find).toList();
-            assertThat(fleets).as("fleet lines in %s", log).hasSize(1);
+            assertThat(fleets).as("fleet lines in %s (row %s): %s", log, row,
+                    fleets.stream().map(Matcher::group).toList()).hasSize(1);
             assertThat(fleets.get(0).group(1)).isEqualTo(row.get("uavs"));
             bases.add(Integer.parseInt(fleets.get(0).group(2)));
         }

@@ -546,7 +546,9 @@ public final class ExperimentRunner {
                 Controller c = new Controller(link,
                         ControllerConfig.defaults(i).withOrigin(home.latDeg(), home.lonDeg()));
                 c.addListener(s.losses);
-                c.addListener(s.clocks);
+                if (!virtual) {
+                    c.addListener(s.clocks);   // a wall-clock figure: virtual time reports its own (logClocks)
+                }
                 s.controllers.add(c);
                 c.start();
             }
@@ -826,16 +828,13 @@ public final class ExperimentRunner {
             pending.add(i);
         }
         Duration linkWait = Duration.ofMillis((long) (config.uavs().readyTimeoutS() * 1000));
-        long linkWaitWall = clock.wallNanosFor(linkWait.toNanos());   // experiment time; a future's timeout is wall's
         for (int attempt = 1; ; attempt++) {
             List<CompletableFuture<CommandResult>> futures = new ArrayList<>();
             for (int i : pending) {
                 Controller c = controllers.get(i);
                 for (var p : params.entrySet()) {
                     futures.add(attempt == 1 ? c.setParamAsync(p.getKey(), p.getValue())
-                            : (linkWaitWall == Long.MAX_VALUE ? c.linkUpAsync()
-                                    : c.linkUpAsync().orTimeout(linkWaitWall, TimeUnit.NANOSECONDS))
-                                    .handle((x, e) -> e == null)
+                            : ReadinessWait.linkUpWithin(c, clock, linkWait)
                                     .thenCompose(up -> up ? c.setParamAsync(p.getKey(), p.getValue())
                                             : CompletableFuture.completedFuture(CommandResult.of(
                                                     CommandResult.Status.LINK_LOST, "link not back within "

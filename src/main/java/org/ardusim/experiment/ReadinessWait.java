@@ -133,15 +133,23 @@ final class ReadinessWait {
         return waitedS;
     }
 
+    /**
+     * Whether the link of {@code c} is up within {@code d} of experiment time (a future's own timeout runs on the wall
+     * clock: converted at the clock's rate, none with virtual time, whose waits end when the link does).
+     */
+    static CompletableFuture<Boolean> linkUpWithin(Copter c, ExperimentClock clock, Duration d) {
+        long wall = clock.wallNanosFor(d.toNanos());
+        CompletableFuture<Void> link = wall == Long.MAX_VALUE ? c.linkUpAsync()
+                : c.linkUpAsync().orTimeout(wall, java.util.concurrent.TimeUnit.NANOSECONDS);
+        return link.handle((ok, e) -> e == null);
+    }
+
     /** Waits for the link of {@code c} to come back, then for it to be ready, in {@code left} at most. */
     private CompletableFuture<CommandResult> again(Copter c, Duration left) {
         long until = clock.nanoTime() + left.toNanos();
         CompletableFuture<CommandResult> lost = CompletableFuture.completedFuture(
                 CommandResult.of(CommandResult.Status.LINK_LOST, "UAV " + c.telemetry().uavId() + ": link lost"));
-        long wall = clock.wallNanosFor(left.toNanos());   // a future's own timeout runs on the wall clock
-        CompletableFuture<Void> link = wall == Long.MAX_VALUE ? c.linkUpAsync()
-                : c.linkUpAsync().orTimeout(wall, java.util.concurrent.TimeUnit.NANOSECONDS);
-        return link.handle((ok, e) -> e == null)
+        return linkUpWithin(c, clock, left)
                 .thenCompose(up -> {
                     long rest = until - clock.nanoTime();
                     if (!up || rest <= 0) {

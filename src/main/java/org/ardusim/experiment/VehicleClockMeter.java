@@ -51,18 +51,17 @@ final class VehicleClockMeter implements CopterListener {
         if (!started || uavId < 0 || uavId >= seen.length) {
             return;
         }
-        int i = uavId;
-        if (!seen[i] || timeBootMs < lastBoot[i]) {
-            if (seen[i]) {   // rebooted: close the span so far
-                doneBootMs[i] += lastBoot[i] - firstBoot[i];
-                doneWallNanos[i] += lastWall[i] - firstWall[i];
+        if (!seen[uavId] || timeBootMs < lastBoot[uavId]) {
+            if (seen[uavId]) {   // rebooted: close the span so far
+                doneBootMs[uavId] += lastBoot[uavId] - firstBoot[uavId];
+                doneWallNanos[uavId] += lastWall[uavId] - firstWall[uavId];
             }
-            seen[i] = true;
-            firstBoot[i] = timeBootMs;
-            firstWall[i] = wallNanos;
+            seen[uavId] = true;
+            firstBoot[uavId] = timeBootMs;
+            firstWall[uavId] = wallNanos;
         }
-        lastBoot[i] = timeBootMs;
-        lastWall[i] = wallNanos;
+        lastBoot[uavId] = timeBootMs;
+        lastWall[uavId] = wallNanos;
     }
 
     /** UAV i's measured speed-up (vehicle seconds per wall second), NaN over less than a second of wall time. */

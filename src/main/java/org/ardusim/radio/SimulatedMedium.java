@@ -91,7 +91,7 @@ public final class SimulatedMedium implements AutoCloseable {
     private final TreeMap<Long, ArrayList<Node>> wakes = new TreeMap<>();
     /**
      * The instant last looked up in {@link #wakes} and its list (null: none): a frame asks for its end instant once per
-     * receiver in a row, up to 999 times, and a tree look-up each time was a third of a 1000-UAV run's CPU.
+     * receiver in a row, up to 999 times, and a tree look-up each time was 12 % of a 1000-UAV run's CPU.
      */
     private long lastWakeAt;
     private ArrayList<Node> lastWakes;

@@ -128,6 +128,11 @@ public final class ConfigKeys {
             "WALL: the experiment runs on the wall clock times simulation.speedup; VIRTUAL: time jumps to the next "
                     + "event as soon as every experiment thread waits, as fast as the machine computes, and the same "
                     + "configuration and seed give the same results (embedded backend only; flag --virtual-time)");
+    public static final ConfigKey SIM_PIN_THREADS = bool("simulation.pinThreads", true,
+            "virtual time on Linux: the experiment's threads (one runs at a time) share one CPU claimed for the run "
+                    + "and run as SCHED_BATCH, so that passing the turn does not wake an idle CPU (1.6-2 times as "
+                    + "fast at 1000 UAVs on a 2-core virtual machine); the console says which CPU. Changes only the "
+                    + "speed, never the results; false leaves the threads to the OS");
     public static final ConfigKey SIM_PHYSICS_RATE = integer("simulation.physicsRateHz", 100, 10, 1000, "Hz",
             "steps per simulated second of the embedded vehicles' shared physics loop");
     public static final ConfigKey SIM_SEED = longKey("simulation.seed", 1,
@@ -156,7 +161,7 @@ public final class ConfigKeys {
             COLLISION_ENABLED, COLLISION_PERIOD, COLLISION_DISTANCE, COLLISION_ALT_DIFF, COLLISION_LAND_ALL,
             COLLISION_ONCE,
             WIND_SPEED, WIND_DIRECTION,
-            SIM_SPEEDUP, SIM_CLOCK, SIM_PHYSICS_RATE, SIM_SEED, SIM_TIME_LIMIT,
+            SIM_SPEEDUP, SIM_CLOCK, SIM_PIN_THREADS, SIM_PHYSICS_RATE, SIM_SEED, SIM_TIME_LIMIT,
             OUTPUT_FOLDER, OUTPUT_SAMPLE_RATE, OUTPUT_RESOURCES,
             GUI_QUALITY);
 

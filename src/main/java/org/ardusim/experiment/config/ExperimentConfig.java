@@ -329,7 +329,8 @@ public final class ExperimentConfig {
     }
 
     /** Key group {@code simulation}; {@code timeLimitS} 0 means none. */
-    public record Simulation(double speedup, int physicsRateHz, long seed, double timeLimitS, ClockChoice clock) {
+    public record Simulation(double speedup, int physicsRateHz, long seed, double timeLimitS, ClockChoice clock,
+            boolean pinThreads) {
         /** True for {@code simulation.clock = VIRTUAL}. */
         public boolean virtual() {
             return clock == ClockChoice.VIRTUAL;
@@ -398,7 +399,7 @@ public final class ExperimentConfig {
     public Simulation simulation() {
         return new Simulation(d(ConfigKeys.SIM_SPEEDUP), i(ConfigKeys.SIM_PHYSICS_RATE),
                 (Long) values.get(ConfigKeys.SIM_SEED.name()), d(ConfigKeys.SIM_TIME_LIMIT),
-                (ClockChoice) values.get(ConfigKeys.SIM_CLOCK.name()));
+                (ClockChoice) values.get(ConfigKeys.SIM_CLOCK.name()), b(ConfigKeys.SIM_PIN_THREADS));
     }
 
     public Output output() {

@@ -34,7 +34,7 @@ class ExperimentConfigTest {
         assertThat(c.radio()).isEqualTo(new ExperimentConfig.Radio(RadioModel.UNRESTRICTED, 800, true, true, 163840,
                 false));
         assertThat(c.collision()).isEqualTo(new ExperimentConfig.Collision(true, 0.5, 5, 20, false, true));
-        assertThat(c.simulation()).isEqualTo(new ExperimentConfig.Simulation(1, 100, 1, 0, ClockChoice.WALL));
+        assertThat(c.simulation()).isEqualTo(new ExperimentConfig.Simulation(1, 100, 1, 0, ClockChoice.WALL, true));
         assertThat(c.output().folder()).isEqualTo("results");
         assertThat(c.protocol().name()).isEqualTo("mission");
         assertThat(c.protocol().options().size()).isZero();

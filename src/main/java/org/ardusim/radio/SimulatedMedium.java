@@ -5,6 +5,7 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.Iterator;
+import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
@@ -100,6 +101,9 @@ public final class SimulatedMedium implements AutoCloseable {
     private final Thread delivery;
     /** Frames in start order, kept while they can still matter for carrier sensing. */
     private final ArrayDeque<Frame> recent = new ArrayDeque<>();
+    /** Intents of one instant that start their frames (advance), and the frames (commitAll): reused. */
+    private final List<Intent> batch = new ArrayList<>();
+    private Frame[] batchFrames = new Frame[8];
     private final double[] senderPos = new double[3];
     private final double[] receiverPos = new double[3];
     private long lastAdvanceNanos = Long.MIN_VALUE;
@@ -313,7 +317,27 @@ public final class SimulatedMedium implements AutoCloseable {
         Intent in;
         while ((in = intents.peek()) != null && in.timeNanos <= now) {
             intents.poll();
-            process(in);
+            Intent also = intents.peek();
+            if (rangeLimited || also == null || also.timeNanos != in.timeNanos) {
+                process(in);   // alone at its instant
+                continue;
+            }
+            // Several intents at one instant (under load nearly every frame: the senders that deferred to the same
+            // busy end): each decides on the frames that started before it, none on the others, so they are decided
+            // first and the frames that start are offered together, receiver by receiver (commitAll).
+            long t = in.timeNanos;
+            batch.clear();
+            do {
+                if (clearToSend(in)) {
+                    batch.add(in);
+                }
+                in = intents.peek();
+                if (in == null || in.timeNanos != t) {
+                    break;
+                }
+                intents.poll();
+            } while (true);
+            commitAll(batch, t);
         }
         long cutoff = now - RETAIN_NANOS;
         while (!recent.isEmpty() && recent.peekFirst().startNanos < cutoff) {
@@ -324,10 +348,19 @@ public final class SimulatedMedium implements AutoCloseable {
 
     /** Decides, at its instant, whether an intent starts its frame or defers. */
     private void process(Intent in) {
+        if (clearToSend(in)) {
+            commit(in, in.timeNanos);
+        }
+    }
+
+    /**
+     * Whether an intent starts its frame at its instant; if not, it is deferred (back in {@link #intents}, later).
+     * Only frames that started before the instant count, so intents of one instant do not depend on each other.
+     */
+    private boolean clearToSend(Intent in) {
         long t = in.timeNanos;
         if (!carrierSensing) {
-            commit(in, t);
-            return;
+            return true;
         }
         Node s = in.node;
         if (rangeLimited) {
@@ -349,8 +382,7 @@ public final class SimulatedMedium implements AutoCloseable {
             }
         }
         if (busyEnd == Long.MIN_VALUE) {
-            commit(in, t);
-            return;
+            return true;
         }
         in.waitedCarrier = true;
         if (dcf) {
@@ -365,6 +397,7 @@ public final class SimulatedMedium implements AutoCloseable {
             in.timeNanos = busyEnd;
         }
         intents.add(in);
+        return false;
     }
 
     private boolean senses(Frame f) {
@@ -374,33 +407,8 @@ public final class SimulatedMedium implements AutoCloseable {
     /** Starts the intent's frame at {@code t} and offers it to every receiver in range. */
     private void commit(Intent in, long t) {
         Node s = in.node;
-        int len = in.payload.length;
-        Frame f = new Frame(nextFrameId++, s.id, in.payload, t, t + Airtime.nanos(len));
-        if (rangeLimited) {
-            positions.positionM(s.id, senderPos);
-            f.xM = senderPos[0];
-            f.yM = senderPos[1];
-            f.zM = senderPos[2];
-        }
-        s.ownEndNanos = f.endNanos;
-        s.intent = null;
-        in.committed = true;
-        s.sent++;
-        if (in.waitedOwnFrame) {
-            s.waitedOwnFrame++;
-        }
-        if (in.waitedCarrier) {
-            s.waitedCarrier++;
-        }
-        recent.addLast(f);
-        observer.onTransmission(f.id, s.id, len, in.requestNanos, in.readyNanos, t, f.endNanos,
-                in.waitedOwnFrame, in.waitedCarrier);
-        for (int i = 0; i < s.pending.size(); i++) { // half duplex: what the sender was hearing is lost
-            Arrival a = s.pending.get(i);
-            if (a.endNanos > t) {
-                a.lostTransmitting = true;
-            }
-        }
+        Frame f = start(in, t);
+        transmitting(s, f, t);
         if (rangeLimited) {
             if (t - gridBuiltNanos >= GRID_REFRESH_NANOS || gridBuiltNanos == Long.MIN_VALUE) {
                 grid.rebuild(positions);
@@ -413,6 +421,79 @@ public final class SimulatedMedium implements AutoCloseable {
             }
         }
         s.txReady.signalAll();
+    }
+
+    /**
+     * {@link #commit} of several intents at one instant {@code t}, in their order, range unlimited: every receiver
+     * sees the same frames in the same order as from one commit after the other (a node's state changes only through
+     * the frames it sends or hears, and a sender's side of its own frame comes in its place among them), but each
+     * receiver is visited once for all of them instead of once per frame — at 1000 UAVs a visit is mostly the cache
+     * misses of its state, and about five frames start together under load.
+     */
+    private void commitAll(List<Intent> ins, long t) {
+        int k = ins.size();
+        if (k == 1) {
+            commit(ins.get(0), t);
+            return;
+        }
+        if (batchFrames.length < k) {
+            batchFrames = new Frame[Math.max(k, 2 * batchFrames.length)];
+        }
+        Frame[] fs = batchFrames;
+        for (int i = 0; i < k; i++) {
+            fs[i] = start(ins.get(i), t);
+        }
+        for (Node r : nodes) {
+            for (int i = 0; i < k; i++) {
+                Frame f = fs[i];
+                if (f.sender == r.id) {
+                    transmitting(r, f, t);
+                } else {
+                    offer(f, r, t);
+                }
+            }
+        }
+        for (int i = 0; i < k; i++) {
+            fs[i] = null;
+            ins.get(i).node.txReady.signalAll();
+        }
+    }
+
+    /** The frame of an intent that starts at {@code t}: numbered, counted, kept for carrier sensing, observed. */
+    private Frame start(Intent in, long t) {
+        Node s = in.node;
+        int len = in.payload.length;
+        Frame f = new Frame(nextFrameId++, s.id, in.payload, t, t + Airtime.nanos(len));
+        if (rangeLimited) {
+            positions.positionM(s.id, senderPos);
+            f.xM = senderPos[0];
+            f.yM = senderPos[1];
+            f.zM = senderPos[2];
+        }
+        s.intent = null;
+        in.committed = true;
+        s.sent++;
+        if (in.waitedOwnFrame) {
+            s.waitedOwnFrame++;
+        }
+        if (in.waitedCarrier) {
+            s.waitedCarrier++;
+        }
+        recent.addLast(f);
+        observer.onTransmission(f.id, s.id, len, in.requestNanos, in.readyNanos, t, f.endNanos,
+                in.waitedOwnFrame, in.waitedCarrier);
+        return f;
+    }
+
+    /** Sender {@code s} goes on air with {@code f} at {@code t}: half duplex, what it was hearing is lost. */
+    private static void transmitting(Node s, Frame f, long t) {
+        s.ownEndNanos = f.endNanos;
+        for (int i = 0; i < s.pending.size(); i++) {
+            Arrival a = s.pending.get(i);
+            if (a.endNanos > t) {
+                a.lostTransmitting = true;
+            }
+        }
     }
 
     /** Frame {@code f}, starting at {@code t}, reaches receiver {@code r} if it is in range. */
@@ -598,6 +679,9 @@ public final class SimulatedMedium implements AutoCloseable {
         lastWakes.add(r);
         if (atNanos < deliveryDeadlineNanos) {
             deliveryReady.signal();
+            // woken: it reads every wake before it waits again, so the next ones need no signal (each signal is a
+            // lock of the clock, whose release is a memory fence in the middle of a commit's loop over receivers)
+            deliveryDeadlineNanos = Long.MIN_VALUE;
         }
     }
 

@@ -56,8 +56,9 @@ public final class ClockLoop implements EventLoop, AutoCloseable {
             if (!open) {
                 return;
             }
+            boolean first = tasks.isEmpty();   // otherwise the loop was signalled and has not taken them yet
             tasks.add(task);
-            if (!inLoop()) {
+            if (first && !inLoop()) {
                 wake.signal();
             }
         } finally {

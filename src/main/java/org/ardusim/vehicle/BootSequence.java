@@ -40,6 +40,9 @@ final class BootSequence {
     /** When SITL's EKF started using GPS (s after boot). */
     static final double SITL_READY_S = 41.6;
 
+    /** Stage.values() once: it copies the array, and this runs at every physics step of every vehicle. */
+    private static final Stage[] STAGES = Stage.values();
+
     private final double scale;
     private Stage stage = Stage.BOOT;
 
@@ -50,7 +53,7 @@ final class BootSequence {
 
     /** Moves on to the stage due at {@code timeS}; returns the stage entered, or null when nothing changed. */
     Stage update(double timeS) {
-        Stage[] all = Stage.values();
+        Stage[] all = STAGES;
         for (int i = all.length - 1; i > stage.ordinal(); i--) {
             if (timeS >= all[i].sitlS * scale) {
                 stage = all[stage.ordinal() + 1];

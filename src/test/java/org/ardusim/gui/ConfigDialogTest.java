@@ -58,7 +58,8 @@ class ConfigDialogTest {
                 Map.entry("collision.landAllOnCollision", "true"), Map.entry("collision.oncePerContact", "false"),
                 Map.entry("wind.speedMps", "6"), Map.entry("wind.directionDeg", "270"),
                 Map.entry("simulation.speedup", "2"), Map.entry("simulation.physicsRateHz", "200"),
-                Map.entry("simulation.clock", "VIRTUAL"), Map.entry("simulation.seed", "42"), Map.entry("simulation.timeLimitS", "600"),
+                Map.entry("simulation.clock", "VIRTUAL"), Map.entry("simulation.pinThreads", "false"),
+                Map.entry("simulation.seed", "42"), Map.entry("simulation.timeLimitS", "600"),
                 Map.entry("output.folder", "/tmp/ardusim-results"), Map.entry("output.pathSampleRateHz", "10"),
                 Map.entry("output.resources", "true"),
                 Map.entry("gui.renderingQuality", "RQ4"))));

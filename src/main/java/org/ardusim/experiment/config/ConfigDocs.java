@@ -29,6 +29,9 @@ public final class ConfigDocs {
         s.append("An experiment is configured by one JSON file (`--config FILE`); command-line flags and batch\n");
         s.append("sweeps override single keys by their dotted name (`radio.model=FIXED_RANGE`). Every key has a\n");
         s.append("default, so `{}` is a valid configuration; a missing key takes its default. Rules:\n\n");
+        s.append("- In the file a key is written inside its group (`{\"radio\": {\"model\": \"FIXED_RANGE\"}}`, as\n");
+        s.append("  below) or by its dotted name at the top (`{\"radio.model\": \"FIXED_RANGE\"}`, as in a batch's\n");
+        s.append("  `vary`); both at once is refused.\n");
         s.append("- An unknown key is refused, with the closest known key as a suggestion\n");
         s.append("  (`unknown key 'radio.rnageM' — did you mean 'radio.rangeM'?`), so a typo never silently\n");
         s.append("  falls back to a default.\n");

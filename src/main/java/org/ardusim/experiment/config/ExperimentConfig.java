@@ -25,6 +25,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Optional;
 import java.util.OptionalDouble;
 import java.util.Set;
 import org.ardusim.mission.MissionEnd;
@@ -112,6 +113,11 @@ public final class ExperimentConfig {
         List<String> problems = new ArrayList<>();
         for (Map.Entry<String, JsonElement> group : root.getAsJsonObject().entrySet()) {
             String g = group.getKey();
+            var dotted = g.indexOf('.') > 0 ? ConfigKeys.byName(g) : Optional.<ConfigKey>empty();
+            if (dotted.isPresent()) {   // "radio.model": ... at the top, as --set and a batch's "vary" name keys
+                putJson(dotted.get(), group.getValue(), v, given, problems);
+                continue;
+            }
             if (!ConfigKeys.groups().contains(g)) {
                 reportUnknown(g, group.getValue(), problems);
                 continue;
@@ -128,12 +134,7 @@ public final class ExperimentConfig {
                     reportUnknown(name, member.getValue(), problems);
                     continue;
                 }
-                try {
-                    v.put(name, key.get().fromJson(member.getValue()));
-                    given.add(name);
-                } catch (ConfigException e) {
-                    problems.addAll(e.problems());
-                }
+                putJson(key.get(), member.getValue(), v, given, problems);
             }
         }
         if (!problems.isEmpty()) {
@@ -459,6 +460,23 @@ public final class ExperimentConfig {
     static String unknownKeyMessage(String key) {
         return "unknown key '" + key + "'" + ConfigKeys.suggestion(key).map(s -> " — did you mean '" + s + "'?")
                 .orElse(" (see docs/config.md for every key)");
+    }
+
+    /** One key's value from JSON into {@code v}; a bad value or a key given twice goes to {@code problems}. */
+    private static void putJson(ConfigKey key, JsonElement json, Map<String, Object> v, Set<String> given,
+            List<String> problems) {
+        String name = key.name();
+        if (given.contains(name)) {
+            problems.add(name + " is given twice (once as \"" + name + "\" and once inside \"" + key.group()
+                    + "\"); keep one");
+            return;
+        }
+        try {
+            v.put(name, key.fromJson(json));
+            given.add(name);
+        } catch (ConfigException e) {
+            problems.addAll(e.problems());
+        }
     }
 
     /** An unknown member: an object is reported leaf by leaf so that a misspelt group still gets suggestions. */

@@ -102,6 +102,25 @@ class ExperimentConfigTest {
     }
 
     @Test
+    void keysMayBeGivenByTheirDottedNameAtTheTopAsInABatchsVary() throws ConfigException {
+        ExperimentConfig dotted = ExperimentConfig.parse("c.json",
+                "{\"radio.model\": \"FIXED_RANGE\", \"uavs\": {\"count\": 7}, \"simulation.clock\": \"VIRTUAL\"}");
+        ExperimentConfig nested = ExperimentConfig.parse("c.json",
+                "{\"radio\": {\"model\": \"FIXED_RANGE\"}, \"uavs\": {\"count\": 7}, "
+                        + "\"simulation\": {\"clock\": \"VIRTUAL\"}}");
+        assertThat(dotted).isEqualTo(nested);
+        assertThat(dotted.uavs().count()).isEqualTo(7);
+        assertThat(dotted.simulation().virtual()).isTrue();
+        assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "{\"radio.rnageM\": 5}"))
+                .hasMessage("c.json: unknown key 'radio.rnageM' — did you mean 'radio.rangeM'?");
+        assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "{\"uavs.count\": 3, \"uavs\": {\"count\": 4}}"))
+                .hasMessage("c.json: uavs.count is given twice (once as \"uavs.count\" and once inside \"uavs\"); "
+                        + "keep one");
+        assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "{\"uavs.count\": \"ten\"}"))
+                .hasMessage("c.json: uavs.count must be an integer, got \"ten\"");
+    }
+
+    @Test
     void aMisspeltGroupStillGetsSuggestionsForItsKeys() {
         assertThatThrownBy(() -> ExperimentConfig.parse("c.json", "{\"raido\": {\"model\": \"WIFI_80211A\"}}"))
                 .hasMessage("c.json: unknown key 'raido.model' — did you mean 'radio.model'?");

@@ -316,27 +316,17 @@ public final class SimulatedMedium implements AutoCloseable {
         lastAdvanceNanos = now;
         Intent in;
         while ((in = intents.peek()) != null && in.timeNanos <= now) {
-            intents.poll();
-            Intent also = intents.peek();
-            if (rangeLimited || also == null || also.timeNanos != in.timeNanos) {
-                process(in);   // alone at its instant
-                continue;
-            }
-            // Several intents at one instant (under load nearly every frame: the senders that deferred to the same
-            // busy end): each decides on the frames that started before it, none on the others, so they are decided
-            // first and the frames that start are offered together, receiver by receiver (commitAll).
+            // The intents of one instant (under load nearly every frame is one of several: the senders that deferred
+            // to the same busy end) each decide on the frames that started before it, none on the others', so they
+            // all decide first and then the frames that start are committed together (commitAll).
             long t = in.timeNanos;
             batch.clear();
-            do {
+            while ((in = intents.peek()) != null && in.timeNanos == t) {
+                intents.poll();
                 if (clearToSend(in)) {
                     batch.add(in);
                 }
-                in = intents.peek();
-                if (in == null || in.timeNanos != t) {
-                    break;
-                }
-                intents.poll();
-            } while (true);
+            }
             commitAll(batch, t);
         }
         long cutoff = now - RETAIN_NANOS;
@@ -344,13 +334,6 @@ public final class SimulatedMedium implements AutoCloseable {
             recent.pollFirst();
         }
         return now;
-    }
-
-    /** Decides, at its instant, whether an intent starts its frame or defers. */
-    private void process(Intent in) {
-        if (clearToSend(in)) {
-            commit(in, in.timeNanos);
-        }
     }
 
     /**
@@ -424,16 +407,19 @@ public final class SimulatedMedium implements AutoCloseable {
     }
 
     /**
-     * {@link #commit} of several intents at one instant {@code t}, in their order, range unlimited: every receiver
-     * sees the same frames in the same order as from one commit after the other (a node's state changes only through
-     * the frames it sends or hears, and a sender's side of its own frame comes in its place among them), but each
-     * receiver is visited once for all of them instead of once per frame — at 1000 UAVs a visit is mostly the cache
-     * misses of its state, and about five frames start together under load.
+     * {@link #commit} of the intents that start at instant {@code t}, in their order. With the range unlimited and
+     * several of them, every receiver sees the same frames in the same order as from one commit after the other (a
+     * node's state changes only through the frames it sends or hears, and a sender's side of its own frame comes in
+     * its place among them), but each receiver is visited once for all of them instead of once per frame — at 1000
+     * UAVs a visit is mostly the cache misses of its state, and about five frames start together under load. A
+     * range-limited model commits them one after the other, each to its own receivers in range.
      */
     private void commitAll(List<Intent> ins, long t) {
         int k = ins.size();
-        if (k == 1) {
-            commit(ins.get(0), t);
+        if (k == 1 || rangeLimited) {
+            for (Intent in : ins) {
+                commit(in, t);
+            }
             return;
         }
         if (batchFrames.length < k) {

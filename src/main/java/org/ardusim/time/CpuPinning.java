@@ -46,27 +46,24 @@ public final class CpuPinning implements AutoCloseable {
     private static final long COMMAND_TIMEOUT_S = 10;
 
     private final String tid;
+    /** The CPUs the thread had (kernel list), given back by {@link #close()}. */
     private final String originalCpus;
-    private final int cpu;
+    /** The CPU the thread was pinned to, null when it was not. */
+    private final Claim claim;
     private final boolean batch;
-    private final FileChannel lockChannel;
-    private final FileLock lock;
     private final String description;
     private boolean closed;
 
-    private CpuPinning(String tid, String originalCpus, int cpu, boolean batch, FileChannel lockChannel,
-            FileLock lock, String description) {
+    private CpuPinning(String tid, String originalCpus, Claim claim, boolean batch, String description) {
         this.tid = tid;
         this.originalCpus = originalCpus;
-        this.cpu = cpu;
+        this.claim = claim;
         this.batch = batch;
-        this.lockChannel = lockChannel;
-        this.lock = lock;
         this.description = description;
     }
 
     private static CpuPinning none(String why) {
-        return new CpuPinning(null, null, -1, false, null, null, why);
+        return new CpuPinning(null, null, null, false, why);
     }
 
     /**
@@ -97,31 +94,23 @@ public final class CpuPinning implements AutoCloseable {
         } catch (IOException | RuntimeException e) {
             return none("threads left to the OS (cannot read /proc/thread-self: " + e.getMessage() + ")");
         }
-        int cpu = -1;
-        FileChannel channel = null;
-        FileLock lock = null;
+        Claim claim = null;
         String where;
         if (allowed.size() < 2) {
             where = "threads on the one CPU this process may use";
         } else {
-            for (int i = allowed.size() - 1; i >= 0 && cpu < 0; i--) {
-                int c = allowed.get(i);
-                Claim claim = claim(lockDir, c);
-                if (claim != null) {
-                    cpu = c;
-                    channel = claim.channel;
-                    lock = claim.lock;
-                }
+            for (int i = allowed.size() - 1; i >= 0 && claim == null; i--) {
+                claim = Claim.of(lockDir, allowed.get(i));
             }
-            if (cpu < 0) {
+            if (claim == null) {
                 where = "threads not pinned: every CPU of " + allowedText + " is claimed by another run";
             } else {
-                String failed = run("taskset", "-p", "-c", Integer.toString(cpu), tid);
+                String failed = run("taskset", "-p", "-c", Integer.toString(claim.cpu), tid);
                 if (failed != null) {
-                    release(cpu, channel, lock);
+                    claim.release();
                     return none("threads left to the OS (" + failed + ")");
                 }
-                where = "threads on CPU " + cpu + " of " + allowedText;
+                where = "threads on CPU " + claim.cpu + " of " + allowedText;
             }
         }
         boolean batch = false;
@@ -130,17 +119,17 @@ public final class CpuPinning implements AutoCloseable {
             batch = failed == null;
             where += batch ? ", SCHED_BATCH" : " (" + failed + ")";
         }
-        return new CpuPinning(tid, cpu >= 0 ? allowedText : null, cpu, batch, channel, lock, where);
+        return new CpuPinning(tid, allowedText, claim, batch, where);
     }
 
-    /** What was done, for the run's log: "threads on CPU 1 of 0-1, SCHED_BATCH", or why not. */
+    /** What was done, for the console: "threads on CPU 1 of 0-1, SCHED_BATCH", or why not. */
     public String description() {
         return description;
     }
 
     /** The CPU claimed, or -1 when the thread was not pinned. */
     public int cpu() {
-        return cpu;
+        return claim == null ? -1 : claim.cpu;
     }
 
     /** Gives the thread back its CPUs and policy and releases the claim; idempotent, never throws. */
@@ -155,9 +144,9 @@ public final class CpuPinning implements AutoCloseable {
         if (batch) {
             run("chrt", "-o", "-p", "0", tid);
         }
-        if (cpu >= 0) {
+        if (claim != null) {
             run("taskset", "-p", "-c", originalCpus, tid);
-            release(cpu, lockChannel, lock);
+            claim.release();
         }
     }
 
@@ -168,58 +157,52 @@ public final class CpuPinning implements AutoCloseable {
 
     // ------------------------------------------------------------------ claims
 
-    private record Claim(FileChannel channel, FileLock lock) {
-    }
+    /** A CPU claimed in this process and, through its lock file, against other processes (null lock: none). */
+    private record Claim(int cpu, FileChannel channel, FileLock lock) {
 
-    /** Claims {@code cpu} in this process and against other processes; null when it is taken. */
-    private static Claim claim(Path dir, int cpu) {
-        synchronized (CLAIMED) {
-            if (!CLAIMED.add(cpu)) {
-                return null;
+        /** Claims {@code cpu}; null when it is taken. */
+        static Claim of(Path dir, int cpu) {
+            synchronized (CLAIMED) {
+                if (!CLAIMED.add(cpu)) {
+                    return null;
+                }
             }
-        }
-        FileChannel channel = null;
-        try {
-            Files.createDirectories(dir);
-            channel = FileChannel.open(dir.resolve("cpu-" + cpu + ".lock"), StandardOpenOption.CREATE,
-                    StandardOpenOption.WRITE);
-            FileLock lock = channel.tryLock();
-            if (lock != null) {
-                return new Claim(channel, lock);
-            }
-        } catch (IOException | OverlappingFileLockException e) {
-            // no lock directory (another user's, a read-only tmp): claims then hold in this process only
-            if (channel == null) {
-                return new Claim(null, null);
-            }
-        }
-        closeQuietly(channel);
-        synchronized (CLAIMED) {
-            CLAIMED.remove(cpu);
-        }
-        return null;
-    }
-
-    private static void release(int cpu, FileChannel channel, FileLock lock) {
-        try {
-            if (lock != null) {
-                lock.release();
-            }
-        } catch (IOException e) {
-            // closing the channel below releases it too
-        }
-        closeQuietly(channel);
-        synchronized (CLAIMED) {
-            CLAIMED.remove(cpu);
-        }
-    }
-
-    private static void closeQuietly(FileChannel channel) {
-        if (channel != null) {
+            FileChannel channel = null;
             try {
-                channel.close();
+                Files.createDirectories(dir);
+                channel = FileChannel.open(dir.resolve("cpu-" + cpu + ".lock"), StandardOpenOption.CREATE,
+                        StandardOpenOption.WRITE);
+                FileLock lock = channel.tryLock();
+                if (lock != null) {
+                    return new Claim(cpu, channel, lock);
+                }
+            } catch (IOException | OverlappingFileLockException e) {
+                // no lock directory (another user's, a read-only tmp): claims then hold in this process only
+                if (channel == null) {
+                    return new Claim(cpu, null, null);
+                }
+            }
+            new Claim(cpu, channel, null).release();   // another process holds it
+            return null;
+        }
+
+        void release() {
+            try {
+                if (lock != null) {
+                    lock.release();
+                }
             } catch (IOException e) {
-                // nothing left to release
+                // closing the channel below releases it too
+            }
+            if (channel != null) {
+                try {
+                    channel.close();
+                } catch (IOException e) {
+                    // nothing left to release
+                }
+            }
+            synchronized (CLAIMED) {
+                CLAIMED.remove(cpu);
             }
         }
     }

@@ -2,7 +2,7 @@ package org.ardusim.experiment;
 
 import ch.qos.logback.classic.Logger;
 import ch.qos.logback.classic.spi.ILoggingEvent;
-import ch.qos.logback.core.AppenderBase;
+import ch.qos.logback.core.UnsynchronizedAppenderBase;
 import java.time.Instant;
 import java.time.ZoneId;
 import java.time.format.DateTimeFormatter;
@@ -20,16 +20,24 @@ import org.slf4j.LoggerFactory;
  * calling thread (the run's supervisor) as the run's, and every thread it starts, directly or through the threads
  * it started, inherits the mark (an inheritable thread-local). A line logged on a thread of another run is not
  * kept; one logged on a thread of no run (the GUI's event thread, say) is kept by every run attached, as before.
+ *
+ * <p>The captures are not logback appenders themselves: one {@link Dispatcher}, attached to the root logger once,
+ * hands each event to the captures attached at the time. Attaching an appender while another thread logs can leave
+ * logback (1.5's {@code COWArrayList}) with a cached appender array that lacks the new one until the next change:
+ * with two runs at once, one run.log missed its run's first lines (seen once in CI, 2026-12-24).
  */
-final class RunLogCapture extends AppenderBase<ILoggingEvent> {
+final class RunLogCapture {
     static final int MAX_LINES = 200_000;
     private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("HH:mm:ss.SSS")
             .withZone(ZoneId.systemDefault());
     /** The run whose threads these are: set on a run's supervisor thread, inherited by the threads it starts. */
     private static final InheritableThreadLocal<RunLogCapture> OWNER = new InheritableThreadLocal<>();
+    /** The captures attached now, in the order they attached. */
+    private static final java.util.concurrent.CopyOnWriteArrayList<RunLogCapture> ATTACHED =
+            new java.util.concurrent.CopyOnWriteArrayList<>();
+    private static final Dispatcher DISPATCHER = new Dispatcher();
     private final List<String> lines = new ArrayList<>();
     private long dropped;
-    private Logger root;
     private Thread ownerThread;
     private RunLogCapture previousOwner;
     /** With virtual time, lines are stamped with the experiment's seconds instead of the wall clock's time. */
@@ -54,22 +62,13 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
         ownerThread = Thread.currentThread();
         previousOwner = OWNER.get();
         OWNER.set(this);
-        if (LoggerFactory.getLogger(org.slf4j.Logger.ROOT_LOGGER_NAME) instanceof Logger r) {
-            setContext(r.getLoggerContext());
-            setName("ardusim-run-log");
-            start();
-            r.addAppender(this);
-            root = r;
-        }
+        Dispatcher.ensureAttached();
+        ATTACHED.add(this);
     }
 
     /** Stops collecting; call on the thread that attached. */
     void detach() {
-        if (root != null) {
-            root.detachAppender(this);
-            stop();
-            root = null;
-        }
+        ATTACHED.remove(this);
         if (ownerThread == Thread.currentThread()) {
             if (previousOwner == null) {
                 OWNER.remove();
@@ -80,15 +79,8 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
         }
     }
 
-    @Override
-    protected void append(ILoggingEvent e) {
-        if (!e.getLevel().isGreaterOrEqual(ch.qos.logback.classic.Level.INFO)) {
-            return;
-        }
-        RunLogCapture owner = OWNER.get();   // appenders run on the logging thread
-        if (owner != null && owner != this) {
-            return;
-        }
+    /** Keeps {@code e}: it was logged on a thread of this run, or of no run. */
+    private void keep(ILoggingEvent e) {
         String line = stamp(e.getTimeStamp()) + " " + e.getLevel() + " "
                 + e.getLoggerName() + " - " + e.getFormattedMessage();
         if (e.getThrowableProxy() != null) {
@@ -122,6 +114,46 @@ final class RunLogCapture extends AppenderBase<ILoggingEvent> {
                 out.add("... " + dropped + " more lines not kept");
             }
             return out;
+        }
+    }
+
+    /**
+     * The one appender on logback's root logger: gives an event at INFO or above to the run whose thread logged it,
+     * or to every run attached when the thread is no run's. Unsynchronised: each capture guards its own lines.
+     */
+    private static final class Dispatcher extends UnsynchronizedAppenderBase<ILoggingEvent> {
+        /**
+         * Attaches the dispatcher to the root logger, unless it is there already (and started): once per JVM, or
+         * again after logback was reconfigured (which removes and stops every appender).
+         */
+        static synchronized void ensureAttached() {
+            if (!(LoggerFactory.getLogger(org.slf4j.Logger.ROOT_LOGGER_NAME) instanceof Logger root)) {
+                return;   // another SLF4J backend: the captures keep only the runner's own lines
+            }
+            if (DISPATCHER.isStarted() && root.isAttached(DISPATCHER)) {
+                return;
+            }
+            DISPATCHER.setContext(root.getLoggerContext());
+            DISPATCHER.setName("ardusim-run-log");
+            DISPATCHER.start();
+            root.addAppender(DISPATCHER);
+        }
+
+        @Override
+        protected void append(ILoggingEvent e) {
+            if (!e.getLevel().isGreaterOrEqual(ch.qos.logback.classic.Level.INFO)) {
+                return;
+            }
+            RunLogCapture owner = OWNER.get();   // appenders run on the logging thread
+            if (owner != null) {
+                if (ATTACHED.contains(owner)) {
+                    owner.keep(e);
+                }
+                return;
+            }
+            for (RunLogCapture c : ATTACHED) {
+                c.keep(e);
+            }
         }
     }
 }

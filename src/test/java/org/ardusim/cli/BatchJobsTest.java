@@ -90,7 +90,7 @@ class BatchJobsTest {
         for (Map<String, String> row : IndexRows.all(index)) {
             Path log = out.resolve(row.get("folder")).resolve("run.log");
             List<String> fleets = Files.readAllLines(log).stream().filter(l -> l.contains("Fleet - ")).toList();
-            // the description names what was found: this failed once in a full CI run (2026-12-24), not since
+            // once (CI, 2026-12-24) a run.log had no fleet line: logback's appender cache (RunLogCaptureTest)
             assertThat(fleets).as("fleet lines in %s (row %s): %s", log, row, fleets).singleElement().asString()
                     .endsWith("Fleet - " + row.get("uavs") + " vehicle(s) in process");
         }

@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 /**
  * MAVProxy, non-interactive, against one vehicle: it must see the mode and download every parameter. MAVProxy is the
@@ -15,12 +16,11 @@ import org.junit.jupiter.api.Test;
  */
 class MavproxySmokeTest {
     @Test
-    void mavproxyReadsTheModeAndTheParameters() throws Exception {
+    void mavproxyReadsTheModeAndTheParameters(@TempDir Path dir) throws Exception {   // its logs, removed after
         Path mavproxy = PythonClients.requireMavproxy();
         String py = PythonClients.python();
         try (FleetHarness h = new FleetHarness()) {
             Fleet f = h.start(1, 1);
-            Path dir = Files.createTempDirectory("mavproxy");
             Path log = dir.resolve("out.txt");
             Process p = new ProcessBuilder(py, mavproxy.toString(), "--master", "tcp:127.0.0.1:" + f.port(0),
                     "--non-interactive", "--nowait", "--state-basedir", dir.toString(),

@@ -42,7 +42,7 @@ public final class Protocols {
     /**
      * A fresh instance of the protocol called {@code name} (ignoring case).
      *
-     * @throws IllegalArgumentException {@code unknown protocol 'x' (found: mission, ...)}
+     * @throws IllegalArgumentException {@code unknown protocol 'x' (found: mission, ...; ...)}
      */
     public static Protocol byName(String name) {
         List<String> found = new ArrayList<>();
@@ -53,7 +53,8 @@ public final class Protocols {
             found.add(p.name());
         }
         throw new IllegalArgumentException("unknown protocol '" + name + "' (found: "
-                + String.join(", ", new TreeSet<>(found)) + ")");
+                + String.join(", ", new TreeSet<>(found)) + "; one of your own needs its jar on the class path, "
+                + "ARDUSIM_CLASSPATH for scripts/ardusim)");
     }
 
     private static ClassLoader loader() {

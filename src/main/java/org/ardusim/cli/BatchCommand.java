@@ -141,6 +141,8 @@ final class BatchCommand implements Callable<Integer> {
             this.part = part;
             this.runs = part.of(sweep.runs());
             this.jobs = Math.max(1, Math.min(jobs, runs.size()));
+            // virtual time on Java 24+: one carrier per run at once, never more than the cores
+            org.ardusim.time.VirtualThreads.carriers(Math.min(this.jobs, Runtime.getRuntime().availableProcessors()));
             this.err = err;
             Path base = Path.of(sweep.runs().get(0).config().output().folder());
             this.outDir = part.all() ? base : base.resolve(part.folderName());

@@ -34,6 +34,7 @@ public final class Main implements java.util.concurrent.Callable<Integer> {
         if (args.length > 0 && WINDOWLESS.contains(args[0])) {
             System.setProperty("java.awt.headless", "true");
         }
+        org.ardusim.time.VirtualThreads.carriers(1);   // one experiment at a time; batch --jobs K asks for K
         System.exit(execute(args));
     }
 

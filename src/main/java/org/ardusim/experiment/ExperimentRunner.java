@@ -71,6 +71,7 @@ import org.ardusim.sitl.SitlOptions;
 import org.ardusim.time.ClockCondition;
 import org.ardusim.time.ClockKind;
 import org.ardusim.time.CpuPinning;
+import org.ardusim.time.VirtualThreads;
 import org.ardusim.time.ExperimentClock;
 import org.ardusim.vehicle.Fleet;
 import org.ardusim.vehicle.FleetConfig;
@@ -508,17 +509,18 @@ public final class ExperimentRunner {
         if (virtual) {
             logCapture.stampWith(clock);
         }
-        // virtual time: the threads this one starts from now on share one CPU (CpuPinning); undone after Started
-        CpuPinning pinning = virtual && sim.pinThreads() ? CpuPinning.apply() : null;
+        // virtual time: the platform threads this one starts from now on share one CPU (CpuPinning; undone after
+        // Started); virtual threads pass the turn without waking a CPU, and stay free to use both for batch jobs
+        CpuPinning pinning = virtual && sim.pinThreads() && !VirtualThreads.available() ? CpuPinning.apply() : null;
         clock.attach();   // virtual time: the runner is an experiment thread until Started.close() detaches it
         try (CpuPinning pinned = pinning; Started s = new Started(clock)) {
             machine.moveTo(ExperimentState.STARTING_UAVS);
             boolean sitl = config.uavs().backend() == Backend.SITL;
             log(count + " UAV(s), protocol " + plan.protocol().name() + ", backend " + config.uavs().backend()
                     + (virtual ? ", virtual time" : ", speed-up " + sim.speedup()) + ", seed " + sim.seed());
-            if (pinned != null) {   // to the console only: which CPU depends on the machine, not on the experiment
-                machine.notice("virtual time: " + pinned.description() + " (" + ConfigKeys.SIM_PIN_THREADS.name()
-                        + ")");
+            if (virtual) {   // to the console only: threads and CPU depend on the machine, not on the experiment
+                machine.notice("virtual time: " + VirtualThreads.describe() + (pinned == null ? ""
+                        : ", " + pinned.description() + " (" + ConfigKeys.SIM_PIN_THREADS.name() + ")"));
             }
             List<Integer> ports = new ArrayList<>(count);
             if (sitl) {

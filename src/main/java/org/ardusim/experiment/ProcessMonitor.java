@@ -431,20 +431,25 @@ public final class ProcessMonitor implements AutoCloseable {
         return Double.NaN;
     }
 
-    /** {open files, of which sockets}; −1 each where there is no /proc. */
+    /**
+     * {open files, of which network sockets}; −1 each where there is no /proc. Unix-domain sockets are not counted:
+     * the runs open none, and the JDK keeps one of its own for the process's life (from Java 17's start, or from the
+     * first socket channel on Java 25), which would read as a socket a run left open.
+     */
     private static int[] openFiles() {
         Path fd = PROC.resolve("fd");
         if (!Files.isDirectory(fd)) {
             return new int[] {-1, -1};
         }
         int files = 0;
-        int sockets = 0;
+        java.util.Set<String> sockets = new java.util.HashSet<>();
         try (DirectoryStream<Path> ds = Files.newDirectoryStream(fd)) {
             for (Path p : ds) {
                 files++;
                 try {
-                    if (Files.readSymbolicLink(p).toString().startsWith("socket:")) {
-                        sockets++;
+                    String target = Files.readSymbolicLink(p).toString();
+                    if (target.startsWith("socket:[")) {
+                        sockets.add(target.substring("socket:[".length(), target.length() - 1));
                     }
                 } catch (IOException e) {
                     // closed between the listing and the read
@@ -453,7 +458,26 @@ public final class ProcessMonitor implements AutoCloseable {
         } catch (IOException e) {
             return new int[] {-1, -1};
         }
-        return new int[] {files, sockets};
+        if (!sockets.isEmpty()) {
+            sockets.removeAll(unixSocketInodes());
+        }
+        return new int[] {files, sockets.size()};
+    }
+
+    /** The inodes of the unix-domain sockets in /proc/self/net/unix (its 7th column); none when unreadable. */
+    private static java.util.Set<String> unixSocketInodes() {
+        java.util.Set<String> inodes = new java.util.HashSet<>();
+        try (var lines = Files.lines(PROC.resolve("net/unix"))) {
+            lines.skip(1).forEach(l -> {
+                String[] f = l.trim().split("\\s+");
+                if (f.length > 6) {
+                    inodes.add(f[6]);
+                }
+            });
+        } catch (IOException | java.io.UncheckedIOException e) {
+            return java.util.Set.of();
+        }
+        return inodes;
     }
 
     private static long processCpuNanos() {

@@ -125,7 +125,10 @@ public interface ExperimentClock {
         return null;
     }
 
-    /** An experiment thread (daemon, not started) named {@code name} running {@code body}. */
+    /**
+     * An experiment thread (daemon, not started) named {@code name} running {@code body}; start it at once (in
+     * virtual time on Java 24+ it is a virtual thread that time already waits for).
+     */
     default Thread newThread(String name, Runnable body) {
         Thread t = new Thread(body, name);
         t.setDaemon(true);

@@ -20,7 +20,8 @@ import java.util.concurrent.locks.ReentrantLock;
  *
  * <h2>Participants</h2>
  * The experiment's threads are the clock's participants: those made by {@link #newThread} (from their
- * {@link Thread#start()}) and those that {@link #attach()} themselves (the runner's thread). Exactly one participant
+ * {@link Thread#start()}; from their creation where they are virtual threads, {@link VirtualThreads}, which have no
+ * start to hook: start them at once) and those that {@link #attach()} themselves (the runner's thread). Exactly one participant
  * holds the clock's <em>turn</em> at a time, and keeps it until it waits through the clock — {@link #sleepUntil}, a
  * {@link ClockCondition} of {@link #newCondition}, {@link #get} — or ends. The turn then goes to the first
  * participant made ready (started, signalled, interrupted: first come, first served); when none is ready, time jumps
@@ -164,7 +165,7 @@ final class VirtualClock implements ExperimentClock {
 
     @Override
     public Thread newThread(String name, Runnable body) {
-        Thread t = new Thread(() -> {
+        Runnable turns = () -> {
             Participant p = participants.get(Thread.currentThread());
             awaitTurn(p, false);
             try {
@@ -177,7 +178,21 @@ final class VirtualClock implements ExperimentClock {
                     lock.unlock();
                 }
             }
-        }, name) {
+        };
+        if (VirtualThreads.available()) {
+            // no start() to hook: a participant from now, ready, so time waits for it (the callers start it at once)
+            Thread t = VirtualThreads.unstarted(name, turns);
+            Participant p = new Participant(t);
+            lock.lock();
+            try {
+                participants.put(t, p);
+                makeReady(p);
+            } finally {
+                lock.unlock();
+            }
+            return t;
+        }
+        Thread t = new Thread(turns, name) {
             @Override
             public synchronized void start() {
                 Participant p = new Participant(this);

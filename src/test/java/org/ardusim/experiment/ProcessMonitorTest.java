@@ -81,6 +81,52 @@ class ProcessMonitorTest {
         }
     }
 
+    @Test
+    @Timeout(value = 60, unit = TimeUnit.SECONDS)
+    void theSocketsColumnCountsNetworkSocketsAndNotTheJdksUnixSocket() throws Exception {
+        assumeTrue(Files.isDirectory(Path.of("/proc/self/net")), "needs /proc (Linux)");
+        try (ProcessMonitor m = new ProcessMonitor(1000, () -> "TEST_IN_PROGRESS");
+                java.nio.channels.ServerSocketChannel first = java.nio.channels.ServerSocketChannel.open()) {
+            // a socket channel opened, so the JDK's own unix-domain socket exists whatever the Java
+            first.bind(new java.net.InetSocketAddress("127.0.0.1", 0));
+            int before = m.sample().sockets();
+            try (java.net.ServerSocket s = new java.net.ServerSocket(0, 1, java.net.InetAddress.getLoopbackAddress());
+                    java.nio.channels.SocketChannel c = java.nio.channels.SocketChannel.open(s.getLocalSocketAddress());
+                    java.net.Socket accepted = s.accept();
+                    UnixPair unix = new UnixPair()) {
+                assertThat(m.sample().sockets()).as("a listener, a connection's two ends; the unix pair not")
+                        .isEqualTo(before + 3);
+            }
+            assertThat(m.sample().sockets()).as("all closed").isEqualTo(before);
+            assertThat(before).as("this listener alone").isEqualTo(1);
+        }
+    }
+
+    /** A connected pair of unix-domain socket channels, as auto-closeable as one resource. */
+    private static final class UnixPair implements AutoCloseable {
+        final java.nio.channels.ServerSocketChannel server;
+        final java.nio.channels.SocketChannel client;
+        final java.nio.channels.SocketChannel accepted;
+        final Path path;
+
+        UnixPair() throws java.io.IOException {
+            path = Files.createTempDirectory("unix").resolve("s");
+            server = java.nio.channels.ServerSocketChannel.open(java.net.StandardProtocolFamily.UNIX);
+            server.bind(java.net.UnixDomainSocketAddress.of(path));
+            client = java.nio.channels.SocketChannel.open(java.net.UnixDomainSocketAddress.of(path));
+            accepted = server.accept();
+        }
+
+        @Override
+        public void close() throws java.io.IOException {
+            accepted.close();
+            client.close();
+            server.close();
+            Files.deleteIfExists(path);
+            Files.deleteIfExists(path.getParent());
+        }
+    }
+
     private static ProcessMonitor.Sample awaitSample(ProcessMonitor m,
             java.util.function.Predicate<ProcessMonitor.Sample> wanted) throws InterruptedException {
         int seen = 0;

@@ -131,8 +131,9 @@ public final class ConfigKeys {
     public static final ConfigKey SIM_PIN_THREADS = bool("simulation.pinThreads", true,
             "virtual time on Linux: the experiment's threads (one runs at a time) share one CPU claimed for the run "
                     + "and run as SCHED_BATCH, so that passing the turn does not wake an idle CPU (1.6-2 times as "
-                    + "fast at 1000 UAVs on a 2-core virtual machine); the console says which CPU. Changes only the "
-                    + "speed, never the results; false leaves the threads to the OS");
+                    + "fast at 1000 UAVs on a 2-core virtual machine); the console says which CPU. Only for platform "
+                    + "threads (Java 17-23): on Java 24+ the experiment's threads are virtual threads, not pinned. "
+                    + "Changes only the speed, never the results; false leaves the threads to the OS");
     public static final ConfigKey SIM_PHYSICS_RATE = integer("simulation.physicsRateHz", 100, 10, 1000, "Hz",
             "steps per simulated second of the embedded vehicles' shared physics loop");
     public static final ConfigKey SIM_SEED = longKey("simulation.seed", 1,

@@ -61,7 +61,7 @@ class VirtualTimeRunTest {
     }
 
     /** Every file under {@code folder} by its relative name, its bytes as text with the wall stamps blanked. */
-    private static Map<String, String> contents(Path folder) throws Exception {
+    static Map<String, String> contents(Path folder) throws Exception {
         Map<String, String> out = new TreeMap<>();
         try (Stream<Path> s = Files.walk(folder)) {
             for (Path p : s.filter(Files::isRegularFile).toList()) {

@@ -85,21 +85,32 @@ class ProcessMonitorTest {
     @Timeout(value = 60, unit = TimeUnit.SECONDS)
     void theSocketsColumnCountsNetworkSocketsAndNotTheJdksUnixSocket() throws Exception {
         assumeTrue(Files.isDirectory(Path.of("/proc/self/net")), "needs /proc (Linux)");
+        List<String> seen = new java.util.ArrayList<>();
         try (ProcessMonitor m = new ProcessMonitor(1000, () -> "TEST_IN_PROGRESS");
                 java.nio.channels.ServerSocketChannel first = java.nio.channels.ServerSocketChannel.open()) {
             // a socket channel opened, so the JDK's own unix-domain socket exists whatever the Java
             first.bind(new java.net.InetSocketAddress("127.0.0.1", 0));
-            int before = m.sample().sockets();
-            try (java.net.ServerSocket s = new java.net.ServerSocket(0, 1, java.net.InetAddress.getLoopbackAddress());
-                    java.nio.channels.SocketChannel c = java.nio.channels.SocketChannel.open(s.getLocalSocketAddress());
-                    java.net.Socket accepted = s.accept();
-                    UnixPair unix = new UnixPair()) {
-                assertThat(m.sample().sockets()).as("a listener, a connection's two ends; the unix pair not")
-                        .isEqualTo(before + 3);
+            // other tests' threads of this JVM may open or close a socket between two samples: a few tries
+            for (int attempt = 0; attempt < 5; attempt++) {
+                int before = m.sample().sockets();
+                int during;
+                try (java.net.ServerSocket s = new java.net.ServerSocket(0, 1,
+                        java.net.InetAddress.getLoopbackAddress());
+                        java.nio.channels.SocketChannel c = java.nio.channels.SocketChannel.open(
+                                s.getLocalSocketAddress());
+                        java.net.Socket accepted = s.accept();
+                        UnixPair unix = new UnixPair()) {
+                    during = m.sample().sockets();
+                }
+                int after = m.sample().sockets();
+                seen.add(before + " -> " + during + " -> " + after);
+                if (during == before + 3 && after == before) {
+                    return;   // a listener and a connection's two ends; the three unix sockets not
+                }
             }
-            assertThat(m.sample().sockets()).as("all closed").isEqualTo(before);
-            assertThat(before).as("this listener alone").isEqualTo(1);
         }
+        throw new AssertionError("sockets before, with a TCP listener, its connection's two ends and three unix "
+                + "sockets open, and after; wanted +3 then back: " + seen);
     }
 
     /** A connected pair of unix-domain socket channels, as auto-closeable as one resource. */

@@ -265,7 +265,7 @@ public final class Study {
             RunFigures f = RunFigures.read(folder.get());
             if (exit == 0) {
                 List<String> lines = new ArrayList<>(r.args());
-                lines.add(String.format(Locale.ROOT, "%.3f", wallS));
+                lines.add(Double.toString(wallS));   // exact: a kept run's row rounds it as it did the first time
                 Files.write(dir.resolve(ARGS_FILE), lines, StandardCharsets.UTF_8);
             }
             return new Done(r, Optional.of(f), wallS, exit == 0 ? "" : "exit " + exit);

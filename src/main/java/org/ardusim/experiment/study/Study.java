@@ -265,7 +265,7 @@ public final class Study {
             RunFigures f = RunFigures.read(folder.get());
             if (exit == 0) {
                 List<String> lines = new ArrayList<>(r.args());
-                lines.add(Double.toString(wallS));   // exact: a kept run's row rounds it as it did the first time
+                lines.add(keptWallText(wallS));
                 Files.write(dir.resolve(ARGS_FILE), lines, StandardCharsets.UTF_8);
             }
             return new Done(r, Optional.of(f), wallS, exit == 0 ? "" : "exit " + exit);
@@ -292,11 +292,24 @@ public final class Study {
             return Optional.empty();
         }
         try {
-            double wallS = Double.parseDouble(lines.get(lines.size() - 1));
+            double wallS = keptWall(lines.get(lines.size() - 1));
             return Optional.of(new Done(r, Optional.of(RunFigures.read(folder.get())), wallS, ""));
         } catch (IOException | RuntimeException e) {
             return Optional.empty();
         }
+    }
+
+    /**
+     * A run's wall time as its arguments file keeps it: exactly, so a kept run's row in runs.csv rounds it as the
+     * first study did (kept to 3 decimals, 6.3496 came back as 6.350 and its row read 6.4 instead of 6.3).
+     */
+    static String keptWallText(double wallS) {
+        return Double.toString(wallS);
+    }
+
+    /** The wall time {@link #keptWallText} wrote. */
+    static double keptWall(String text) {
+        return Double.parseDouble(text);
     }
 
     private void stopRunning() {

@@ -9,6 +9,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.CopyOnWriteArrayList;
 import javax.imageio.ImageIO;
@@ -127,6 +128,16 @@ class StudyTest {
         assertThat(runs.stream().map(r -> r[1])).containsExactly("loadtest-ref-quiet", "loadtest-n1-quiet-r1",
                 "loadtest-n1-quiet-r2");
         assertThat(runs).allMatch(r -> r[5].equals("COMPLETED"));
+    }
+
+    @Test
+    void aKeptRunsWallTimeRoundsInRunsCsvAsTheFirstStudyRoundedIt() {
+        // runs.csv prints wall_s to one decimal; a value next to a rounding edge must come back the same side of it
+        for (double wallS : new double[] {6.3496, 6.35, 0.04999, 1234.56789, 1e-7, 59.94999999}) {
+            double kept = Study.keptWall(Study.keptWallText(wallS));
+            assertThat(String.format(Locale.ROOT, "%.1f", kept)).as("%s", wallS)
+                    .isEqualTo(String.format(Locale.ROOT, "%.1f", wallS));
+        }
     }
 
     @Test

@@ -2,6 +2,7 @@ package org.ardusim.experiment;
 
 import java.io.BufferedWriter;
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.lang.management.ManagementFactory;
 import java.lang.management.MemoryUsage;
 import java.nio.charset.StandardCharsets;
@@ -9,10 +10,12 @@ import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Supplier;
@@ -442,7 +445,7 @@ public final class ProcessMonitor implements AutoCloseable {
             return new int[] {-1, -1};
         }
         int files = 0;
-        java.util.Set<String> sockets = new java.util.HashSet<>();
+        Set<String> sockets = new HashSet<>();
         try (DirectoryStream<Path> ds = Files.newDirectoryStream(fd)) {
             for (Path p : ds) {
                 files++;
@@ -465,8 +468,8 @@ public final class ProcessMonitor implements AutoCloseable {
     }
 
     /** The inodes of the unix-domain sockets in /proc/self/net/unix (its 7th column); none when unreadable. */
-    private static java.util.Set<String> unixSocketInodes() {
-        java.util.Set<String> inodes = new java.util.HashSet<>();
+    private static Set<String> unixSocketInodes() {
+        Set<String> inodes = new HashSet<>();
         try (var lines = Files.lines(PROC.resolve("net/unix"))) {
             lines.skip(1).forEach(l -> {
                 String[] f = l.trim().split("\\s+");
@@ -474,8 +477,8 @@ public final class ProcessMonitor implements AutoCloseable {
                     inodes.add(f[6]);
                 }
             });
-        } catch (IOException | java.io.UncheckedIOException e) {
-            return java.util.Set.of();
+        } catch (IOException | UncheckedIOException e) {
+            return Set.of();
         }
         return inodes;
     }

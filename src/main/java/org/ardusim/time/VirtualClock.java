@@ -21,13 +21,13 @@ import java.util.concurrent.locks.ReentrantLock;
  * <h2>Participants</h2>
  * The experiment's threads are the clock's participants: those made by {@link #newThread} (from their
  * {@link Thread#start()}; from their creation where they are virtual threads, {@link VirtualThreads}, which have no
- * start to hook: start them at once) and those that {@link #attach()} themselves (the runner's thread). Exactly one participant
- * holds the clock's <em>turn</em> at a time, and keeps it until it waits through the clock — {@link #sleepUntil}, a
- * {@link ClockCondition} of {@link #newCondition}, {@link #get} — or ends. The turn then goes to the first
- * participant made ready (started, signalled, interrupted: first come, first served); when none is ready, time jumps
- * to the earliest deadline of the waiting ones (ties in the order their waits began) and that one gets the turn.
- * Nothing runs concurrently, so nothing depends on which thread the machine happens to run first, and the experiment
- * time a computation takes is zero however long it takes the machine.
+ * start to hook: start them at once) and those that {@link #attach()} themselves (the runner's thread). Exactly one
+ * participant holds the clock's <em>turn</em> at a time, and keeps it until it waits through the clock —
+ * {@link #sleepUntil}, a {@link ClockCondition} of {@link #newCondition}, {@link #get} — or ends. The turn then goes
+ * to the first participant made ready (started, signalled, interrupted: first come, first served); when none is
+ * ready, time jumps to the earliest deadline of the waiting ones (ties in the order their waits began) and that one
+ * gets the turn. Nothing runs concurrently, so nothing depends on which thread the machine happens to run first, and
+ * the experiment time a computation takes is zero however long it takes the machine.
  *
  * <p>The price of the rules of {@link ExperimentClock}: an experiment thread that waits in any other way — a
  * {@code Thread.sleep}, a blocking socket, a latch — keeps the turn, so time stops until it returns; one that waits

@@ -9,9 +9,9 @@ import java.lang.reflect.Method;
  * {@code Object.wait} gives its carrier up (JEP 491), so protocol code needs no care it would not need anyway.
  * In virtual time one experiment thread runs at a time, and handing the turn from one virtual thread to another is a
  * continuation switch on a carrier instead of an operating-system wake-up (0.4–1.2 µs against 2.9–3.5 µs for two
- * threads on one CPU, about 30 µs on two: {@code scripts/bench-handover}). The project is built for Java 17, so they are reached by reflection;
- * on an older runtime, or with {@code -Dardusim.virtualThreads=false}, the experiment threads are platform threads,
- * and the experiment takes the same steps either way.
+ * threads on one CPU, about 30 µs on two: {@code scripts/bench-handover}). The project is built for Java 17, so they
+ * are reached by reflection; on an older runtime, or with {@code -Dardusim.virtualThreads=false}, the experiment
+ * threads are platform threads, and the experiment takes the same steps either way.
  */
 public final class VirtualThreads {
     /** {@code -Dardusim.virtualThreads=false}: platform threads even where virtual ones would serve. */

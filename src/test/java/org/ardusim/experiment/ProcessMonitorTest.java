@@ -3,12 +3,23 @@ package org.ardusim.experiment;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
+import java.io.IOException;
 import java.lang.management.ManagementFactory;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.net.ServerSocket;
+import java.net.Socket;
+import java.net.StandardProtocolFamily;
+import java.net.UnixDomainSocketAddress;
+import java.nio.channels.ServerSocketChannel;
+import java.nio.channels.SocketChannel;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.Predicate;
 import org.ardusim.experiment.ProcessMonitor.Part;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -85,20 +96,18 @@ class ProcessMonitorTest {
     @Timeout(value = 60, unit = TimeUnit.SECONDS)
     void theSocketsColumnCountsNetworkSocketsAndNotTheJdksUnixSocket() throws Exception {
         assumeTrue(Files.isDirectory(Path.of("/proc/self/net")), "needs /proc (Linux)");
-        List<String> seen = new java.util.ArrayList<>();
+        List<String> seen = new ArrayList<>();
         try (ProcessMonitor m = new ProcessMonitor(1000, () -> "TEST_IN_PROGRESS");
-                java.nio.channels.ServerSocketChannel first = java.nio.channels.ServerSocketChannel.open()) {
+                ServerSocketChannel first = ServerSocketChannel.open()) {
             // a socket channel opened, so the JDK's own unix-domain socket exists whatever the Java
-            first.bind(new java.net.InetSocketAddress("127.0.0.1", 0));
+            first.bind(new InetSocketAddress("127.0.0.1", 0));
             // other tests' threads of this JVM may open or close a socket between two samples: a few tries
             for (int attempt = 0; attempt < 5; attempt++) {
                 int before = m.sample().sockets();
                 int during;
-                try (java.net.ServerSocket s = new java.net.ServerSocket(0, 1,
-                        java.net.InetAddress.getLoopbackAddress());
-                        java.nio.channels.SocketChannel c = java.nio.channels.SocketChannel.open(
-                                s.getLocalSocketAddress());
-                        java.net.Socket accepted = s.accept();
+                try (ServerSocket s = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
+                        SocketChannel c = SocketChannel.open(s.getLocalSocketAddress());
+                        Socket accepted = s.accept();
                         UnixPair unix = new UnixPair()) {
                     during = m.sample().sockets();
                 }
@@ -115,21 +124,21 @@ class ProcessMonitorTest {
 
     /** A connected pair of unix-domain socket channels, as auto-closeable as one resource. */
     private static final class UnixPair implements AutoCloseable {
-        final java.nio.channels.ServerSocketChannel server;
-        final java.nio.channels.SocketChannel client;
-        final java.nio.channels.SocketChannel accepted;
+        final ServerSocketChannel server;
+        final SocketChannel client;
+        final SocketChannel accepted;
         final Path path;
 
-        UnixPair() throws java.io.IOException {
+        UnixPair() throws IOException {
             path = Files.createTempDirectory("unix").resolve("s");
-            server = java.nio.channels.ServerSocketChannel.open(java.net.StandardProtocolFamily.UNIX);
-            server.bind(java.net.UnixDomainSocketAddress.of(path));
-            client = java.nio.channels.SocketChannel.open(java.net.UnixDomainSocketAddress.of(path));
+            server = ServerSocketChannel.open(StandardProtocolFamily.UNIX);
+            server.bind(UnixDomainSocketAddress.of(path));
+            client = SocketChannel.open(UnixDomainSocketAddress.of(path));
             accepted = server.accept();
         }
 
         @Override
-        public void close() throws java.io.IOException {
+        public void close() throws IOException {
             accepted.close();
             client.close();
             server.close();
@@ -139,7 +148,7 @@ class ProcessMonitorTest {
     }
 
     private static ProcessMonitor.Sample awaitSample(ProcessMonitor m,
-            java.util.function.Predicate<ProcessMonitor.Sample> wanted) throws InterruptedException {
+            Predicate<ProcessMonitor.Sample> wanted) throws InterruptedException {
         int seen = 0;
         while (true) {
             List<ProcessMonitor.Sample> all = m.samples();
